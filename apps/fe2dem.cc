@@ -1,0 +1,58 @@
+// The `fe2dem` command: dispatches to one subcommand per use of the framework.
+#include "subcommands.h"
+
+#include <deal.II/base/mpi.h>
+
+#include <cstring>
+#include <iostream>
+#include <string>
+
+namespace
+{
+  struct Subcommand
+  {
+    const char *name;
+    int (*run)(int, char **);
+    const char *summary;
+  };
+
+  const Subcommand subcommands[] = {
+    {"rve", fe2dem::apps::rve_main, "run a DEM scene (standalone RVE) from a .prm file"},
+    {"macro", fe2dem::apps::macro_main, "run a deal.II macro-scale solid mechanics job"},
+  };
+
+  void print_usage(std::ostream &out)
+  {
+    out << "usage: fe2dem <subcommand> [arguments]\n\nsubcommands:\n";
+    for (const auto &s : subcommands)
+      out << "  " << s.name << std::string(8 - std::strlen(s.name), ' ') << s.summary << '\n';
+    out << "\n`fe2dem <subcommand> --help` and `fe2dem <subcommand> --print-parameters` "
+           "describe each one.\n";
+  }
+} // namespace
+
+int main(int argc, char **argv)
+{
+  dealii::Utilities::MPI::MPI_InitFinalize mpi(argc, argv, 1);
+  if (argc < 2 || std::strcmp(argv[1], "--help") == 0 || std::strcmp(argv[1], "-h") == 0)
+  {
+    print_usage(argc < 2 ? std::cerr : std::cout);
+    return argc < 2 ? 2 : 0;
+  }
+  for (const auto &s : subcommands)
+    if (std::strcmp(argv[1], s.name) == 0)
+    {
+      try
+      {
+        return s.run(argc - 1, argv + 1);
+      }
+      catch (const std::exception &e)
+      {
+        std::cerr << "fe2dem " << s.name << ": error: " << e.what() << '\n';
+        return 1;
+      }
+    }
+  std::cerr << "fe2dem: unknown subcommand '" << argv[1] << "'\n\n";
+  print_usage(std::cerr);
+  return 2;
+}

@@ -1,0 +1,1 @@
+# bench-A entry points (see docs/performance.md)

@@ -1,0 +1,24 @@
+# fe2dem_dem: the DEM engine. Eigen and HDF5 only, never deal.II.
+add_library(fe2dem_dem
+  contact_parameters.cc
+  generate.cc
+  neighbour_list.cc
+  observables.cc
+  pair_kernels.cc
+  particles.cc
+  progress.cc
+  runner.cc
+  stability.cc
+  system.cc
+  wall_kernels.cc
+  walls.cc
+  io/curve_writer.cc
+  io/hdf5_file.cc
+  io/particles_csv.cc
+  io/state_file.cc
+  io/vtu_writer.cc
+)
+target_include_directories(fe2dem_dem PUBLIC ${PROJECT_SOURCE_DIR})
+target_include_directories(fe2dem_dem SYSTEM PUBLIC ${HDF5_C_INCLUDE_DIRS} ${HDF5_INCLUDE_DIRS})
+target_link_libraries(fe2dem_dem PUBLIC Eigen3::Eigen ${HDF5_C_LIBRARIES} MPI::MPI_C)
+target_compile_definitions(fe2dem_dem PUBLIC ${HDF5_C_DEFINITIONS})

@@ -1,0 +1,81 @@
+#pragma once
+// Per-contact history kept in flat arrays parallel to a contact candidate list. Only the arrays
+// of the effects a run evaluates are allocated (delta_max for plasticity, one spring per active
+// friction mode).
+#include "contact_parameters.h"
+#include "vec3.h"
+
+#include <cstddef>
+#include <cstdint>
+#include <vector>
+
+namespace fe2dem::dem
+{
+  /// Pointers to one contact's history entries (null for absent effects).
+  struct HistoryRef
+  {
+    double *delta_max;
+    Vec3 *xi_t, *xi_r;
+    double *xi_o;
+  };
+
+  struct ContactHistory
+  {
+    Effects effects;
+    std::vector<std::uint8_t> touching; ///< 1 while the pair overlaps
+    std::vector<double> delta_max;
+    std::vector<Vec3> xi_t, xi_r;
+    std::vector<double> xi_o;
+
+    std::size_t size() const { return touching.size(); }
+
+    /// True if a list made with effects e keeps the same history entries.
+    bool same_entries(const Effects &e) const
+    {
+      return e.plastic == effects.plastic && e.sliding == effects.sliding &&
+             e.rolling == effects.rolling && e.torsion == effects.torsion;
+    }
+
+    void resize(std::size_t n)
+    {
+      touching.assign(n, 0);
+      delta_max.assign(effects.plastic ? n : 0, 0.0);
+      xi_t.assign(effects.sliding ? n : 0, Vec3::Zero());
+      xi_r.assign(effects.rolling ? n : 0, Vec3::Zero());
+      xi_o.assign(effects.torsion ? n : 0, 0.0);
+    }
+
+    HistoryRef at(std::size_t c)
+    {
+      return {effects.plastic ? &delta_max[c] : nullptr, effects.sliding ? &xi_t[c] : nullptr,
+              effects.rolling ? &xi_r[c] : nullptr, effects.torsion ? &xi_o[c] : nullptr};
+    }
+
+    /// The pair separated: its history is deleted.
+    void clear(std::size_t c)
+    {
+      touching[c] = 0;
+      if (effects.plastic)
+        delta_max[c] = 0;
+      if (effects.sliding)
+        xi_t[c].setZero();
+      if (effects.rolling)
+        xi_r[c].setZero();
+      if (effects.torsion)
+        xi_o[c] = 0;
+    }
+
+    void copy_entry(const ContactHistory &from, std::size_t from_c, std::size_t to_c)
+    {
+      touching[to_c] = from.touching[from_c];
+      if (effects.plastic)
+        delta_max[to_c] = from.delta_max[from_c];
+      if (effects.sliding)
+        xi_t[to_c] = from.xi_t[from_c];
+      if (effects.rolling)
+        xi_r[to_c] = from.xi_r[from_c];
+      if (effects.torsion)
+        xi_o[to_c] = from.xi_o[from_c];
+    }
+  };
+} // namespace fe2dem::dem

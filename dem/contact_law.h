@@ -1,0 +1,158 @@
+#pragma once
+// A contact law composed at compile time from parts, each of which may be absent (the
+// MercuryDPM idea of normal x friction x adhesion species): Luding's plastic-adhesive normal
+// law or a linear spring, optional normal viscosity, and three optional spring-dashpot-sliders
+// (sliding, rolling, torsion). An absent part is not evaluated at all.
+#include "contact_history.h"
+#include "contact_parameters.h"
+#include "contact_tally.h"
+#include "normal_luding.h"
+#include "slider.h"
+
+#include <algorithm>
+
+namespace fe2dem::dem
+{
+  /// Bit set of compiled-in effects; kMeasure adds the stress/energy tally.
+  inline constexpr unsigned kPlastic = 1, kViscous = 2, kSliding = 4, kRolling = 8,
+                            kTorsion = 16, kMeasure = 32, kAllEffectBits = 64;
+
+  inline unsigned effect_bits(const Effects &e, bool measure)
+  {
+    return (e.plastic ? kPlastic : 0) | (e.viscous ? kViscous : 0) | (e.sliding ? kSliding : 0) |
+           (e.rolling ? kRolling : 0) | (e.torsion ? kTorsion : 0) | (measure ? kMeasure : 0);
+  }
+
+  /// Kinematics of one touching contact, seen from particle i (j is the other particle or a wall).
+  struct ContactGeometry
+  {
+    Vec3 n;              ///< unit normal, from j towards i
+    double delta;        ///< overlap > 0
+    double R;            ///< reduced radius a_i a_j/(a_i + a_j), a_i for a wall
+    double arm_i, arm_j; ///< centre-to-contact-point distances (arm_j = 0 for a wall); sliding
+    double R_roll;       ///< reduced radius of the arms; rolling
+    Vec3 dv;             ///< v_i - v_j (v_j: the wall's velocity)
+    Vec3 w_i, w_j;       ///< spins (w_j = 0 for a wall); only read by friction modes
+  };
+
+  struct ContactResponse
+  {
+    Vec3 force_i;  ///< on i; -force_i acts on j
+    Vec3 torque_i; ///< on i
+    Vec3 torque_j; ///< on j
+  };
+
+  template <unsigned Bits>
+  struct ContactLaw
+  {
+    static constexpr bool plastic = Bits & kPlastic;
+    static constexpr bool viscous = Bits & kViscous;
+    static constexpr bool sliding = Bits & kSliding;
+    static constexpr bool rolling = Bits & kRolling;
+    static constexpr bool torsion = Bits & kTorsion;
+    static constexpr bool measure = Bits & kMeasure;
+    static constexpr bool friction = sliding || rolling || torsion;
+
+    const ContactParameters &p;
+
+    ContactResponse evaluate(const ContactGeometry &g, const HistoryRef &h, double dt,
+                             ContactTally &tally) const
+    {
+      const Vec3 &n = g.n;
+      const double vn = -g.dv.dot(n); // approach speed (spin adds nothing along n)
+
+      double f_hys;
+      [[maybe_unused]] double slope;
+      if constexpr (plastic)
+      {
+        const double d_star = luding_delta_max_star(p.k1, p.k2_max, p.phi_f, g.R);
+        const LudingForce lf = luding_force(p.k1, p.k2_max, p.kc, d_star, g.delta, *h.delta_max);
+        f_hys = lf.f;
+        slope = lf.slope;
+        if constexpr (measure)
+          tally.stored_normal +=
+            luding_stored_energy(p.k1, p.k2_max, d_star, g.delta, *h.delta_max);
+      }
+      else
+      {
+        f_hys = p.k2_max * g.delta;
+        slope = p.k2_max;
+        if constexpr (measure)
+          tally.stored_normal += 0.5 * p.k2_max * g.delta * g.delta;
+      }
+      double f_n = f_hys;
+      if constexpr (viscous)
+        f_n += p.gamma * vn;
+      if constexpr (measure)
+      {
+        // Work over the step at the mid-step force (exact on each linear branch).
+        tally.work_normal += (f_hys - 0.5 * slope * vn * dt) * vn * dt;
+        if constexpr (viscous)
+          tally.viscous += p.gamma * vn * vn * dt;
+      }
+
+      ContactResponse r{f_n * n, Vec3::Zero(), Vec3::Zero()};
+      if constexpr (friction)
+      {
+        // Coulomb limit measured from the adhesive line: mu (f_n + kc delta)
+        const double f_ref = std::max(0.0, f_n + p.kc * g.delta);
+        bool slipped;
+        if constexpr (sliding)
+        {
+          const Vec3 v = g.dv + n.cross(g.arm_i * g.w_i + g.arm_j * g.w_j);
+          const Vec3 vt = v + vn * n;
+          project_spring(*h.xi_t, n);
+          const Vec3 ft = slider_force(p.sliding, p.sliding.mu * f_ref, vt, dt, *h.xi_t, slipped);
+          const Vec3 nxf = n.cross(ft);
+          r.force_i += ft;
+          r.torque_i -= g.arm_i * nxf;
+          r.torque_j -= g.arm_j * nxf;
+          if constexpr (measure)
+            tally_slider(p.sliding, ft, vt, *h.xi_t, dt, slipped, tally.work_sliding,
+                         tally.stored_sliding, tally.viscous);
+        }
+        if constexpr (rolling)
+        {
+          const Vec3 vr = -g.R_roll * n.cross(g.w_i - g.w_j);
+          project_spring(*h.xi_r, n);
+          const Vec3 fr = slider_force(p.rolling, p.rolling.mu * f_ref, vr, dt, *h.xi_r, slipped);
+          const Vec3 q = g.R_roll * n.cross(fr);
+          r.torque_i += q;
+          r.torque_j -= q;
+          if constexpr (measure)
+            tally_slider(p.rolling, fr, vr, *h.xi_r, dt, slipped, tally.work_rolling,
+                         tally.stored_rolling, tally.viscous);
+        }
+        if constexpr (torsion)
+        {
+          const double vo = g.R * n.dot(g.w_i - g.w_j);
+          const double fo = slider_force(p.torsion, p.torsion.mu * f_ref, vo, dt, *h.xi_o, slipped);
+          r.torque_i += (g.R * fo) * n;
+          r.torque_j -= (g.R * fo) * n;
+          if constexpr (measure)
+            tally_slider(p.torsion, fo, vo, *h.xi_o, dt, slipped, tally.work_torsion,
+                         tally.stored_torsion, tally.viscous);
+        }
+      }
+      return r;
+    }
+
+  private:
+    /// Splits the work a slider absorbs over the step into its viscous part and the part
+    /// entering the spring (at the mid-step spring force while sticking: exact for the spring).
+    template <class T>
+    static void tally_slider(const SliderParameters &s, const T &f, const T &v, const T &xi,
+                             double dt, bool slipped, double &spring_work, double &stored,
+                             double &viscous)
+    {
+      const T f_spring = f + s.gamma * v;
+      spring_work -= dot(f_spring, v) * dt;
+      if (!slipped)
+        spring_work += 0.5 * s.k * squared_norm(v) * dt * dt;
+      viscous += s.gamma * squared_norm(v) * dt;
+      stored += 0.5 * s.k * squared_norm(xi);
+    }
+    static double dot(const Vec3 &a, const Vec3 &b) { return a.dot(b); }
+    static double dot(double a, double b) { return a * b; }
+  };
+} // namespace fe2dem::dem

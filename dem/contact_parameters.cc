@@ -1,0 +1,34 @@
+#include "contact_parameters.h"
+
+#include <stdexcept>
+#include <string>
+
+namespace fe2dem::dem
+{
+  namespace
+  {
+    void require(bool ok, const char *where, const std::string &what)
+    {
+      if (!ok)
+        throw std::invalid_argument(std::string(where) + ": " + what);
+    }
+  } // namespace
+
+  void ContactParameters::check(const char *where) const
+  {
+    require(k2_max > 0, where, "the elastic stiffness k2 must be > 0");
+    require(k1 > 0 && k1 <= k2_max, where,
+            "the loading stiffness k1 must satisfy 0 < k1 <= k2 (k1 = k2 gives a linear spring)");
+    require(kc >= 0 && phi_f >= 0 && gamma >= 0, where, "kc, phi_f and gamma must be >= 0");
+    const SliderParameters *modes[] = {&sliding, &rolling, &torsion};
+    const char *names[] = {"sliding", "rolling", "torsion"};
+    for (int m = 0; m < 3; ++m)
+    {
+      const auto &s = *modes[m];
+      require(s.k >= 0 && s.gamma >= 0 && s.mu >= 0, where,
+              std::string(names[m]) + " stiffness, viscosity and friction must be >= 0");
+      require(!s.active() || s.k > 0, where,
+              std::string(names[m]) + " friction mu > 0 needs a spring stiffness > 0");
+    }
+  }
+} // namespace fe2dem::dem

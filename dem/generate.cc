@@ -1,0 +1,134 @@
+#include "generate.h"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <sstream>
+#include <stdexcept>
+#include <unordered_map>
+
+namespace fe2dem::dem
+{
+  std::uint64_t Random::next()
+  {
+    // splitmix64
+    std::uint64_t z = (state_ += 0x9e3779b97f4a7c15ull);
+    z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ull;
+    z = (z ^ (z >> 27)) * 0x94d049bb133111ebull;
+    return z ^ (z >> 31);
+  }
+
+  double Random::normal()
+  {
+    const double u1 = 1.0 - uniform(), u2 = uniform();
+    return std::sqrt(-2.0 * std::log(u1)) * std::cos(2.0 * M_PI * u2);
+  }
+
+  namespace
+  {
+    /// Hash grid of placed spheres for overlap queries.
+    class PlacementGrid
+    {
+    public:
+      PlacementGrid(double cell) : inv_(1.0 / cell) {}
+
+      bool overlaps(const Particles &P, const Vec3 &x, double a) const
+      {
+        const auto c = cell_of(x);
+        for (int dz = -1; dz <= 1; ++dz)
+          for (int dy = -1; dy <= 1; ++dy)
+            for (int dx = -1; dx <= 1; ++dx)
+            {
+              const auto it = cells_.find(key({c[0] + dx, c[1] + dy, c[2] + dz}));
+              if (it == cells_.end())
+                continue;
+              for (std::size_t p : it->second)
+              {
+                const double s = a + P.radius[p];
+                if ((P.position[p] - x).squaredNorm() < s * s)
+                  return true;
+              }
+            }
+        return false;
+      }
+
+      void insert(const Vec3 &x, std::size_t p) { cells_[key(cell_of(x))].push_back(p); }
+
+    private:
+      std::array<long, 3> cell_of(const Vec3 &x) const
+      {
+        return {long(std::floor(x[0] * inv_)), long(std::floor(x[1] * inv_)),
+                long(std::floor(x[2] * inv_))};
+      }
+      static long long key(const std::array<long, 3> &c)
+      {
+        return ((long long)(c[0] & 0xfffff) << 40) | ((long long)(c[1] & 0xfffff) << 20) |
+               (long long)(c[2] & 0xfffff);
+      }
+      double inv_;
+      std::unordered_map<long long, std::vector<std::size_t>> cells_;
+    };
+  } // namespace
+
+  Particles generate_random_packing(const PackingSpec &spec, Box &box)
+  {
+    const RadiusDistribution &r = spec.radii;
+    if (spec.count == 0 || !(r.mean > 0) || r.std < 0 || !(spec.density > 0))
+      throw std::invalid_argument(
+        "packing: count, mean radius and density must be > 0 and the radius std >= 0");
+    Random rng(spec.seed);
+    std::vector<double> radii(spec.count);
+    for (double &a : radii)
+      do
+        a = r.mean + r.std * rng.normal();
+      while (r.std > 0 && (std::abs(a - r.mean) > r.truncation * r.std || a <= 0));
+    // Large spheres first: random sequential addition jams later for big ones.
+    std::sort(radii.begin(), radii.end(), std::greater<>());
+
+    double particle_volume = 0;
+    for (double a : radii)
+      particle_volume += 4.0 / 3.0 * M_PI * a * a * a;
+    if (spec.solid_fraction > 0)
+    {
+      const Vec3 centre = 0.5 * (box.lower + box.upper);
+      const Vec3 half = 0.5 * (box.upper - box.lower);
+      const double scale = std::cbrt(particle_volume / spec.solid_fraction / (8 * half.prod()));
+      box.lower = centre - scale * half;
+      box.upper = centre + scale * half;
+    }
+    const Vec3 size = box.upper - box.lower;
+    if (!(size.minCoeff() > 2 * radii.front()))
+      throw std::invalid_argument("packing: the box is smaller than the largest sphere");
+
+    Particles P;
+    PlacementGrid grid(2 * radii.front());
+    const std::size_t max_attempts = 20000;
+    for (std::size_t k = 0; k < radii.size(); ++k)
+    {
+      const double a = radii[k];
+      std::size_t attempt = 0;
+      Vec3 x;
+      do
+      {
+        if (++attempt > max_attempts)
+        {
+          std::ostringstream s;
+          s << "packing: could not place sphere " << k + 1 << " of " << spec.count << " after "
+            << max_attempts << " attempts (solid fraction reached "
+            << P.total_volume() / size.prod()
+            << "); random sequential addition jams near 0.35: ask for a looser packing (a "
+               "lower 'Solid fraction' or a larger box) and compress it with the walls";
+          throw std::invalid_argument(s.str());
+        }
+        for (int d = 0; d < 3; ++d)
+          x[d] = box.lower[d] + a + (size[d] - 2 * a) * rng.uniform();
+      } while (grid.overlaps(P, x, a));
+      Vec3 v;
+      for (int d = 0; d < 3; ++d)
+        v[d] = spec.initial_speed * (2 * rng.uniform() - 1);
+      grid.insert(x, P.size());
+      P.add(x, a, spec.density, v);
+    }
+    return P;
+  }
+} // namespace fe2dem::dem

@@ -1,0 +1,166 @@
+#include "hdf5_file.h"
+
+#include <hdf5.h>
+
+#include <stdexcept>
+
+namespace fe2dem::dem::io
+{
+  namespace
+  {
+    [[noreturn]] void fail(const std::string &path, const std::string &what)
+    {
+      throw std::runtime_error("HDF5 file '" + path + "': " + what);
+    }
+
+    struct Silence
+    {
+      Silence() { H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr); }
+    };
+    const Silence silence;
+
+    template <class T>
+    void write_dataset(hid_t file, const std::string &path, const std::string &name,
+                       const std::vector<T> &data, std::size_t width, hid_t type)
+    {
+      if (width == 0 || data.size() % width != 0)
+        fail(path, "dataset '" + name + "' has a size that is not a multiple of its width");
+      const hsize_t dims[2] = {data.size() / width, width};
+      const hid_t space = H5Screate_simple(width == 1 ? 1 : 2, dims, nullptr);
+      const hid_t set =
+        H5Dcreate2(file, name.c_str(), type, space, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
+      const herr_t ok =
+        set < 0 ? -1 : H5Dwrite(set, type, H5S_ALL, H5S_ALL, H5P_DEFAULT, data.data());
+      if (set >= 0)
+        H5Dclose(set);
+      H5Sclose(space);
+      if (ok < 0)
+        fail(path, "cannot write dataset '" + name + "'");
+    }
+
+    template <class T>
+    std::vector<T> read_dataset(hid_t file, const std::string &path, const std::string &name,
+                                hid_t type)
+    {
+      const hid_t set = H5Dopen2(file, name.c_str(), H5P_DEFAULT);
+      if (set < 0)
+        fail(path, "dataset '" + name + "' is missing (not a fe2dem file, or corrupt)");
+      const hid_t space = H5Dget_space(set);
+      const hssize_t n = H5Sget_simple_extent_npoints(space);
+      std::vector<T> data(n > 0 ? std::size_t(n) : 0);
+      const herr_t ok =
+        n == 0 ? 0 : H5Dread(set, type, H5S_ALL, H5S_ALL, H5P_DEFAULT, data.data());
+      H5Sclose(space);
+      H5Dclose(set);
+      if (ok < 0 || n < 0)
+        fail(path, "cannot read dataset '" + name + "' (corrupt file?)");
+      return data;
+    }
+  } // namespace
+
+  Hdf5File::Hdf5File(const std::string &path, Mode mode) : path_(path)
+  {
+    id_ = mode == Mode::read ? H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT)
+                             : H5Fcreate(path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
+    if (id_ < 0)
+      fail(path, mode == Mode::read ? "cannot be opened (missing, or not an HDF5 file)"
+                                    : "cannot be created (does the directory exist?)");
+  }
+
+  Hdf5File::~Hdf5File()
+  {
+    if (id_ >= 0)
+      H5Fclose(hid_t(id_));
+  }
+
+  void Hdf5File::create_group(const std::string &name)
+  {
+    const hid_t g = H5Gcreate2(hid_t(id_), name.c_str(), H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
+    if (g < 0)
+      fail(path_, "cannot create group '" + name + "'");
+    H5Gclose(g);
+  }
+
+  bool Hdf5File::exists(const std::string &name) const
+  {
+    return H5Lexists(hid_t(id_), name.c_str(), H5P_DEFAULT) > 0;
+  }
+
+  void Hdf5File::write(const std::string &name, const std::vector<double> &data, std::size_t width)
+  {
+    write_dataset(hid_t(id_), path_, name, data, width, H5T_NATIVE_DOUBLE);
+  }
+  void Hdf5File::write(const std::string &name, const std::vector<std::uint64_t> &data,
+                       std::size_t width)
+  {
+    write_dataset(hid_t(id_), path_, name, data, width, H5T_NATIVE_UINT64);
+  }
+  std::vector<double> Hdf5File::read_doubles(const std::string &name) const
+  {
+    return read_dataset<double>(hid_t(id_), path_, name, H5T_NATIVE_DOUBLE);
+  }
+  std::vector<std::uint64_t> Hdf5File::read_uints(const std::string &name) const
+  {
+    return read_dataset<std::uint64_t>(hid_t(id_), path_, name, H5T_NATIVE_UINT64);
+  }
+
+  void Hdf5File::write_attribute(const std::string &name, double value)
+  {
+    const hid_t space = H5Screate(H5S_SCALAR);
+    const hid_t a = H5Acreate2(hid_t(id_), name.c_str(), H5T_NATIVE_DOUBLE, space, H5P_DEFAULT,
+                               H5P_DEFAULT);
+    const herr_t ok = a < 0 ? -1 : H5Awrite(a, H5T_NATIVE_DOUBLE, &value);
+    if (a >= 0)
+      H5Aclose(a);
+    H5Sclose(space);
+    if (ok < 0)
+      fail(path_, "cannot write attribute '" + name + "'");
+  }
+
+  double Hdf5File::read_attribute(const std::string &name) const
+  {
+    double value = 0;
+    const hid_t a = H5Aopen(hid_t(id_), name.c_str(), H5P_DEFAULT);
+    if (a < 0)
+      fail(path_, "attribute '" + name + "' is missing (not a fe2dem file, or corrupt)");
+    const herr_t ok = H5Aread(a, H5T_NATIVE_DOUBLE, &value);
+    H5Aclose(a);
+    if (ok < 0)
+      fail(path_, "cannot read attribute '" + name + "'");
+    return value;
+  }
+
+  void Hdf5File::write_attribute(const std::string &name, const std::string &value)
+  {
+    const hid_t type = H5Tcopy(H5T_C_S1);
+    H5Tset_size(type, value.size() + 1);
+    const hid_t space = H5Screate(H5S_SCALAR);
+    const hid_t a = H5Acreate2(hid_t(id_), name.c_str(), type, space, H5P_DEFAULT, H5P_DEFAULT);
+    const herr_t ok = a < 0 ? -1 : H5Awrite(a, type, value.c_str());
+    if (a >= 0)
+      H5Aclose(a);
+    H5Sclose(space);
+    H5Tclose(type);
+    if (ok < 0)
+      fail(path_, "cannot write attribute '" + name + "'");
+  }
+
+  std::string Hdf5File::read_string_attribute(const std::string &name) const
+  {
+    const hid_t a = H5Aopen(hid_t(id_), name.c_str(), H5P_DEFAULT);
+    if (a < 0)
+      fail(path_, "attribute '" + name + "' is missing (not a fe2dem file, or corrupt)");
+    const hid_t type = H5Aget_type(a);
+    std::string value(H5Tget_size(type), '\0');
+    const hid_t mem = H5Tcopy(H5T_C_S1);
+    H5Tset_size(mem, value.size());
+    const herr_t ok = H5Aread(a, mem, value.data());
+    H5Tclose(mem);
+    H5Tclose(type);
+    H5Aclose(a);
+    if (ok < 0)
+      fail(path_, "cannot read attribute '" + name + "'");
+    value.resize(value.find('\0') == std::string::npos ? value.size() : value.find('\0'));
+    return value;
+  }
+} // namespace fe2dem::dem::io

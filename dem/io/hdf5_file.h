@@ -1,0 +1,45 @@
+#pragma once
+// A minimal RAII layer over the HDF5 C API: one file, named datasets of doubles or unsigned
+// integers (flat, with a row width) and scalar attributes. Errors throw with the file and the
+// object named, instead of HDF5 printing its stack.
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace fe2dem::dem::io
+{
+  class Hdf5File
+  {
+  public:
+    enum class Mode
+    {
+      read,
+      create
+    };
+    Hdf5File(const std::string &path, Mode mode);
+    ~Hdf5File();
+    Hdf5File(const Hdf5File &) = delete;
+    Hdf5File &operator=(const Hdf5File &) = delete;
+
+    void create_group(const std::string &name);
+    bool exists(const std::string &name) const;
+
+    /// data.size() must be a multiple of width; stored as (size/width) x width.
+    void write(const std::string &name, const std::vector<double> &data, std::size_t width = 1);
+    void write(const std::string &name, const std::vector<std::uint64_t> &data,
+               std::size_t width = 1);
+    std::vector<double> read_doubles(const std::string &name) const;
+    std::vector<std::uint64_t> read_uints(const std::string &name) const;
+
+    void write_attribute(const std::string &name, double value);
+    double read_attribute(const std::string &name) const;
+    void write_attribute(const std::string &name, const std::string &value);
+    std::string read_string_attribute(const std::string &name) const;
+
+    const std::string &path() const { return path_; }
+
+  private:
+    std::string path_;
+    long long id_ = -1;
+  };
+} // namespace fe2dem::dem::io

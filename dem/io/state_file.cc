@@ -1,0 +1,225 @@
+#include "state_file.h"
+
+#include "atomic_write.h"
+#include "hdf5_file.h"
+
+#include <stdexcept>
+
+namespace fe2dem::dem::io
+{
+  namespace
+  {
+    const char *const kFormat = "fe2dem DEM state";
+    constexpr double kVersion = 1;
+
+    std::vector<double> flatten(const std::vector<Vec3> &v)
+    {
+      std::vector<double> out(3 * v.size());
+      for (std::size_t i = 0; i < v.size(); ++i)
+        for (int d = 0; d < 3; ++d)
+          out[3 * i + d] = v[i][d];
+      return out;
+    }
+
+    std::vector<Vec3> unflatten(const std::vector<double> &v, std::size_t n, const std::string &what,
+                                const std::string &path)
+    {
+      if (v.size() != 3 * n)
+        throw std::runtime_error("state file '" + path + "': '" + what + "' has " +
+                                 std::to_string(v.size()) + " values, expected " +
+                                 std::to_string(3 * n) + " (corrupt file?)");
+      std::vector<Vec3> out(n);
+      for (std::size_t i = 0; i < n; ++i)
+        out[i] = Vec3(v[3 * i], v[3 * i + 1], v[3 * i + 2]);
+      return out;
+    }
+
+    std::vector<double> checked(std::vector<double> v, std::size_t n, const std::string &what,
+                                const std::string &path)
+    {
+      if (v.size() != n)
+        throw std::runtime_error("state file '" + path + "': '" + what + "' has " +
+                                 std::to_string(v.size()) + " values, expected " +
+                                 std::to_string(n) + " (corrupt file?)");
+      return v;
+    }
+
+    std::vector<std::uint64_t> widen(const std::vector<std::uint32_t> &v)
+    {
+      return {v.begin(), v.end()};
+    }
+    std::vector<std::uint32_t> narrow(const std::vector<std::uint64_t> &v)
+    {
+      return {v.begin(), v.end()};
+    }
+
+    void write_history(Hdf5File &f, const std::string &g, const ContactHistory &h)
+    {
+      f.create_group(g);
+      f.write(g + "/touching", std::vector<std::uint64_t>(h.touching.begin(), h.touching.end()));
+      f.write(g + "/effects", std::vector<std::uint64_t>{h.effects.plastic, h.effects.viscous,
+                                                         h.effects.sliding, h.effects.rolling,
+                                                         h.effects.torsion});
+      f.write(g + "/delta_max", h.delta_max);
+      f.write(g + "/xi_t", flatten(h.xi_t), 3);
+      f.write(g + "/xi_r", flatten(h.xi_r), 3);
+      f.write(g + "/xi_o", h.xi_o);
+    }
+
+    ContactHistory read_history(const Hdf5File &f, const std::string &g, std::size_t n)
+    {
+      ContactHistory h;
+      const auto e = f.read_uints(g + "/effects");
+      if (e.size() != 5)
+        throw std::runtime_error("state file '" + f.path() + "': bad '" + g + "/effects'");
+      h.effects = {e[0] != 0, e[1] != 0, e[2] != 0, e[3] != 0, e[4] != 0};
+      const auto touching = f.read_uints(g + "/touching");
+      if (touching.size() != n)
+        throw std::runtime_error("state file '" + f.path() + "': '" + g +
+                                 "/touching' does not match its contact list (corrupt file?)");
+      h.touching.assign(touching.begin(), touching.end());
+      h.delta_max = checked(f.read_doubles(g + "/delta_max"), h.effects.plastic ? n : 0,
+                            g + "/delta_max", f.path());
+      h.xi_t = unflatten(f.read_doubles(g + "/xi_t"), h.effects.sliding ? n : 0, g + "/xi_t",
+                         f.path());
+      h.xi_r = unflatten(f.read_doubles(g + "/xi_r"), h.effects.rolling ? n : 0, g + "/xi_r",
+                         f.path());
+      h.xi_o = checked(f.read_doubles(g + "/xi_o"), h.effects.torsion ? n : 0, g + "/xi_o",
+                       f.path());
+      return h;
+    }
+
+    const char *const kLedgerNames[] = {"wall_work",    "gravity_work",  "background",
+                                        "viscous",      "normal_work",   "sliding_work",
+                                        "rolling_work", "torsion_work",  "initial_energy",
+                                        "initial_stored_normal", "initial_stored_springs"};
+    double *ledger_fields(EnergyLedger &l, int k)
+    {
+      double *fields[] = {&l.wall_work,    &l.gravity_work,       &l.background,
+                          &l.viscous,      &l.normal_work,        &l.sliding_work,
+                          &l.rolling_work, &l.torsion_work,       &l.initial_energy,
+                          &l.initial_stored_normal, &l.initial_stored_springs};
+      return fields[k];
+    }
+  } // namespace
+
+  void save_state(const std::string &path, const SystemState &s)
+  {
+    write_atomically(path, [&](const std::string &tmp) {
+      Hdf5File f(tmp, Hdf5File::Mode::create);
+      f.write_attribute("format", kFormat);
+      f.write_attribute("version", kVersion);
+      f.write_attribute("time", s.time);
+      f.write_attribute("step", double(s.step));
+      f.write_attribute("broken_contacts", double(s.broken_contacts));
+      EnergyLedger ledger = s.ledger;
+      for (int k = 0; k < 11; ++k)
+        f.write_attribute(std::string("ledger_") + kLedgerNames[k], *ledger_fields(ledger, k));
+
+      const Particles &P = s.particles;
+      f.create_group("particles");
+      f.write("particles/position", flatten(P.position), 3);
+      f.write("particles/velocity", flatten(P.velocity), 3);
+      f.write("particles/spin", flatten(P.spin), 3);
+      f.write("particles/force", flatten(P.force), 3);
+      f.write("particles/torque", flatten(P.torque), 3);
+      f.write("particles/radius", P.radius);
+      f.write("particles/mass", P.mass);
+      f.write("particles/inv_mass", P.inv_mass);
+      f.write("particles/inv_inertia", P.inv_inertia);
+
+      f.create_group("walls");
+      f.write("walls/position", s.wall_position);
+      f.write("walls/start_position", s.wall_start_position);
+      f.write("walls/start_time", s.wall_start_time);
+      f.write("walls/velocity", s.wall_velocity);
+      f.write("walls/normal_force", s.wall_normal_force);
+
+      const NeighbourList &nl = s.neighbours;
+      f.create_group("neighbours");
+      f.write("neighbours/skin", std::vector<double>{nl.skin()});
+      f.write("neighbours/builds", std::vector<std::uint64_t>{nl.builds});
+      f.write("neighbours/reference_position", flatten(nl.reference_position), 3);
+      f.write("neighbours/reference_wall_position", nl.reference_wall_position);
+      f.write("neighbours/pair_i", widen(nl.pairs.i));
+      f.write("neighbours/pair_j", widen(nl.pairs.j));
+      write_history(f, "neighbours/pair_history", nl.pairs.history);
+      for (std::size_t w = 0; w < nl.walls.size(); ++w)
+      {
+        const std::string g = "neighbours/wall" + std::to_string(w);
+        f.create_group(g);
+        f.write(g + "/particle", widen(nl.walls[w].particle));
+        write_history(f, g + "/history", nl.walls[w].history);
+      }
+    });
+  }
+
+  SystemState load_state(const std::string &path)
+  {
+    const Hdf5File f(path, Hdf5File::Mode::read);
+    if (!f.exists("particles") || f.read_string_attribute("format") != kFormat)
+      throw std::runtime_error("'" + path + "' is not a fe2dem DEM state file");
+    if (f.read_attribute("version") != kVersion)
+      throw std::runtime_error("state file '" + path + "' has an unsupported format version");
+    SystemState s;
+    s.time = f.read_attribute("time");
+    s.step = std::uint64_t(f.read_attribute("step"));
+    s.broken_contacts = std::uint64_t(f.read_attribute("broken_contacts"));
+    for (int k = 0; k < 11; ++k)
+      *ledger_fields(s.ledger, k) = f.read_attribute(std::string("ledger_") + kLedgerNames[k]);
+
+    Particles &P = s.particles;
+    P.radius = f.read_doubles("particles/radius");
+    const std::size_t n = P.radius.size();
+    P.mass = checked(f.read_doubles("particles/mass"), n, "particles/mass", path);
+    P.inv_mass = checked(f.read_doubles("particles/inv_mass"), n, "particles/inv_mass", path);
+    P.inv_inertia =
+      checked(f.read_doubles("particles/inv_inertia"), n, "particles/inv_inertia", path);
+    P.position = unflatten(f.read_doubles("particles/position"), n, "particles/position", path);
+    P.velocity = unflatten(f.read_doubles("particles/velocity"), n, "particles/velocity", path);
+    P.spin = unflatten(f.read_doubles("particles/spin"), n, "particles/spin", path);
+    P.force = unflatten(f.read_doubles("particles/force"), n, "particles/force", path);
+    P.torque = unflatten(f.read_doubles("particles/torque"), n, "particles/torque", path);
+
+    s.wall_position = f.read_doubles("walls/position");
+    const std::size_t n_walls = s.wall_position.size();
+    s.wall_start_position =
+      checked(f.read_doubles("walls/start_position"), n_walls, "walls/start_position", path);
+    s.wall_start_time =
+      checked(f.read_doubles("walls/start_time"), n_walls, "walls/start_time", path);
+    s.wall_velocity = checked(f.read_doubles("walls/velocity"), n_walls, "walls/velocity", path);
+    s.wall_normal_force =
+      checked(f.read_doubles("walls/normal_force"), n_walls, "walls/normal_force", path);
+
+    NeighbourList &nl = s.neighbours;
+    const double skin = checked(f.read_doubles("neighbours/skin"), 1, "neighbours/skin", path)[0];
+    const auto pair_i = f.read_uints("neighbours/pair_i");
+    ContactHistory pair_history = read_history(f, "neighbours/pair_history", pair_i.size());
+    std::vector<WallList> walls(n_walls);
+    std::vector<Effects> wall_effects;
+    for (std::size_t w = 0; w < n_walls; ++w)
+    {
+      const std::string g = "neighbours/wall" + std::to_string(w);
+      walls[w].particle = narrow(f.read_uints(g + "/particle"));
+      walls[w].history = read_history(f, g + "/history", walls[w].particle.size());
+      wall_effects.push_back(walls[w].history.effects);
+    }
+    nl.init(skin, pair_history.effects, wall_effects);
+    nl.builds = f.read_uints("neighbours/builds").at(0);
+    nl.reference_position =
+      unflatten(f.read_doubles("neighbours/reference_position"), n, "reference_position", path);
+    nl.reference_wall_position = checked(f.read_doubles("neighbours/reference_wall_position"),
+                                         n_walls, "reference_wall_position", path);
+    nl.pairs.i = narrow(pair_i);
+    nl.pairs.j = narrow(f.read_uints("neighbours/pair_j"));
+    if (nl.pairs.j.size() != nl.pairs.i.size())
+      throw std::runtime_error("state file '" + path + "': pair lists differ in length");
+    for (std::size_t c = 0; c < nl.pairs.size(); ++c)
+      if (nl.pairs.i[c] >= n || nl.pairs.j[c] >= n)
+        throw std::runtime_error("state file '" + path + "': pair list names a particle beyond " +
+                                 std::to_string(n) + " (corrupt file?)");
+    nl.pairs.history = std::move(pair_history);
+    nl.walls = std::move(walls);
+    return s;
+  }
+} // namespace fe2dem::dem::io

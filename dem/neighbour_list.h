@@ -1,0 +1,60 @@
+#pragma once
+// Verlet lists with a skin, built with linked cells: a half list of particle pairs (i < j,
+// sorted) and one candidate list per wall. Contact history lives beside each list and is carried
+// across rebuilds. A rebuild is due once particles (and walls) may have moved far enough for a
+// pair outside the lists to touch.
+#include "contact_history.h"
+#include "particles.h"
+#include "walls.h"
+
+#include <cstdint>
+#include <vector>
+
+namespace fe2dem::dem
+{
+  struct PairList
+  {
+    std::vector<std::uint32_t> i, j;
+    ContactHistory history;
+    std::size_t size() const { return i.size(); }
+  };
+
+  struct WallList
+  {
+    std::vector<std::uint32_t> particle;
+    ContactHistory history;
+    std::size_t size() const { return particle.size(); }
+  };
+
+  class NeighbourList
+  {
+  public:
+    /// skin: extra distance [m] beyond touching within which candidates are listed.
+    void init(double skin, const Effects &pair_effects, const std::vector<Effects> &wall_effects);
+
+    /// Rebuilds all lists for the current positions, keeping the history of pairs listed before.
+    void build(const Particles &particles, const std::vector<Wall> &walls);
+
+    /// Largest displacement of a particle since the last build; NaN if any position is not finite.
+    double max_displacement(const Particles &particles) const;
+    double max_wall_displacement(const std::vector<Wall> &walls) const;
+
+    /// True when the lists may miss a contact after displacements since the last build.
+    bool rebuild_due(double max_particle_displacement, double max_wall_displacement) const
+    {
+      return 2 * max_particle_displacement > skin_ ||
+             max_particle_displacement + max_wall_displacement > skin_;
+    }
+
+    double skin() const { return skin_; }
+
+    PairList pairs;
+    std::vector<WallList> walls;
+    std::vector<Vec3> reference_position;       ///< particle positions at the last build
+    std::vector<double> reference_wall_position; ///< wall positions at the last build
+    std::uint64_t builds = 0;
+
+  private:
+    double skin_ = 0;
+  };
+} // namespace fe2dem::dem

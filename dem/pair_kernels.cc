@@ -1,0 +1,89 @@
+#include "force_kernels.h"
+#include "kernel_table.h"
+
+#include <cmath>
+
+namespace fe2dem::dem
+{
+  namespace
+  {
+    template <unsigned Bits>
+    struct PairForces
+    {
+      using Law = ContactLaw<Bits>;
+
+      static void run(const ContactParameters &p, PairList &list, Particles &P, double dt,
+                      ContactTally &tally, std::uint64_t &broken)
+      {
+        const Law law{p};
+        ContactHistory &history = list.history;
+        const Vec3 *x = P.position.data();
+        const Vec3 *v = P.velocity.data();
+        const Vec3 *w = P.spin.data();
+        const double *a = P.radius.data();
+        Vec3 *f = P.force.data();
+        Vec3 *t = P.torque.data();
+        const std::size_t n_pairs = list.size();
+        for (std::size_t c = 0; c < n_pairs; ++c)
+        {
+          const std::uint32_t i = list.i[c], j = list.j[c];
+          const Vec3 d = x[i] - x[j];
+          const double touch = a[i] + a[j];
+          const double r_sq = d.squaredNorm();
+          if (r_sq >= touch * touch)
+          {
+            if (history.touching[c])
+            {
+              history.clear(c);
+              ++broken;
+            }
+            continue;
+          }
+          history.touching[c] = 1;
+          const double r = std::sqrt(r_sq);
+          ContactGeometry g;
+          g.n = d / r;
+          g.delta = touch - r;
+          if constexpr (Law::plastic || Law::torsion)
+            g.R = a[i] * a[j] / touch;
+          if constexpr (Law::sliding || Law::rolling)
+          {
+            g.arm_i = a[i] - 0.5 * g.delta;
+            g.arm_j = a[j] - 0.5 * g.delta;
+            if constexpr (Law::rolling)
+              g.R_roll = g.arm_i * g.arm_j / (g.arm_i + g.arm_j);
+          }
+          g.dv = v[i] - v[j];
+          if constexpr (Law::friction)
+          {
+            g.w_i = w[i];
+            g.w_j = w[j];
+          }
+          const ContactResponse r_ij = law.evaluate(g, history.at(c), dt, tally);
+          f[i] += r_ij.force_i;
+          f[j] -= r_ij.force_i;
+          if constexpr (Law::friction)
+          {
+            t[i] += r_ij.torque_i;
+            t[j] += r_ij.torque_j;
+          }
+          if constexpr (Law::measure)
+          {
+            tally.moment += r_ij.force_i * d.transpose();
+            ++tally.touching;
+            if (tally.contacts_of)
+            {
+              ++(*tally.contacts_of)[i];
+              ++(*tally.contacts_of)[j];
+            }
+          }
+        }
+      }
+    };
+  } // namespace
+
+  PairKernel select_pair_kernel(const Effects &effects, bool measure)
+  {
+    return select_kernel<PairKernel, PairForces>(effects, measure);
+  }
+} // namespace fe2dem::dem

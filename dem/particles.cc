@@ -1,0 +1,37 @@
+#include "particles.h"
+
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+
+namespace fe2dem::dem
+{
+  void Particles::add(const Vec3 &x, double a, double density, const Vec3 &v, const Vec3 &w)
+  {
+    const double m = density * 4.0 / 3.0 * M_PI * a * a * a;
+    position.push_back(x);
+    velocity.push_back(v);
+    spin.push_back(w);
+    force.push_back(Vec3::Zero());
+    torque.push_back(Vec3::Zero());
+    radius.push_back(a);
+    mass.push_back(m);
+    inv_mass.push_back(1.0 / m);
+    inv_inertia.push_back(1.0 / (0.4 * m * a * a));
+  }
+
+  double Particles::min_radius() const { return *std::min_element(radius.begin(), radius.end()); }
+  double Particles::max_radius() const { return *std::max_element(radius.begin(), radius.end()); }
+  double Particles::mean_radius() const
+  {
+    return std::accumulate(radius.begin(), radius.end(), 0.0) / double(size());
+  }
+  double Particles::min_mass() const { return *std::min_element(mass.begin(), mass.end()); }
+  double Particles::total_volume() const
+  {
+    double v = 0;
+    for (double a : radius)
+      v += 4.0 / 3.0 * M_PI * a * a * a;
+    return v;
+  }
+} // namespace fe2dem::dem

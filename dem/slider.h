@@ -1,0 +1,46 @@
+#pragma once
+// The spring-dashpot-slider used three times (sliding, rolling, torsion; GM08 eqs. 15-20).
+// T is Vec3 for sliding and rolling, double for torsion (the spring along the normal).
+#include "contact_parameters.h"
+#include "vec3.h"
+
+#include <cmath>
+
+namespace fe2dem::dem
+{
+  inline double squared_norm(double x) { return x * x; }
+  inline double squared_norm(const Vec3 &x) { return x.squaredNorm(); }
+
+  /// Returns the mode's force for relative velocity v and Coulomb limit f_coulomb >= 0, and
+  /// advances the spring xi: xi += v dt while sticking, xi = -(f + gamma v)/k after sliding (the
+  /// spring is reset to be consistent with the applied force). `slipped` tells which branch ran.
+  template <class T>
+  inline T slider_force(const SliderParameters &p, double f_coulomb, const T &v, double dt, T &xi,
+                        bool &slipped)
+  {
+    const T f0 = -p.k * xi - p.gamma * v;
+    const double f0_sq = squared_norm(f0);
+    slipped = f0_sq > f_coulomb * f_coulomb;
+    if (!slipped)
+    {
+      xi += v * dt;
+      return f0;
+    }
+    const T f = f0 * (f_coulomb / std::sqrt(f0_sq));
+    xi = -(f + p.gamma * v) / p.k;
+    return f;
+  }
+
+  /// Keeps a tangential spring in the contact plane of normal n without changing its length, so
+  /// that a rigid rotation of the pair creates no force.
+  inline void project_spring(Vec3 &xi, const Vec3 &n)
+  {
+    const double len_sq = xi.squaredNorm();
+    if (len_sq == 0)
+      return;
+    xi -= n * n.dot(xi);
+    const double proj_sq = xi.squaredNorm();
+    if (proj_sq > 0)
+      xi *= std::sqrt(len_sq / proj_sq);
+  }
+} // namespace fe2dem::dem

@@ -1,0 +1,84 @@
+#include "stability.h"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+#include <stdexcept>
+
+namespace fe2dem::dem
+{
+  namespace
+  {
+    /// One partner of a contact: mass and moment of inertia (both infinite for a wall).
+    struct Body
+    {
+      double radius, inv_mass, inv_inertia;
+    };
+
+    void update(ContactTime &result, double omega_sq, const std::string &what)
+    {
+      if (omega_sq <= 0)
+        return;
+      const double tc = M_PI / std::sqrt(omega_sq);
+      if (result.tc == 0 || tc < result.tc)
+        result = {tc, what};
+    }
+
+    void check_contact(ContactTime &result, const ContactParameters &p, const Body &i,
+                       const Body &j, const std::string &what)
+    {
+      const double inv_m = i.inv_mass + j.inv_mass;
+      const double inv_I = i.inv_inertia + j.inv_inertia;
+      const double R = j.radius > 0 ? i.radius * j.radius / (i.radius + j.radius) : i.radius;
+      update(result, std::max(p.k2_max, p.kc) * inv_m, what + ", normal");
+      if (p.sliding.active())
+        update(result,
+               p.sliding.k * (inv_m + i.radius * i.radius * i.inv_inertia +
+                              j.radius * j.radius * j.inv_inertia),
+               what + ", sliding");
+      if (p.rolling.active())
+        update(result, p.rolling.k * R * R * inv_I, what + ", rolling");
+      if (p.torsion.active())
+        update(result, p.torsion.k * R * R * inv_I, what + ", torsion");
+    }
+  } // namespace
+
+  ContactTime shortest_contact_time(const Particles &particles, const ContactParameters &pairs,
+                                    const std::vector<Wall> &walls)
+  {
+    ContactTime result;
+    if (particles.size() == 0)
+      return result;
+    // The lightest particle is also the one with the largest inverse inertia per radius^2.
+    std::size_t lightest = 0;
+    for (std::size_t p = 1; p < particles.size(); ++p)
+      if (particles.mass[p] < particles.mass[lightest])
+        lightest = p;
+    const Body small{particles.radius[lightest], particles.inv_mass[lightest],
+                     particles.inv_inertia[lightest]};
+    if (particles.size() > 1)
+      check_contact(result, pairs, small, small, "two smallest particles");
+    for (const Wall &w : walls)
+      check_contact(result, w.contact, small, Body{0, 0, 0}, "smallest particle on wall " + w.name());
+    return result;
+  }
+
+  std::string check_time_step(double dt, const ContactTime &tc)
+  {
+    if (tc.tc == 0)
+      return {};
+    std::ostringstream s;
+    s << "time step " << dt << " s is " << tc.tc / dt << " times below the shortest contact time tc = "
+      << tc.tc << " s (" << tc.limited << ")";
+    if (dt > tc.tc / 10)
+    {
+      s << "; the explicit integration is unstable above tc/10 = " << tc.tc / 10
+        << " s. Use a smaller 'Time step' or 'Time step fraction' (recommended: tc/50 or less)";
+      throw std::invalid_argument(s.str());
+    }
+    if (dt > tc.tc / 50)
+      return "warning: " + s.str() + "; above tc/50 = " + std::to_string(tc.tc / 50) +
+             " s contacts are resolved by fewer than 50 steps and results depend on dt";
+    return {};
+  }
+} // namespace fe2dem::dem

@@ -1,0 +1,28 @@
+#pragma once
+// The shortest contact time of a scene, which bounds the explicit time step.
+#include "contact_parameters.h"
+#include "particles.h"
+#include "walls.h"
+
+#include <string>
+#include <vector>
+
+namespace fe2dem::dem
+{
+  struct ContactTime
+  {
+    double tc = 0;       ///< pi / omega_max [s]
+    std::string limited; ///< which contact and mode gives it, for messages
+  };
+
+  /// Shortest half-period over the smallest particle pair and the smallest particle against each
+  /// wall, for every active mode: normal on the stiffest branch (max(k^_2, kc): the adhesive
+  /// branch's negative stiffness grows perturbations at the same rate), sliding with the
+  /// rotational inertia, rolling and torsion. Damping is ignored (it only lengthens tc).
+  ContactTime shortest_contact_time(const Particles &particles, const ContactParameters &pairs,
+                                    const std::vector<Wall> &walls);
+
+  /// Throws std::invalid_argument for dt > tc/10 (naming tc and the limit); returns a warning
+  /// text for dt > tc/50, empty otherwise.
+  std::string check_time_step(double dt, const ContactTime &tc);
+} // namespace fe2dem::dem

@@ -1,0 +1,289 @@
+#include "system.h"
+
+#include "observables.h"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
+namespace fe2dem::dem
+{
+  namespace
+  {
+    std::vector<Effects> wall_effects(const std::vector<Wall> &walls)
+    {
+      std::vector<Effects> e;
+      for (const Wall &w : walls)
+        e.push_back(Effects::of(w.contact));
+      return e;
+    }
+
+    void check_inside_walls(const Particles &P, const std::vector<Wall> &walls)
+    {
+      for (const Wall &w : walls)
+        for (std::size_t i = 0; i < P.size(); ++i)
+          if (w.side * (P.position[i][w.axis] - w.position) <= 0)
+          {
+            std::ostringstream s;
+            s << "particle " << i << " (centre " << P.position[i].transpose()
+              << ") lies behind wall " << w.name() << " at " << w.position
+              << "; move the wall or the particle so that every centre is inside the box";
+            throw std::invalid_argument(s.str());
+          }
+    }
+  } // namespace
+
+  System::System(Particles particles, const Box &box, std::vector<Wall> walls,
+                 const ContactParameters &pair_contact, const SimulationSettings &settings)
+    : particles_(std::move(particles)), box_(box), walls_(std::move(walls)),
+      pair_contact_(pair_contact), settings_(settings)
+  {
+    if (particles_.size() == 0)
+      throw std::invalid_argument("the scene has no particles");
+    pair_contact_.check("particle contact");
+    for (const Wall &w : walls_)
+      w.contact.check(("wall " + w.name()).c_str());
+    if (!(settings_.time_step > 0))
+      throw std::invalid_argument("the time step must be > 0");
+    contact_time_ = shortest_contact_time(particles_, pair_contact_, walls_);
+    dt_warning_ = check_time_step(settings_.time_step, contact_time_);
+    check_inside_walls(particles_, walls_);
+    mean_radius_ = particles_.mean_radius();
+    if (settings_.skin <= 0)
+      settings_.skin = 0.1 * particles_.min_radius();
+
+    neighbours_.init(settings_.skin, Effects::of(pair_contact_), wall_effects(walls_));
+    neighbours_.build(particles_, walls_);
+    select_kernels();
+    contacts_of_.assign(particles_.size(), 0);
+    evaluate_forces(true);
+    if (settings_.track_energy)
+      start_energy_tracking(*this, ledger_);
+    last_good_ = state();
+  }
+
+  void System::select_kernels()
+  {
+    const Effects pair_effects = neighbours_.pairs.history.effects;
+    pair_kernel_ = select_pair_kernel(pair_effects, false);
+    pair_kernel_measure_ = select_pair_kernel(pair_effects, true);
+    wall_kernels_.clear();
+    wall_kernels_measure_.clear();
+    for (const WallList &list : neighbours_.walls)
+    {
+      wall_kernels_.push_back(select_wall_kernel(list.history.effects, false));
+      wall_kernels_measure_.push_back(select_wall_kernel(list.history.effects, true));
+    }
+  }
+
+  void System::set_pair_adhesion(double kc)
+  {
+    if (kc > 0 && !pair_contact_.plastic())
+      throw std::invalid_argument(
+        "adhesion needs the plastic normal law (k1 < k2 and phi_f > 0) in the scene");
+    pair_contact_.kc = kc;
+    pair_contact_.check("particle contact");
+    contact_time_ = shortest_contact_time(particles_, pair_contact_, walls_);
+    dt_warning_ = check_time_step(settings_.time_step, contact_time_);
+  }
+
+  void System::evaluate_forces(bool measure)
+  {
+    compute_forces(0.0, measure);
+  }
+
+  void System::compute_forces(double dt, bool measure)
+  {
+    Particles &P = particles_;
+    const std::size_t n = P.size();
+    const SimulationSettings &s = settings_;
+    const bool gravity = s.gravity.squaredNorm() > 0;
+    for (std::size_t i = 0; i < n; ++i)
+    {
+      P.force[i] = gravity ? Vec3(P.mass[i] * s.gravity) : Vec3::Zero();
+      P.torque[i].setZero();
+    }
+    if (s.background_damping > 0)
+      for (std::size_t i = 0; i < n; ++i)
+        P.force[i] -= s.background_damping * P.velocity[i];
+    if (s.background_spin_damping > 0)
+      for (std::size_t i = 0; i < n; ++i)
+        P.torque[i] -= s.background_spin_damping * P.radius[i] * P.radius[i] * P.spin[i];
+
+    if (measure)
+    {
+      tally_.contacts_of = &contacts_of_;
+      std::fill(contacts_of_.begin(), contacts_of_.end(), 0);
+      tally_.reset();
+    }
+    (measure ? pair_kernel_measure_ : pair_kernel_)(pair_contact_, neighbours_.pairs, P, dt,
+                                                    tally_, broken_);
+    for (std::size_t w = 0; w < walls_.size(); ++w)
+      (measure ? wall_kernels_measure_ : wall_kernels_)[w](walls_[w].contact, neighbours_.walls[w],
+                                                           walls_[w], P, dt, tally_, broken_);
+  }
+
+  void System::step(bool measure)
+  {
+    Particles &P = particles_;
+    const std::size_t n = P.size();
+    const double dt = settings_.time_step, half = 0.5 * dt;
+    measure = measure || settings_.track_energy;
+
+    double max_speed_sq = 0;
+    for (std::size_t i = 0; i < n; ++i)
+    {
+      P.velocity[i] += half * P.inv_mass[i] * P.force[i];
+      P.spin[i] += half * P.inv_inertia[i] * P.torque[i];
+      P.position[i] += dt * P.velocity[i];
+      max_speed_sq = std::max(max_speed_sq, P.velocity[i].squaredNorm());
+    }
+    move_walls(walls_, box_, time_, dt, mean_radius_, contact_time_.tc);
+
+    const double moved = neighbours_.max_displacement(P);
+    if (!std::isfinite(moved) || std::sqrt(max_speed_sq) * dt > 0.05 * P.min_radius())
+      check_divergence(moved);
+    if (neighbours_.rebuild_due(moved, neighbours_.max_wall_displacement(walls_)))
+      neighbours_.build(P, walls_);
+
+    compute_forces(dt, measure);
+
+    for (std::size_t i = 0; i < n; ++i)
+    {
+      P.velocity[i] += half * P.inv_mass[i] * P.force[i];
+      P.spin[i] += half * P.inv_inertia[i] * P.torque[i];
+    }
+
+    if (settings_.track_energy)
+    {
+      // Powers at the mid-step velocities (what the step's forces saw).
+      ledger_.add_contacts(tally_);
+      for (const Wall &w : walls_)
+        ledger_.wall_work += w.normal_force * w.side * w.velocity * dt;
+      for (std::size_t i = 0; i < n; ++i)
+      {
+        const Vec3 v_mid = P.velocity[i] - half * P.inv_mass[i] * P.force[i];
+        const Vec3 w_mid = P.spin[i] - half * P.inv_inertia[i] * P.torque[i];
+        ledger_.gravity_work += P.mass[i] * settings_.gravity.dot(v_mid) * dt;
+        ledger_.background += (settings_.background_damping * v_mid.squaredNorm() +
+                               settings_.background_spin_damping * P.radius[i] * P.radius[i] *
+                                 w_mid.squaredNorm()) *
+                              dt;
+      }
+    }
+    time_ += dt;
+    ++step_;
+    if (step_ % good_state_interval == 0)
+      last_good_ = state();
+  }
+
+  void System::check_divergence(double moved)
+  {
+    const Particles &P = particles_;
+    std::size_t worst = 0;
+    double worst_speed = -1;
+    for (std::size_t i = 0; i < P.size(); ++i)
+    {
+      const double s = P.velocity[i].norm() + P.spin[i].norm() * P.radius[i];
+      if (!std::isfinite(s) || !P.position[i].allFinite())
+      {
+        worst = i;
+        worst_speed = s;
+        break;
+      }
+      if (s > worst_speed)
+      {
+        worst = i;
+        worst_speed = s;
+      }
+    }
+    if (std::isfinite(moved) && worst_speed * settings_.time_step <= 0.05 * P.min_radius())
+      return;
+    std::ostringstream s;
+    s << "the simulation diverged at step " << step_ + 1 << " (t = " << time_ << " s): particle "
+      << worst << " has speed " << P.velocity[worst].norm() << " m/s and spin "
+      << P.spin[worst].norm() << " rad/s (position " << P.position[worst].transpose() << ")";
+    // Its deepest listed contact points at the cause.
+    double deepest = 0;
+    std::uint32_t partner = 0;
+    const PairList &pairs = neighbours_.pairs;
+    for (std::size_t c = 0; c < pairs.size(); ++c)
+      if (pairs.i[c] == worst || pairs.j[c] == worst)
+      {
+        const std::uint32_t o = pairs.i[c] == worst ? pairs.j[c] : pairs.i[c];
+        const double delta =
+          P.radius[worst] + P.radius[o] - (last_good_.particles.position[worst] -
+                                           last_good_.particles.position[o]).norm();
+        if (delta > deepest)
+        {
+          deepest = delta;
+          partner = o;
+        }
+      }
+    if (deepest > 0)
+      s << "; its deepest contact in the last good state was with particle " << partner
+        << " (overlap " << deepest / P.radius[worst] << " radii)";
+    s << ". The state was reset to step " << last_good_.step
+      << ". Usual causes: a time step too large for the stiffest contact (tc = " << contact_time_.tc
+      << " s), initial overlaps, or walls driven faster than the particles can follow";
+    restore(last_good_);
+    throw SimulationDiverged(s.str());
+  }
+
+  SystemState System::state() const
+  {
+    SystemState s;
+    s.particles = particles_;
+    for (const Wall &w : walls_)
+    {
+      s.wall_position.push_back(w.position);
+      s.wall_start_position.push_back(w.start_position);
+      s.wall_start_time.push_back(w.start_time);
+      s.wall_velocity.push_back(w.velocity);
+      s.wall_normal_force.push_back(w.normal_force);
+    }
+    s.neighbours = neighbours_;
+    s.ledger = ledger_;
+    s.time = time_;
+    s.step = step_;
+    s.broken_contacts = broken_;
+    return s;
+  }
+
+  void System::restore(const SystemState &s)
+  {
+    if (s.particles.size() != particles_.size() || s.wall_position.size() != walls_.size())
+      throw std::invalid_argument("the saved state has " + std::to_string(s.particles.size()) +
+                                  " particles and " + std::to_string(s.wall_position.size()) +
+                                  " walls, the scene " + std::to_string(particles_.size()) +
+                                  " and " + std::to_string(walls_.size()));
+    particles_ = s.particles;
+    for (std::size_t w = 0; w < walls_.size(); ++w)
+    {
+      walls_[w].position = s.wall_position[w];
+      walls_[w].start_position = s.wall_start_position[w];
+      walls_[w].start_time = s.wall_start_time[w];
+      walls_[w].velocity = s.wall_velocity[w];
+      walls_[w].normal_force = s.wall_normal_force[w];
+    }
+    // A state saved by a scene with other history-carrying effects cannot be continued here.
+    bool same = s.neighbours.pairs.history.same_entries(neighbours_.pairs.history.effects) &&
+                s.neighbours.walls.size() == neighbours_.walls.size();
+    for (std::size_t w = 0; same && w < neighbours_.walls.size(); ++w)
+      same = s.neighbours.walls[w].history.same_entries(neighbours_.walls[w].history.effects);
+    if (!same)
+      throw std::invalid_argument(
+        "the saved state was made with other contact effects (plasticity or friction modes) "
+        "than the scene; continue it with the scene that made it");
+    const NeighbourList own = neighbours_;
+    neighbours_ = s.neighbours;
+    neighbours_.pairs.history.effects = own.pairs.history.effects;
+    for (std::size_t w = 0; w < neighbours_.walls.size(); ++w)
+      neighbours_.walls[w].history.effects = own.walls[w].history.effects;
+    ledger_ = s.ledger;
+    time_ = s.time;
+    step_ = s.step;
+    broken_ = s.broken_contacts;
+    contacts_of_.assign(particles_.size(), 0);
+  }
+} // namespace fe2dem::dem

@@ -1,0 +1,118 @@
+#pragma once
+// A DEM system: spheres, walls, the contact laws, the neighbour lists, and one velocity-Verlet
+// step. It holds no file or parameter-format knowledge; scenes are assembled by the caller.
+#include "contact_parameters.h"
+#include "contact_tally.h"
+#include "energy_ledger.h"
+#include "force_kernels.h"
+#include "neighbour_list.h"
+#include "particles.h"
+#include "stability.h"
+#include "walls.h"
+
+#include <cstdint>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace fe2dem::dem
+{
+  struct SimulationSettings
+  {
+    double time_step = 0;                   ///< [s]
+    Vec3 gravity = Vec3::Zero();            ///< [m/s^2]
+    double background_damping = 0;          ///< gamma_b [kg/s]: f_i -= gamma_b v_i
+    double background_spin_damping = 0;     ///< gamma_br [kg/s]: q_i -= gamma_br a_i^2 w_i
+    double skin = 0;                        ///< neighbour-list skin [m]
+    bool track_energy = false;              ///< keep the dissipation ledger (every step measured)
+  };
+
+  /// Thrown when the state stops being finite or a particle runs away; the system has been
+  /// restored to its last good state.
+  struct SimulationDiverged : std::runtime_error
+  {
+    using std::runtime_error::runtime_error;
+  };
+
+  /// Everything that evolves in time: saved, restored, and checkpointed as one piece.
+  struct SystemState
+  {
+    Particles particles;
+    std::vector<double> wall_position, wall_start_position, wall_start_time, wall_velocity,
+      wall_normal_force;
+    NeighbourList neighbours;
+    EnergyLedger ledger;
+    double time = 0;
+    std::uint64_t step = 0;
+    std::uint64_t broken_contacts = 0; ///< contacts that opened since the start
+  };
+
+  class System
+  {
+  public:
+    /// Validates the scene (parameters, time step against the contact time, particles inside the
+    /// walls) and computes the initial forces.
+    System(Particles particles, const Box &box, std::vector<Wall> walls,
+           const ContactParameters &pair_contact, const SimulationSettings &settings);
+
+    /// One velocity-Verlet step. With `measure` (always when tracking energy) the contact tally
+    /// of the step is kept for observe().
+    void step(bool measure);
+
+    const Particles &particles() const { return particles_; }
+    Particles &particles() { return particles_; }
+    const std::vector<Wall> &walls() const { return walls_; }
+    std::vector<Wall> &walls() { return walls_; }
+    const Box &box() const { return box_; }
+    const ContactParameters &pair_contact() const { return pair_contact_; }
+    const SimulationSettings &settings() const { return settings_; }
+    const ContactTime &contact_time() const { return contact_time_; }
+    const std::string &time_step_warning() const { return dt_warning_; }
+    const NeighbourList &neighbours() const { return neighbours_; }
+    const EnergyLedger &ledger() const { return ledger_; }
+    const ContactTally &last_tally() const { return tally_; }
+    const std::vector<std::uint32_t> &contacts_per_particle() const { return contacts_of_; }
+    double time() const { return time_; }
+    std::uint64_t step_count() const { return step_; }
+    std::uint64_t broken_contacts() const { return broken_; }
+
+    /// Changes the particle-particle adhesion kc of all contacts, existing and new (healing);
+    /// the history is kept. Effects stay those chosen at construction.
+    void set_pair_adhesion(double kc);
+
+    /// Re-evaluates forces (without advancing springs), e.g. after a change of parameters.
+    void evaluate_forces(bool measure);
+
+    SystemState state() const;
+    /// Continues exactly from a state saved with the same scene; throws on a size mismatch.
+    void restore(const SystemState &s);
+
+    /// Steps between internal snapshots that a diverging run falls back to.
+    std::uint64_t good_state_interval = 1000;
+
+  private:
+    void compute_forces(double dt, bool measure);
+    void check_divergence(double max_displacement);
+    void select_kernels();
+
+    Particles particles_;
+    Box box_;
+    std::vector<Wall> walls_;
+    ContactParameters pair_contact_;
+    SimulationSettings settings_;
+    ContactTime contact_time_;
+    std::string dt_warning_;
+    double mean_radius_ = 0;
+
+    NeighbourList neighbours_;
+    PairKernel pair_kernel_ = nullptr, pair_kernel_measure_ = nullptr;
+    std::vector<WallKernel> wall_kernels_, wall_kernels_measure_;
+    ContactTally tally_;
+    std::vector<std::uint32_t> contacts_of_;
+    EnergyLedger ledger_;
+    double time_ = 0;
+    std::uint64_t step_ = 0;
+    std::uint64_t broken_ = 0;
+    SystemState last_good_;
+  };
+} // namespace fe2dem::dem

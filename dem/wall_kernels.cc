@@ -1,0 +1,72 @@
+#include "force_kernels.h"
+#include "kernel_table.h"
+
+namespace fe2dem::dem
+{
+  namespace
+  {
+    template <unsigned Bits>
+    struct WallForces
+    {
+      using Law = ContactLaw<Bits>;
+
+      static void run(const ContactParameters &p, WallList &list, Wall &wall, Particles &P,
+                      double dt, ContactTally &tally, std::uint64_t &broken)
+      {
+        const Law law{p};
+        ContactHistory &history = list.history;
+        const Vec3 n = wall.normal();
+        const Vec3 wall_velocity = wall.velocity * Vec3::Unit(wall.axis);
+        double normal_force = 0;
+        for (std::size_t c = 0; c < list.size(); ++c)
+        {
+          const std::uint32_t i = list.particle[c];
+          const double a = P.radius[i];
+          const double distance = wall.side * (P.position[i][wall.axis] - wall.position);
+          if (distance >= a)
+          {
+            if (history.touching[c])
+            {
+              history.clear(c);
+              ++broken;
+            }
+            continue;
+          }
+          history.touching[c] = 1;
+          ContactGeometry g;
+          g.n = n;
+          g.delta = a - distance;
+          g.R = a;
+          // The contact point lies on the (rigid, flat) wall plane.
+          g.arm_i = distance;
+          g.arm_j = 0;
+          g.R_roll = distance;
+          g.dv = P.velocity[i] - wall_velocity;
+          if constexpr (Law::friction)
+          {
+            g.w_i = P.spin[i];
+            g.w_j.setZero();
+          }
+          const ContactResponse r = law.evaluate(g, history.at(c), dt, tally);
+          P.force[i] += r.force_i;
+          if constexpr (Law::friction)
+            P.torque[i] += r.torque_i;
+          normal_force += r.force_i.dot(n);
+          if constexpr (Law::measure)
+          {
+            tally.moment += r.force_i * (distance * n).transpose();
+            ++tally.wall_touching;
+            if (tally.contacts_of)
+              ++(*tally.contacts_of)[i];
+          }
+        }
+        wall.normal_force = normal_force;
+      }
+    };
+  } // namespace
+
+  WallKernel select_wall_kernel(const Effects &effects, bool measure)
+  {
+    return select_kernel<WallKernel, WallForces>(effects, measure);
+  }
+} // namespace fe2dem::dem

@@ -1,0 +1,5 @@
+add_executable(dem_tests
+  contact_law_test.cc
+)
+target_link_libraries(dem_tests fe2dem_dem GTest::gtest_main)
+gtest_discover_tests(dem_tests DISCOVERY_TIMEOUT 60)
