@@ -1,6 +1,7 @@
 #pragma once
 // Small fixed-size linear algebra used throughout the DEM engine.
 #include <Eigen/Core>
+#include <Eigen/Geometry> // cross products
 
 namespace fe2dem::dem
 {

@@ -16,4 +16,6 @@ function(fe2dem_add_mpi_test name ranks)
 endfunction()
 
 add_subdirectory(dem)
-add_subdirectory(fem)
+if(FE2DEM_WITH_DEALII)
+  add_subdirectory(fem)
+endif()

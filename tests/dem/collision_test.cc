@@ -1,0 +1,118 @@
+// Binary collisions against the analytic results of contact-model.md.
+#include "dem/contact_law.h"
+#include "scenes.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+using namespace fe2dem::dem;
+using namespace fe2dem::dem::test;
+
+namespace
+{
+  double relative_speed(const System &s)
+  {
+    return s.particles().velocity[1][0] - s.particles().velocity[0][0];
+  }
+} // namespace
+
+TEST(LinearCollision, ContactTimeAndRestitution)
+{
+  const double k = 1e3, gamma = 2e-3, v = 0.1;
+  const double m_ij = 0.5 * sphere_mass();
+  const double eta = gamma / (2 * m_ij);
+  const double omega = std::sqrt(k / m_ij - eta * eta);
+  const double tc = M_PI / omega;
+  const double dt = tc / 2000;
+  System s = head_on_pair(linear_law(k, gamma), v, dt);
+  const std::uint64_t steps = run_until_separated(s, 10000);
+  // The contact starts at step 1 (touching at t = 0) and opens within the last step.
+  EXPECT_NEAR(steps * dt, tc, 2 * dt);
+  EXPECT_NEAR(relative_speed(s) / v, std::exp(-eta * tc), 2e-4);
+}
+
+namespace
+{
+  /// Elasto-plastic impact without viscosity: k1 = k^_2/5, kc = 0.4 k^_2 (a set for which
+  /// chi = 0.69 and 1.1 stick while chi = 0.34 and 1.37 bounce).
+  constexpr double k2 = 1e3, ratio = 0.2, kc_ratio = 0.4, phi_f = 0.05;
+
+  double expected_e_squared(double chi)
+  {
+    const double k1 = ratio * k2, kc = kc_ratio * k2;
+    if (chi <= 1)
+    {
+      const double k2c = k1 + (k2 - k1) * chi;
+      return k1 / k2c - kc * (k2c - k1) * (k2c - k1) / (k1 * k2c * (k2c + kc));
+    }
+    return 1 - (1 - k1 / k2) / (chi * chi) -
+           kc * (k2 - k1) * (k2 - k1) / (k1 * k2 * (k2 + kc)) / (chi * chi);
+  }
+
+  /// Impact speed for a given chi = v / (omega_1 delta_max*).
+  double impact_speed(double chi)
+  {
+    const double m_ij = 0.5 * sphere_mass();
+    const double k1 = ratio * k2;
+    const double d_star = luding_delta_max_star(k1, k2, phi_f, 0.5 * kRadius);
+    return chi * std::sqrt(k1 / m_ij) * d_star;
+  }
+
+  System impact(double chi)
+  {
+    const double m_ij = 0.5 * sphere_mass();
+    const double dt = M_PI / std::sqrt(std::max(k2, kc_ratio * k2) / m_ij) / 4000;
+    return head_on_pair(luding_law(k2, ratio, kc_ratio * k2, phi_f), impact_speed(chi), dt);
+  }
+} // namespace
+
+class PlasticImpact : public testing::TestWithParam<double>
+{
+};
+
+TEST_P(PlasticImpact, RestitutionMatchesAnalytic)
+{
+  const double chi = GetParam();
+  ASSERT_GT(expected_e_squared(chi), 0);
+  System s = impact(chi);
+  const std::uint64_t steps = run_until_separated(s, 200000);
+  ASSERT_LT(steps, 200000u) << "the pair should have separated";
+  EXPECT_NEAR(relative_speed(s) / impact_speed(chi), std::sqrt(expected_e_squared(chi)), 5e-4);
+}
+
+INSTANTIATE_TEST_SUITE_P(Chi, PlasticImpact, testing::Values(0.34, 1.37));
+
+class StickingImpact : public testing::TestWithParam<double>
+{
+};
+
+TEST_P(StickingImpact, PairSticks)
+{
+  const double chi = GetParam();
+  ASSERT_LT(expected_e_squared(chi), 0);
+  System s = impact(chi);
+  const std::uint64_t steps = run_until_separated(s, 200000);
+  EXPECT_EQ(steps, 200000u) << "the pair separated after " << steps << " steps";
+  EXPECT_EQ(s.neighbours().pairs.history.touching.at(0), 1);
+}
+
+INSTANTIATE_TEST_SUITE_P(Chi, StickingImpact, testing::Values(0.69, 1.1));
+
+TEST(WallImpact, LinearRestitutionUsesParticleMass)
+{
+  const double k = 1e3, gamma = 2e-3, v = 0.1;
+  const double m = sphere_mass();
+  const double eta = gamma / (2 * m);
+  const double tc = M_PI / std::sqrt(k / m - eta * eta);
+  Particles P;
+  P.add(Vec3(0, 0, kRadius), kRadius, kDensity, Vec3(0, 0, -v));
+  Box box;
+  box.upper = Vec3::Constant(1);
+  System s(std::move(P), box, {floor_wall(linear_law(k, gamma))}, linear_law(k), settings(tc / 2000));
+  std::uint64_t n = 0;
+  for (; n < 10000 && s.particles().position[0][2] <= kRadius * (1 + 1e-12); ++n)
+    s.step(false);
+  EXPECT_NEAR(n * s.settings().time_step, tc, 2 * s.settings().time_step);
+  EXPECT_NEAR(s.particles().velocity[0][2] / v, std::exp(-eta * tc), 2e-4);
+}

@@ -1,0 +1,98 @@
+#pragma once
+// Small scenes shared by the DEM tests.
+#include "dem/system.h"
+
+#include <vector>
+
+namespace fe2dem::dem::test
+{
+  inline constexpr double kRadius = 1e-3;   // [m]
+  inline constexpr double kDensity = 2000; // [kg/m^3]
+
+  inline double sphere_mass(double a = kRadius)
+  {
+    return kDensity * 4.0 / 3.0 * M_PI * a * a * a;
+  }
+
+  /// Linear spring (k1 = k^_2 = k), optional viscosity, no friction.
+  inline ContactParameters linear_law(double k, double gamma = 0)
+  {
+    ContactParameters p;
+    p.k1 = p.k2_max = k;
+    p.gamma = gamma;
+    return p;
+  }
+
+  /// Luding's law with k1 = ratio * k^_2.
+  inline ContactParameters luding_law(double k2, double ratio, double kc, double phi_f)
+  {
+    ContactParameters p;
+    p.k2_max = k2;
+    p.k1 = ratio * k2;
+    p.kc = kc;
+    p.phi_f = phi_f;
+    return p;
+  }
+
+  inline SimulationSettings settings(double dt, bool track_energy = false)
+  {
+    SimulationSettings s;
+    s.time_step = dt;
+    s.track_energy = track_energy;
+    return s;
+  }
+
+  /// Two equal spheres on the x axis, just touching, approaching head-on at relative speed v.
+  inline System head_on_pair(const ContactParameters &p, double v, double dt)
+  {
+    Particles P;
+    P.add(Vec3(-kRadius, 0, 0), kRadius, kDensity, Vec3(0.5 * v, 0, 0));
+    P.add(Vec3(kRadius, 0, 0), kRadius, kDensity, Vec3(-0.5 * v, 0, 0));
+    Box box;
+    box.lower = Vec3::Constant(-10 * kRadius);
+    box.upper = Vec3::Constant(10 * kRadius);
+    return System(std::move(P), box, {}, p, settings(dt));
+  }
+
+  /// A floor wall at z = 0 with the given law.
+  inline Wall floor_wall(const ContactParameters &p)
+  {
+    Wall w;
+    w.axis = 2;
+    w.side = 1;
+    w.contact = p;
+    return w;
+  }
+
+  /// A cubic box [0, L]^3 with six fixed walls of law p.
+  inline std::vector<Wall> box_walls(const ContactParameters &p, double L)
+  {
+    std::vector<Wall> walls;
+    for (int axis = 0; axis < 3; ++axis)
+      for (int side : {1, -1})
+      {
+        Wall w;
+        w.axis = axis;
+        w.side = side;
+        w.contact = p;
+        w.position = w.start_position = side > 0 ? 0 : L;
+        walls.push_back(w);
+      }
+    return walls;
+  }
+
+  /// Runs until the pair has separated (after touching) or max_steps; returns the steps taken.
+  inline std::uint64_t run_until_separated(System &s, std::uint64_t max_steps)
+  {
+    bool touched = false;
+    for (std::uint64_t n = 0; n < max_steps; ++n)
+    {
+      s.step(false);
+      const bool touching = s.neighbours().pairs.history.touching.at(0) != 0;
+      touched |= touching;
+      if (touched && !touching)
+        return n + 1;
+    }
+    return max_steps;
+  }
+} // namespace fe2dem::dem::test
