@@ -33,6 +33,11 @@ namespace fe2dem::dem
     double R_roll;       ///< reduced radius of the arms; rolling
     Vec3 dv;             ///< v_i - v_j (v_j: the wall's velocity)
     Vec3 w_i, w_j;       ///< spins (w_j = 0 for a wall); only read by friction modes
+    // read when measuring only:
+    bool fresh;          ///< not touching at the previous step
+    Vec3 step;           ///< relative displacement of the centres over the step, dt (v_i - v_j)
+    Vec3 n_prev;         ///< normal at the step's start
+    double delta_prev;   ///< overlap at the step's start
   };
 
   struct ContactResponse
@@ -83,12 +88,17 @@ namespace fe2dem::dem
       double f_n = f_hys;
       if constexpr (viscous)
         f_n += p.gamma * vn;
+      // Work over the step with the trapezoidal rule that velocity Verlet applies to the
+      // particles: the mid-step force on a linear branch; half the end force for a contact that
+      // was open at the step's start.
+      [[maybe_unused]] const double weight = g.fresh ? 0.5 : 1.0;
       if constexpr (measure)
       {
-        // Work over the step at the mid-step force (exact on each linear branch).
-        tally.work_normal += (f_hys - 0.5 * slope * vn * dt) * vn * dt;
+        // the force at the step's start, on the branch of its end
+        const double f_prev = g.fresh ? 0.0 : f_hys - slope * (g.delta - g.delta_prev);
+        tally.work_normal -= 0.5 * (f_prev * g.n_prev.dot(g.step) + f_hys * n.dot(g.step));
         if constexpr (viscous)
-          tally.viscous += p.gamma * vn * vn * dt;
+          tally.viscous += weight * p.gamma * vn * vn * dt;
       }
 
       ContactResponse r{f_n * n, Vec3::Zero(), Vec3::Zero()};
@@ -108,7 +118,7 @@ namespace fe2dem::dem
           r.torque_i -= g.arm_i * nxf;
           r.torque_j -= g.arm_j * nxf;
           if constexpr (measure)
-            tally_slider(p.sliding, ft, vt, *h.xi_t, dt, slipped, tally.work_sliding,
+            tally_slider(p.sliding, ft, vt, *h.xi_t, dt, weight, slipped, tally.work_sliding,
                          tally.stored_sliding, tally.viscous);
         }
         if constexpr (rolling)
@@ -120,7 +130,7 @@ namespace fe2dem::dem
           r.torque_i += q;
           r.torque_j -= q;
           if constexpr (measure)
-            tally_slider(p.rolling, fr, vr, *h.xi_r, dt, slipped, tally.work_rolling,
+            tally_slider(p.rolling, fr, vr, *h.xi_r, dt, weight, slipped, tally.work_rolling,
                          tally.stored_rolling, tally.viscous);
         }
         if constexpr (torsion)
@@ -130,26 +140,50 @@ namespace fe2dem::dem
           r.torque_i += (g.R * fo) * n;
           r.torque_j -= (g.R * fo) * n;
           if constexpr (measure)
-            tally_slider(p.torsion, fo, vo, *h.xi_o, dt, slipped, tally.work_torsion,
+            tally_slider(p.torsion, fo, vo, *h.xi_o, dt, weight, slipped, tally.work_torsion,
                          tally.stored_torsion, tally.viscous);
         }
       }
       return r;
     }
 
+    /// A contact that opened during the step (overlap delta_prev > 0 and normal n_prev at its
+    /// start, centres displaced by `step`, approach speed vn): the force it had at the start did
+    /// half its work on the particles (trapezoidal rule).
+    void tally_opening(double delta_prev, double n_prev_dot_step, double vn, double R,
+                       const HistoryRef &h, double dt, ContactTally &tally) const
+    {
+      if (!(delta_prev > 0))
+        return;
+      double f_prev;
+      if constexpr (plastic)
+      {
+        double delta_max = *h.delta_max;
+        f_prev = luding_force(p.k1, p.k2_max, p.kc, luding_delta_max_star(p.k1, p.k2_max, p.phi_f, R),
+                              delta_prev, delta_max)
+                   .f;
+      }
+      else
+        f_prev = p.k2_max * delta_prev;
+      tally.work_normal -= 0.5 * f_prev * n_prev_dot_step;
+      if constexpr (viscous)
+        tally.viscous += 0.5 * p.gamma * vn * vn * dt;
+    }
+
   private:
     /// Splits the work a slider absorbs over the step into its viscous part and the part
-    /// entering the spring (at the mid-step spring force while sticking: exact for the spring).
+    /// entering the spring (at the mid-step spring force while sticking: exact for the spring,
+    /// k (xi_new^2 - xi_old^2)/2 with xi_new = xi_old + v dt).
     template <class T>
     static void tally_slider(const SliderParameters &s, const T &f, const T &v, const T &xi,
-                             double dt, bool slipped, double &spring_work, double &stored,
-                             double &viscous)
+                             double dt, double weight, bool slipped, double &spring_work,
+                             double &stored, double &viscous)
     {
       const T f_spring = f + s.gamma * v;
       spring_work -= dot(f_spring, v) * dt;
       if (!slipped)
-        spring_work += 0.5 * s.k * squared_norm(v) * dt * dt;
-      viscous += s.gamma * squared_norm(v) * dt;
+        spring_work -= 0.5 * s.k * squared_norm(v) * dt * dt;
+      viscous += weight * s.gamma * squared_norm(v) * dt;
       stored += 0.5 * s.k * squared_norm(xi);
     }
     static double dot(const Vec3 &a, const Vec3 &b) { return a.dot(b); }

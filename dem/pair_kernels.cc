@@ -34,14 +34,24 @@ namespace fe2dem::dem
           {
             if (history.touching[c])
             {
+              if constexpr (Law::measure)
+              {
+                const Vec3 step = dt * (v[i] - v[j]);
+                const Vec3 d_prev = d - step;
+                const double r_prev = d_prev.norm();
+                const double vn = -step.dot(d) / (dt * std::sqrt(r_sq));
+                law.tally_opening(touch - r_prev, d_prev.dot(step) / r_prev, vn,
+                                  a[i] * a[j] / touch, history.at(c), dt, tally);
+              }
               history.clear(c);
               ++broken;
             }
             continue;
           }
+          ContactGeometry g;
+          g.fresh = !history.touching[c];
           history.touching[c] = 1;
           const double r = std::sqrt(r_sq);
-          ContactGeometry g;
           g.n = d / r;
           g.delta = touch - r;
           if constexpr (Law::plastic || Law::torsion)
@@ -54,6 +64,14 @@ namespace fe2dem::dem
               g.R_roll = g.arm_i * g.arm_j / (g.arm_i + g.arm_j);
           }
           g.dv = v[i] - v[j];
+          if constexpr (Law::measure)
+          {
+            g.step = dt * g.dv;
+            const Vec3 d_prev = d - g.step;
+            const double r_prev = d_prev.norm();
+            g.n_prev = d_prev / r_prev;
+            g.delta_prev = touch - r_prev;
+          }
           if constexpr (Law::friction)
           {
             g.w_i = w[i];

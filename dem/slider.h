@@ -11,21 +11,22 @@ namespace fe2dem::dem
   inline double squared_norm(double x) { return x * x; }
   inline double squared_norm(const Vec3 &x) { return x.squaredNorm(); }
 
-  /// Returns the mode's force for relative velocity v and Coulomb limit f_coulomb >= 0, and
-  /// advances the spring xi: xi += v dt while sticking, xi = -(f + gamma v)/k after sliding (the
-  /// spring is reset to be consistent with the applied force). `slipped` tells which branch ran.
+  /// Advances the spring xi by the relative displacement of the step (v dt) and returns the
+  /// mode's force at the step's end for relative velocity v and Coulomb limit f_coulomb >= 0.
+  /// While sliding, the force is f_coulomb along the trial force and the spring is reset to
+  /// xi = -(f + gamma v)/k, consistent with the applied force. `slipped` tells which branch ran.
+  /// (Updating xi before the force matters: a force from the spring of the previous step lags
+  /// the motion and pumps energy into a stuck contact.)
   template <class T>
   inline T slider_force(const SliderParameters &p, double f_coulomb, const T &v, double dt, T &xi,
                         bool &slipped)
   {
+    xi += v * dt;
     const T f0 = -p.k * xi - p.gamma * v;
     const double f0_sq = squared_norm(f0);
     slipped = f0_sq > f_coulomb * f_coulomb;
     if (!slipped)
-    {
-      xi += v * dt;
       return f0;
-    }
     const T f = f0 * (f_coulomb / std::sqrt(f0_sq));
     xi = -(f + p.gamma * v) / p.k;
     return f;

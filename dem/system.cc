@@ -146,6 +146,10 @@ namespace fe2dem::dem
     if (neighbours_.rebuild_due(moved, neighbours_.max_wall_displacement(walls_)))
       neighbours_.build(P, walls_);
 
+    std::vector<double> &wall_force_before = wall_force_before_;
+    wall_force_before.resize(walls_.size());
+    for (std::size_t w = 0; w < walls_.size(); ++w)
+      wall_force_before[w] = walls_[w].normal_force;
     compute_forces(dt, measure);
 
     for (std::size_t i = 0; i < n; ++i)
@@ -158,8 +162,9 @@ namespace fe2dem::dem
     {
       // Powers at the mid-step velocities (what the step's forces saw).
       ledger_.add_contacts(tally_);
-      for (const Wall &w : walls_)
-        ledger_.wall_work += w.normal_force * w.side * w.velocity * dt;
+      for (std::size_t w = 0; w < walls_.size(); ++w)
+        ledger_.wall_work += 0.5 * (wall_force_before[w] + walls_[w].normal_force) *
+                             walls_[w].side * walls_[w].velocity * dt;
       for (std::size_t i = 0; i < n; ++i)
       {
         const Vec3 v_mid = P.velocity[i] - half * P.inv_mass[i] * P.force[i];

@@ -114,5 +114,6 @@ namespace fe2dem::dem
     std::uint64_t step_ = 0;
     std::uint64_t broken_ = 0;
     SystemState last_good_;
+    std::vector<double> wall_force_before_; ///< wall forces at the step's start (energy ledger)
   };
 } // namespace fe2dem::dem

@@ -27,13 +27,20 @@ namespace fe2dem::dem
           {
             if (history.touching[c])
             {
+              if constexpr (Law::measure)
+              {
+                const double n_step = dt * (P.velocity[i] - wall_velocity).dot(n);
+                law.tally_opening(a - distance + n_step, n_step, -n_step / dt, a, history.at(c), dt,
+                                  tally);
+              }
               history.clear(c);
               ++broken;
             }
             continue;
           }
-          history.touching[c] = 1;
           ContactGeometry g;
+          g.fresh = !history.touching[c];
+          history.touching[c] = 1;
           g.n = n;
           g.delta = a - distance;
           g.R = a;
@@ -42,6 +49,12 @@ namespace fe2dem::dem
           g.arm_j = 0;
           g.R_roll = distance;
           g.dv = P.velocity[i] - wall_velocity;
+          if constexpr (Law::measure)
+          {
+            g.step = dt * g.dv;
+            g.n_prev = n;
+            g.delta_prev = g.delta + n.dot(g.step);
+          }
           if constexpr (Law::friction)
           {
             g.w_i = P.spin[i];

@@ -2,6 +2,8 @@ add_executable(dem_tests
   collision_test.cc
   contact_law_test.cc
   friction_test.cc
+  integrator_test.cc
+  packing_test.cc
 )
 target_link_libraries(dem_tests fe2dem_dem GTest::gtest_main)
 gtest_discover_tests(dem_tests DISCOVERY_TIMEOUT 60)

@@ -17,7 +17,7 @@ TEST(Slider, SlidingForceIsExactlyTheCoulombLimitAndSpringIsReset)
   const Vec3 v(0.01, -0.02, 0);
   bool slipped = false;
   const double fc = 0.05;
-  const Vec3 f0 = -p.k * xi - p.gamma * v;
+  const Vec3 f0 = -p.k * (xi + 1e-6 * v) - p.gamma * v; // trial force of the advanced spring
   const Vec3 f = slider_force(p, fc, v, 1e-6, xi, slipped);
   EXPECT_TRUE(slipped);
   EXPECT_NEAR(f.norm(), fc, 1e-15);
@@ -34,8 +34,8 @@ TEST(Slider, StickingAdvancesSpring)
   bool slipped = true;
   const Vec3 f = slider_force(p, 1.0, v, 1e-3, xi, slipped);
   EXPECT_FALSE(slipped);
-  EXPECT_EQ(f, Vec3(-p.k * 1e-4, 0, 0));
   EXPECT_NEAR((xi - Vec3(1e-4 + 1e-5, 2e-5, 0)).norm(), 0.0, 1e-18);
+  EXPECT_NEAR((f + p.k * xi).norm(), 0.0, 1e-15) << "the force of the advanced spring";
 }
 
 TEST(Slider, RigidRotationOfAStuckPairCreatesNoForce)

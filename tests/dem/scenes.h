@@ -96,3 +96,58 @@ namespace fe2dem::dem::test
     return max_steps;
   }
 } // namespace fe2dem::dem::test
+
+#include "dem/generate.h"
+#include "dem/observables.h"
+
+namespace fe2dem::dem::test
+{
+  /// Random loose packing (solid fraction 0.3, radii 1 mm +- 10 %) in a cube with six walls.
+  struct PackingScene
+  {
+    Particles particles;
+    Box box;
+    std::vector<Wall> walls;
+  };
+
+  inline PackingScene loose_packing(std::size_t n, const ContactParameters &wall_law,
+                                    std::uint64_t seed = 7)
+  {
+    PackingSpec spec;
+    spec.count = n;
+    spec.radii = {kRadius, 0.1 * kRadius, 2};
+    spec.density = kDensity;
+    spec.seed = seed;
+    spec.solid_fraction = 0.3;
+    PackingScene scene;
+    scene.box.upper = Vec3::Ones();
+    scene.particles = generate_random_packing(spec, scene.box);
+    const Vec3 lo = scene.box.lower;
+    scene.walls = box_walls(wall_law, 1.0);
+    for (Wall &w : scene.walls)
+      w.position = w.start_position = w.side > 0 ? lo[w.axis] : scene.box.upper[w.axis];
+    return scene;
+  }
+
+  /// All six walls servo-controlled to `pressure`; steps with background damping until static
+  /// (kinetic below 1e-6 of the stored energy) or max_steps.
+  inline void compress_to(System &s, double pressure, std::uint64_t max_steps)
+  {
+    for (Wall &w : s.walls())
+    {
+      w.programme.control = WallControl::stress;
+      w.programme.target_stress = pressure;
+    }
+    for (std::uint64_t n = 0; n < max_steps; ++n)
+    {
+      const bool check = n % 500 == 499;
+      s.step(check);
+      if (check)
+      {
+        const Observables o = observe(s);
+        if (o.kinetic + o.rotational < 1e-6 * o.stored_normal && o.stored_normal > 0)
+          break;
+      }
+    }
+  }
+} // namespace fe2dem::dem::test

@@ -1,0 +1,100 @@
+// Velocity Verlet: second-order convergence, the time-step checks, divergence handling.
+#include "dem/stability.h"
+#include "scenes.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+using namespace fe2dem::dem;
+using namespace fe2dem::dem::test;
+
+namespace
+{
+  /// A sphere oscillating on a linear floor under gravity; position error after one period.
+  double oscillation_error(double steps_per_period)
+  {
+    const double k = 1e3, m = sphere_mass(), g = 9.81;
+    const double omega = std::sqrt(k / m), period = 2 * M_PI / omega;
+    const double z_eq = kRadius - m * g / k, amplitude = 0.2 * m * g / k;
+    Particles P;
+    P.add(Vec3(0, 0, z_eq + amplitude), kRadius, kDensity);
+    Box box;
+    box.upper = Vec3::Constant(1);
+    SimulationSettings s = settings(period / steps_per_period);
+    s.gravity = Vec3(0, 0, -g);
+    System sys(std::move(P), box, {floor_wall(linear_law(k))}, linear_law(k), s);
+    const int n = int(std::round(steps_per_period * 1.3));
+    for (int i = 0; i < n; ++i)
+      sys.step(false);
+    const double exact = z_eq + amplitude * std::cos(omega * sys.time());
+    return std::abs(sys.particles().position[0][2] - exact);
+  }
+} // namespace
+
+TEST(VelocityVerlet, SecondOrderInTimeStep)
+{
+  const double e1 = oscillation_error(100), e2 = oscillation_error(200), e3 = oscillation_error(400);
+  EXPECT_NEAR(std::log2(e1 / e2), 2.0, 0.1);
+  EXPECT_NEAR(std::log2(e2 / e3), 2.0, 0.1);
+}
+
+TEST(TimeStep, RefusedAboveTenthOfContactTimeWithMessage)
+{
+  const ContactParameters p = linear_law(1e3);
+  const double tc = M_PI / std::sqrt(1e3 / (0.5 * sphere_mass()));
+  try
+  {
+    head_on_pair(p, 0.1, tc / 8);
+    FAIL() << "dt = tc/8 must be refused";
+  }
+  catch (const std::invalid_argument &e)
+  {
+    const std::string what = e.what();
+    EXPECT_NE(what.find("tc = "), std::string::npos) << what;
+    EXPECT_NE(what.find("tc/10"), std::string::npos) << what;
+  }
+  EXPECT_FALSE(head_on_pair(p, 0.1, tc / 20).time_step_warning().empty());
+  EXPECT_TRUE(head_on_pair(p, 0.1, tc / 60).time_step_warning().empty());
+}
+
+TEST(TimeStep, ContactTimeCoversStiffestBranchAndModes)
+{
+  Particles P;
+  P.add(Vec3(0, 0, 0), kRadius, kDensity);
+  P.add(Vec3(0, 0, 3 * kRadius), 0.5 * kRadius, kDensity);
+  ContactParameters p = luding_law(1e3, 0.5, 5e3, 0.05); // kc = 5 k^_2 is the stiffest
+  const double m_small = sphere_mass(0.5 * kRadius);
+  const ContactTime tc = shortest_contact_time(P, p, {});
+  EXPECT_NEAR(tc.tc, M_PI / std::sqrt(5e3 / (0.5 * m_small)), 1e-15);
+  // sliding with inertia: omega^2 = kt (2/m + 2 a^2/I) = 7 kt / m
+  p.kc = 0;
+  p.sliding = {800, 0, 0.5};
+  EXPECT_NEAR(shortest_contact_time(P, p, {}).tc, M_PI / std::sqrt(7 * 800 / m_small), 1e-15);
+}
+
+TEST(Divergence, RunawayParticleStopsWithDiagnosticAndKeepsLastGoodState)
+{
+  const double k = 1e3;
+  const double tc = M_PI / std::sqrt(k / (0.5 * sphere_mass()));
+  System s = head_on_pair(linear_law(k), 0.01, tc / 50);
+  s.good_state_interval = 10;
+  for (int i = 0; i < 25; ++i)
+    s.step(false);
+  const Vec3 good_position = s.state().particles.position[0];
+  const std::uint64_t good_step = 20;
+  s.particles().velocity[0] = Vec3(std::nan(""), 0, 0);
+  try
+  {
+    s.step(false);
+    FAIL() << "a NaN velocity must stop the run";
+  }
+  catch (const SimulationDiverged &e)
+  {
+    EXPECT_NE(std::string(e.what()).find("particle 0"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("step 26"), std::string::npos) << e.what();
+  }
+  EXPECT_EQ(s.step_count(), good_step);
+  EXPECT_TRUE(s.particles().position[0].allFinite());
+  EXPECT_NE(s.particles().position[0], good_position); // reset to step 20, not 25
+}

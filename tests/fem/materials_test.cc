@@ -1,0 +1,195 @@
+// Constitutive updates against closed-form values and finite differences.
+#include "fem/materials/damage.h"
+#include "fem/materials/elastic.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <sstream>
+
+using namespace fe2dem::fem;
+using dealii::SymmetricTensor;
+
+namespace
+{
+  const EvaluationContext at_time_one{1.0, 1.0};
+
+  DamageParameters damage_parameters(TangentKind tangent)
+  {
+    DamageParameters p;
+    p.youngs_modulus           = 2e9;
+    p.poisson_ratio            = 0.2;
+    p.virgin.threshold_strain  = 1e-4;
+    p.virgin.softening_strain  = 8e-4;
+    p.tangent                  = tangent;
+    return p;
+  }
+
+  template <int dim>
+  MaterialResponse<dim> evaluate(MaterialPoint<dim> &point, const SymmetricTensor<2, dim> &de)
+  {
+    MaterialResponse<dim> r;
+    std::string           reason;
+    EXPECT_TRUE(point.evaluate(at_time_one, de, r, reason));
+    return r;
+  }
+} // namespace
+
+TEST(ElasticMaterial, UniaxialStressGivesYoungsModulusAndPoisson)
+{
+  const double E = 3e9, nu = 0.3;
+  const auto   C = isotropic_stiffness<3>(E, nu);
+  SymmetricTensor<2, 3> strain; // uniaxial stress state: eps_yy = eps_zz = -nu eps_xx
+  strain[0][0] = 1e-3;
+  strain[1][1] = strain[2][2] = -nu * 1e-3;
+  const auto stress = C * strain;
+  EXPECT_NEAR(stress[0][0], E * 1e-3, 1e-9 * E * 1e-3);
+  EXPECT_NEAR(stress[1][1], 0.0, 1e-9 * E * 1e-3);
+  EXPECT_NEAR(stress[0][1], 0.0, 1e-9 * E * 1e-3);
+
+  ElasticMaterial<3> material({E, nu});
+  auto               point = material.create_point({});
+  const auto         r     = evaluate(*point, strain);
+  EXPECT_NEAR(r.stress[0][0], E * 1e-3, 1e-9 * E * 1e-3);
+}
+
+TEST(DamageMaterial, UniaxialCurveFollowsTheExponentialLaw)
+{
+  // Uniaxial stress in 3D: eps_eq = axial strain, sigma = (1 - w(eps)) E eps.
+  const auto p = damage_parameters(TangentKind::consistent);
+  DamageMaterial<3> material(p);
+  for (const double eps : {0.5e-4, 1e-4, 2e-4, 5e-4, 2e-3})
+  {
+    auto                  point = material.create_point({});
+    SymmetricTensor<2, 3> strain;
+    strain[0][0] = eps;
+    strain[1][1] = strain[2][2] = -p.poisson_ratio * eps;
+    const auto   r  = evaluate(*point, strain);
+    const double k0 = 1e-4, kf = 8e-4;
+    const double w  = eps <= k0 ? 0.0 :
+                      std::min(p.max_damage, 1.0 - k0 / eps * std::exp(-(eps - k0) / (kf - k0)));
+    EXPECT_NEAR(r.stress[0][0], (1 - w) * p.youngs_modulus * eps, 1e-9 * p.youngs_modulus * eps)
+      << "eps = " << eps;
+  }
+}
+
+TEST(DamageMaterial, ConsistentTangentMatchesFiniteDifferences)
+{
+  DamageMaterial<2> material(damage_parameters(TangentKind::consistent));
+  auto              point = material.create_point({});
+  SymmetricTensor<2, 2> strain;
+  strain[0][0] = 3e-4;
+  strain[1][1] = -0.5e-4;
+  strain[0][1] = 1e-4;
+  const auto   r = evaluate(*point, strain);
+  const double h = 1e-9;
+  for (unsigned int k = 0; k < 3; ++k)
+  {
+    const auto idx = SymmetricTensor<2, 2>::unrolled_to_component_indices(k);
+    SymmetricTensor<2, 2> e = strain;
+    e[idx] += h;
+    const auto plus = evaluate(*point, e);
+    e[idx] -= 2 * h;
+    const auto minus = evaluate(*point, e);
+    // d sigma / d eps_kl for a symmetric perturbation of an off-diagonal pair counts twice.
+    const double factor = idx[0] == idx[1] ? 1.0 : 2.0;
+    for (unsigned int i = 0; i < 2; ++i)
+      for (unsigned int j = 0; j < 2; ++j)
+        EXPECT_NEAR((plus.stress[i][j] - minus.stress[i][j]) / (2 * h),
+                    factor * r.tangent[i][j][idx[0]][idx[1]], 1e-5 * 2e9)
+          << "component " << i << j << " / " << idx[0] << idx[1];
+  }
+}
+
+TEST(DamageMaterial, UnloadsSecantAndKeepsHistoryUntilCommitOrRollback)
+{
+  const auto        p = damage_parameters(TangentKind::consistent);
+  DamageMaterial<2> material(p);
+  auto              point = material.create_point({});
+  SymmetricTensor<2, 2> strain;
+  strain[0][0] = 4e-4;
+  evaluate(*point, strain);
+  point->rollback();
+  EXPECT_DOUBLE_EQ(point->internal_variables()[0], 0.0); // nothing committed yet
+  evaluate(*point, strain);
+  point->commit(at_time_one);
+  const double d = point->internal_variables()[0];
+  EXPECT_GT(d, 0.1);
+  // Unloading to half the strain: same damage, secant stress; committed strain is the origin.
+  const auto r = evaluate(*point, SymmetricTensor<2, 2>(-0.5 * strain));
+  const auto C = isotropic_stiffness<2>(p.youngs_modulus, p.poisson_ratio);
+  EXPECT_NEAR(r.stress[0][0], (1 - d) * (C * (0.5 * strain))[0][0], 1e-6);
+}
+
+TEST(DamageMaterial, HealingAtATimeRestoresStiffnessAndUsesHealedLaw)
+{
+  auto p                    = damage_parameters(TangentKind::secant);
+  p.healing_trigger         = HealingTrigger::time;
+  p.healing_time            = 2.0;
+  p.healing_fraction        = 0.75;
+  p.healed.threshold_strain = 2e-4;
+  p.healed.softening_strain = 1e-3;
+  DamageMaterial<2> material(p);
+  auto              point = material.create_point({});
+  SymmetricTensor<2, 2> strain;
+  strain[0][0] = 4e-4;
+  evaluate(*point, strain);
+  point->commit({1.0, 1.0}); // before the healing time
+  const double d = point->internal_variables()[0];
+  evaluate(*point, SymmetricTensor<2, 2>(-strain));
+  point->commit({2.0, 1.0}); // unloaded, heals now
+  const auto v = point->internal_variables();
+  EXPECT_NEAR(v[0], 0.25 * d, 1e-14);  // damage
+  EXPECT_DOUBLE_EQ(v[1], 2e-4);         // history restarts at the healed threshold
+  EXPECT_DOUBLE_EQ(v[3], 1.0);          // healed
+  // Reloading below the healed threshold does not damage further.
+  SymmetricTensor<2, 2> small;
+  small[0][0] = 1.5e-4; // eps_eq = 1.5e-4 sqrt((lambda + 2 mu)/E) < 2e-4
+  evaluate(*point, small);
+  point->commit({3.0, 1.0});
+  EXPECT_NEAR(point->internal_variables()[0], 0.25 * d, 1e-14);
+}
+
+TEST(DamageMaterial, HealingByDamageLevelOnlyWherePassed)
+{
+  auto p            = damage_parameters(TangentKind::secant);
+  p.healing_trigger = HealingTrigger::damage_level;
+  p.healing_level   = 0.3;
+  DamageMaterial<2> material(p);
+  auto              weak = material.create_point({}), strong = material.create_point({});
+  SymmetricTensor<2, 2> large, moderate;
+  large[0][0]    = 8e-4;
+  moderate[0][0] = 1.2e-4;
+  evaluate(*weak, large);
+  evaluate(*strong, moderate);
+  weak->commit(at_time_one);
+  strong->commit(at_time_one);
+  EXPECT_DOUBLE_EQ(weak->internal_variables()[3], 1.0);
+  EXPECT_DOUBLE_EQ(weak->internal_variables()[0], 0.0); // healing fraction 1
+  EXPECT_DOUBLE_EQ(strong->internal_variables()[3], 0.0);
+  EXPECT_GT(strong->internal_variables()[0], 0.0);
+}
+
+TEST(DamageMaterial, SaveAndLoadRestoreTheCommittedState)
+{
+  DamageMaterial<3> material(damage_parameters(TangentKind::consistent));
+  auto              a = material.create_point({}), b = material.create_point({});
+  SymmetricTensor<2, 3> strain;
+  strain[0][0] = 5e-4;
+  strain[1][2] = 1e-4;
+  evaluate(*a, strain);
+  a->commit(at_time_one);
+  std::stringstream buffer;
+  a->save(buffer);
+  b->load(buffer);
+  EXPECT_EQ(a->internal_variables(), b->internal_variables());
+  const auto ra = evaluate(*a, strain), rb = evaluate(*b, strain);
+  EXPECT_EQ(ra.stress, rb.stress);
+}
+
+TEST(DamageMaterial, RejectsInconsistentSofteningLaw)
+{
+  auto p                   = damage_parameters(TangentKind::consistent);
+  p.virgin.softening_strain = 0.5e-4;
+  EXPECT_THROW(DamageMaterial<2>{p}, std::runtime_error);
+}

@@ -1,0 +1,58 @@
+// Run on 2 MPI ranks (ctest fem.Parallel): the distributed solution equals a serial solution,
+// computed on each rank alone (MPI_COMM_SELF), to round-off.
+#include "fem/solid.h"
+#include "helpers.h"
+
+#include <deal.II/numerics/vector_tools.h>
+
+#include <gtest/gtest.h>
+
+using namespace fe2dem::fem;
+
+namespace
+{
+  const std::string notched_bar_job =
+    "set Dimension = 2\nsubsection Mesh\n set Type = notched bar\n set Length = 1\n"
+    " set Width = 0.4\n set Coarse cell size = 0.1\n set Notch depth = 0.1\n"
+    " set Notch width = 0.2\n set Global refinements = 2\nend\n"
+    "subsection Boundary conditions\n set Displacement = 0: xy: 0; 1: x: 0 0, 1 2.5e-4\nend\n"
+    "subsection Material\n set Model = damage\n set Young's modulus = 1e9\n"
+    " subsection Damage\n  set Threshold strain = 1e-4\n  set Softening strain = 2e-3\n end\nend\n"
+    "subsection Load stepping\n set Initial step = 0.25\n set Maximum step = 0.25\nend\n"
+    "subsection Newton\n set Residual tolerance = 1e-11\n set Increment tolerance = 1e-11\nend\n"
+    "subsection Linear solver\n set Type = GMRES\n set Relative tolerance = 1e-12\nend\n";
+
+  struct Summary
+  {
+    double force, mean_damage, displacement_norm;
+  };
+
+  Summary solve(MPI_Comm comm, const std::string &suffix)
+  {
+    Solid<2> solid(fe2dem::fem::testing::job(notched_bar_job, suffix), comm,
+                   fe2dem::fem::testing::quiet());
+    EXPECT_TRUE(solid.run().completed);
+    const auto &tria = solid.get_dof_handler().get_triangulation();
+    dealii::Vector<double> cells(tria.n_active_cells());
+    dealii::VectorTools::integrate_difference(solid.get_mapping(), solid.get_dof_handler(),
+                                              solid.get_solution(),
+                                              dealii::Functions::ZeroFunction<2>(2), cells,
+                                              dealii::QGauss<2>(3), dealii::VectorTools::L2_norm);
+    return {solid.boundary_results()[1].force[0], solid.mean_internal_variable(0),
+            dealii::VectorTools::compute_global_error(tria, cells, dealii::VectorTools::L2_norm)};
+  }
+} // namespace
+
+TEST(Parallel, TwoRanksEqualOneRank)
+{
+  const unsigned int rank = dealii::Utilities::MPI::this_mpi_process(MPI_COMM_WORLD);
+  if (dealii::Utilities::MPI::n_mpi_processes(MPI_COMM_WORLD) < 2)
+    GTEST_SKIP() << "run with mpirun -np 2 (ctest fem.Parallel)";
+  const Summary distributed = solve(MPI_COMM_WORLD, ".world");
+  const Summary serial      = solve(MPI_COMM_SELF, ".rank" + std::to_string(rank));
+  EXPECT_GT(serial.mean_damage, 1e-3) << "the test needs active damage";
+  EXPECT_NEAR(distributed.force, serial.force, 1e-10 * std::abs(serial.force));
+  EXPECT_NEAR(distributed.mean_damage, serial.mean_damage, 1e-10 * serial.mean_damage);
+  EXPECT_NEAR(distributed.displacement_norm, serial.displacement_norm,
+              1e-10 * serial.displacement_norm);
+}
