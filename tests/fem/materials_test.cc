@@ -20,7 +20,7 @@ namespace
     p.youngs_modulus           = 2e9;
     p.poisson_ratio            = 0.2;
     p.virgin.threshold_strain  = 1e-4;
-    p.virgin.softening_strain  = 8e-4;
+    p.virgin.peak_strain       = 8e-4;
     p.tangent                  = tangent;
     return p;
   }
@@ -53,24 +53,28 @@ TEST(ElasticMaterial, UniaxialStressGivesYoungsModulusAndPoisson)
   EXPECT_NEAR(r.stress[0][0], E * 1e-3, 1e-9 * E * 1e-3);
 }
 
-TEST(DamageMaterial, UniaxialCurveFollowsTheExponentialLaw)
+TEST(DamageMaterial, UniaxialCurveFollowsTheExponentialLawWithItsPeakAtKp)
 {
-  // Uniaxial stress in 3D: eps_eq = axial strain, sigma = (1 - w(eps)) E eps.
-  const auto p = damage_parameters(TangentKind::consistent);
+  // Uniaxial stress in 3D: eps_eq = axial strain, sigma = E eps exp(-(eps - k0) / kp) past k0.
+  const auto        p = damage_parameters(TangentKind::consistent);
   DamageMaterial<3> material(p);
-  for (const double eps : {0.5e-4, 1e-4, 2e-4, 5e-4, 2e-3})
-  {
+  auto uniaxial_stress = [&](double eps) {
     auto                  point = material.create_point({});
     SymmetricTensor<2, 3> strain;
     strain[0][0] = eps;
     strain[1][1] = strain[2][2] = -p.poisson_ratio * eps;
-    const auto   r  = evaluate(*point, strain);
-    const double k0 = 1e-4, kf = 8e-4;
-    const double w  = eps <= k0 ? 0.0 :
-                      std::min(p.max_damage, 1.0 - k0 / eps * std::exp(-(eps - k0) / (kf - k0)));
-    EXPECT_NEAR(r.stress[0][0], (1 - w) * p.youngs_modulus * eps, 1e-9 * p.youngs_modulus * eps)
+    return evaluate(*point, strain).stress[0][0];
+  };
+  const double k0 = 1e-4, kp = 8e-4;
+  for (const double eps : {0.5e-4, 1e-4, 2e-4, 5e-4, 2e-3, 6e-3})
+  {
+    const double w = eps <= k0 ? 0.0 : std::min(p.max_damage, 1.0 - std::exp(-(eps - k0) / kp));
+    EXPECT_NEAR(uniaxial_stress(eps), (1 - w) * p.youngs_modulus * eps,
+                1e-9 * p.youngs_modulus * eps)
       << "eps = " << eps;
   }
+  EXPECT_GT(uniaxial_stress(kp), uniaxial_stress(0.99 * kp));
+  EXPECT_GT(uniaxial_stress(kp), uniaxial_stress(1.01 * kp));
 }
 
 TEST(DamageMaterial, ConsistentTangentMatchesFiniteDifferences)
@@ -128,7 +132,7 @@ TEST(DamageMaterial, HealingAtATimeRestoresStiffnessAndUsesHealedLaw)
   p.healing_time            = 2.0;
   p.healing_fraction        = 0.75;
   p.healed.threshold_strain = 2e-4;
-  p.healed.softening_strain = 1e-3;
+  p.healed.peak_strain      = 1e-3;
   DamageMaterial<2> material(p);
   auto              point = material.create_point({});
   SymmetricTensor<2, 2> strain;
@@ -190,6 +194,6 @@ TEST(DamageMaterial, SaveAndLoadRestoreTheCommittedState)
 TEST(DamageMaterial, RejectsInconsistentSofteningLaw)
 {
   auto p                   = damage_parameters(TangentKind::consistent);
-  p.virgin.softening_strain = 0.5e-4;
+  p.virgin.peak_strain = 0.5e-4;
   EXPECT_THROW(DamageMaterial<2>{p}, std::runtime_error);
 }

@@ -20,7 +20,7 @@ namespace
            " set Displacement = 1: x: 0 0, 1 2e-4\nend\n"
            "subsection Material\n set Model = " + material + "\n set Young's modulus = 1e9\n"
            " set Poisson's ratio = 0.2\n subsection Damage\n  set Threshold strain = 1e-4\n"
-           "  set Softening strain = 2e-3\n end\nend\n"
+           "  set Peak strain = 2e-3\n end\nend\n"
            "subsection Load stepping\n set Initial step = 0.5\n set Maximum step = 0.5\n"
            " set Minimum step = 0.01\nend\n"
            "subsection Newton\n set Residual tolerance = 1e-10\n set Increment tolerance = 1e-10\n"

@@ -17,7 +17,7 @@ namespace
     " set Notch width = 0.2\n set Global refinements = 2\nend\n"
     "subsection Boundary conditions\n set Displacement = 0: xy: 0; 1: x: 0 0, 1 2.5e-4\nend\n"
     "subsection Material\n set Model = damage\n set Young's modulus = 1e9\n"
-    " subsection Damage\n  set Threshold strain = 1e-4\n  set Softening strain = 2e-3\n end\nend\n"
+    " subsection Damage\n  set Threshold strain = 1e-4\n  set Peak strain = 2e-3\n end\nend\n"
     "subsection Load stepping\n set Initial step = 0.25\n set Maximum step = 0.25\nend\n"
     "subsection Newton\n set Residual tolerance = 1e-11\n set Increment tolerance = 1e-11\nend\n"
     "subsection Linear solver\n set Type = GMRES\n set Relative tolerance = 1e-12\nend\n";

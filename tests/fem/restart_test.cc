@@ -18,7 +18,7 @@ namespace
     " set Notch width = 0.2\n set Global refinements = 1\nend\n"
     "subsection Boundary conditions\n set Displacement = 0: xy: 0; 1: x: 0 0, 0.4 3e-4, 0.6 0, 1 3e-4\n"
     "end\nsubsection Material\n set Model = damage\n set Young's modulus = 1e9\n"
-    " subsection Damage\n  set Threshold strain = 1e-4\n  set Softening strain = 2e-3\n"
+    " subsection Damage\n  set Threshold strain = 1e-4\n  set Peak strain = 2e-3\n"
     "  set Healing trigger = time\n  set Healing time = 0.6\n  set Healing fraction = 0.5\n"
     " end\nend\n"
     "subsection Load stepping\n set Initial step = 0.1\n set Maximum step = 0.2\nend\n";

@@ -1,0 +1,144 @@
+// `fe2dem macro JOB.prm`: a quasi-static macro-scale solid mechanics job (fem::Solid).
+#include "subcommands.h"
+
+#include "fem/parameters.h"
+#include "fem/solid.h"
+
+#include <deal.II/base/exceptions.h>
+#include <deal.II/base/mpi.h>
+#include <deal.II/base/parameter_handler.h>
+
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <sstream>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace fe2dem::apps
+{
+  namespace
+  {
+    const char *usage =
+      "usage: fe2dem macro JOB.prm [--set \"Section/Name=value\"]... [--output DIR]\n"
+      "       fe2dem macro [JOB.prm] --print-parameters\n"
+      "Runs the quasi-static solid mechanics job JOB.prm (MPI-parallel under mpirun).\n"
+      "--print-parameters lists every parameter with its default and documentation.\n"
+      "Exit status: 0 finished, 1 error, 3 stopped early (last converged state saved).\n";
+
+    /// The message of a deal.II exception without its source location and backtrace.
+    std::string message_of(const std::exception &e)
+    {
+      if (const auto *d = dynamic_cast<const dealii::ExceptionBase *>(&e))
+      {
+        std::ostringstream out;
+        d->print_info(out);
+        return out.str();
+      }
+      return e.what();
+    }
+
+    /// --set "Section/Sub/Name=value"
+    void set_parameter(dealii::ParameterHandler &prm, const std::string &assignment)
+    {
+      const auto equal = assignment.find('=');
+      if (equal == std::string::npos)
+        throw std::runtime_error("--set '" + assignment + "': expected \"Section/Name=value\"");
+      std::string path = assignment.substr(0, equal), value = assignment.substr(equal + 1);
+      std::vector<std::string> sections;
+      for (auto slash = path.find('/'); slash != std::string::npos; slash = path.find('/'))
+      {
+        sections.push_back(path.substr(0, slash));
+        path = path.substr(slash + 1);
+      }
+      try
+      {
+        for (const auto &s : sections)
+          prm.enter_subsection(s);
+        prm.set(path, value);
+        for (std::size_t i = 0; i < sections.size(); ++i)
+          prm.leave_subsection();
+      }
+      catch (const std::exception &e)
+      {
+        throw std::runtime_error("--set '" + assignment + "': " + message_of(e) +
+                                 " (see fe2dem macro --print-parameters for names and ranges)");
+      }
+    }
+
+    template <int dim>
+    int run(const fem::Parameters &parameters)
+    {
+      fem::Solid<dim>       solid(parameters, MPI_COMM_WORLD, std::cout);
+      const fem::RunSummary summary = solid.run();
+      if (dealii::Utilities::MPI::this_mpi_process(MPI_COMM_WORLD) == 0)
+        std::cout << "fe2dem macro: " << summary.message << std::endl;
+      return summary.completed ? 0 : 3;
+    }
+  } // namespace
+
+  int macro_main(int argc, char **argv)
+  {
+    std::string              job, output;
+    std::vector<std::string> assignments;
+    bool                     print_parameters = false;
+    for (int i = 1; i < argc; ++i)
+    {
+      const std::string arg = argv[i];
+      if (arg == "--help" || arg == "-h")
+      {
+        std::cout << usage;
+        return 0;
+      }
+      if (arg == "--print-parameters")
+        print_parameters = true;
+      else if ((arg == "--set" || arg == "--output") && i + 1 < argc)
+        (arg == "--set" ? assignments.emplace_back() : output) = argv[++i];
+      else if (arg.rfind("--", 0) == 0 || !job.empty())
+        throw std::runtime_error("unexpected argument '" + arg + "'\n" + usage);
+      else
+        job = arg;
+    }
+    if (job.empty() && !print_parameters)
+      throw std::runtime_error(std::string("no job file given\n") + usage);
+
+    dealii::ParameterHandler prm;
+    fem::Parameters::declare(prm);
+    if (!job.empty())
+    {
+      if (!std::ifstream(job))
+        throw std::runtime_error("cannot open the job file '" + job + "'");
+      try
+      {
+        prm.parse_input(job);
+      }
+      catch (const std::exception &e)
+      {
+        throw std::runtime_error(job + ": " + message_of(e) +
+                                 " (see fe2dem macro --print-parameters for names and ranges)");
+      }
+    }
+    for (const auto &a : assignments)
+      set_parameter(prm, a);
+    if (!output.empty())
+      set_parameter(prm, "Output/Directory=" + output);
+
+    if (print_parameters)
+    {
+      if (dealii::Utilities::MPI::this_mpi_process(MPI_COMM_WORLD) == 0)
+        prm.print_parameters(std::cout, dealii::ParameterHandler::PRM);
+      return 0;
+    }
+
+    fem::Parameters parameters;
+    parameters.parse(prm);
+    if (dealii::Utilities::MPI::this_mpi_process(MPI_COMM_WORLD) == 0)
+    {
+      std::filesystem::create_directories(parameters.output.directory);
+      std::ofstream used(parameters.output.directory + "/parameters.prm");
+      prm.print_parameters(used, dealii::ParameterHandler::ShortPRM);
+    }
+    return parameters.dimension == 2 ? run<2>(parameters) : run<3>(parameters);
+  }
+} // namespace fe2dem::apps

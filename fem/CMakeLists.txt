@@ -1,0 +1,14 @@
+# fe2dem_fem: deal.II macro solver (see issue 5 and docs/fem.md). Never includes dem/ headers.
+# The heavy deal.II templates live in solid.cc, output.cc and checkpoint.cc (dim = 2, 3).
+add_library(fe2dem_fem
+  loads.cc
+  parameters.cc
+  mesh.cc
+  materials/elastic.cc
+  materials/damage.cc
+  materials/factory.cc
+  solid.cc
+  output.cc
+  checkpoint.cc)
+target_include_directories(fe2dem_fem INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/..)
+deal_ii_setup_target(fe2dem_fem)

@@ -1,0 +1,130 @@
+// Checkpoint/restart of Solid<dim>: the refined forest, the committed displacement and every
+// material point's committed state, plus the step counters and output records.
+//
+// Layout: DIR/checkpoint/{mesh*, state.txt}. It is written into DIR/checkpoint.tmp and then
+// renamed over the previous checkpoint, so an interrupted write never leaves a broken one (the
+// previous one is kept as DIR/checkpoint.old during the swap). Loading works on any number of
+// ranks: the states travel with their cells through p4est.
+#include "solid.h"
+
+#include <deal.II/distributed/solution_transfer.h>
+
+#include <filesystem>
+#include <fstream>
+#include <iomanip>
+#include <sstream>
+#include <stdexcept>
+
+namespace fe2dem::fem
+{
+  using namespace dealii;
+  namespace fs = std::filesystem;
+
+  template <int dim>
+  void Solid<dim>::save_checkpoint() const
+  {
+    const std::string dir       = prm.output.directory + "/checkpoint";
+    const std::string temporary = dir + ".tmp", old = dir + ".old";
+    const bool        root      = Utilities::MPI::this_mpi_process(comm) == 0;
+    if (root)
+    {
+      fs::remove_all(temporary);
+      fs::create_directories(temporary);
+    }
+    MPI_Barrier(comm);
+
+    auto &tria = const_cast<parallel::distributed::Triangulation<dim> &>(triangulation);
+    TrilinosWrappers::MPI::Vector committed(locally_owned_dofs, locally_relevant_dofs, comm);
+    committed = committed_solution;
+    parallel::distributed::SolutionTransfer<dim, TrilinosWrappers::MPI::Vector> transfer(
+      dof_handler);
+    transfer.prepare_for_serialization(committed);
+    tria.register_data_attach(
+      [this](const CellIterator &cell, const auto) {
+        std::ostringstream out(std::ios::binary);
+        for (const auto &data : qp_data.get_data(cell))
+        {
+          out.write(reinterpret_cast<const char *>(&data->committed_strain),
+                    sizeof(data->committed_strain));
+          data->point->save(out);
+        }
+        const std::string bytes = out.str();
+        return std::vector<char>(bytes.begin(), bytes.end());
+      },
+      true);
+    tria.save(temporary + "/mesh");
+
+    if (root)
+    {
+      std::ofstream state(temporary + "/state.txt");
+      state << std::setprecision(17) << current_time << ' ' << step_size << ' ' << step_number
+            << ' ' << force_scale << '\n';
+      pvd.save(state);
+      curve.save(state);
+      state.close();
+      if (!state)
+        throw std::runtime_error("cannot write the checkpoint in '" + temporary + "'");
+      fs::remove_all(old);
+      if (fs::exists(dir))
+        fs::rename(dir, old);
+      fs::rename(temporary, dir);
+      fs::remove_all(old);
+    }
+    MPI_Barrier(comm);
+  }
+
+  template <int dim>
+  void Solid<dim>::load_checkpoint(const std::string &directory)
+  {
+    std::ifstream state(directory + "/state.txt");
+    if (!state)
+      throw std::runtime_error("Output/Restart from: no checkpoint in '" + directory +
+                               "' (expected the directory OUTPUT/checkpoint written by an "
+                               "earlier run, containing state.txt)");
+    state >> current_time >> step_size >> step_number >> force_scale;
+    pvd.load(state);
+    curve.load(state);
+    if (!state)
+      throw std::runtime_error("Output/Restart from: '" + directory + "/state.txt' is damaged");
+
+    try
+    {
+      triangulation.load(directory + "/mesh");
+    }
+    catch (const std::exception &e)
+    {
+      throw std::runtime_error("Output/Restart from: cannot load the mesh of '" + directory +
+                               "' (the Mesh parameters must be those of the run that wrote it): " +
+                               e.what());
+    }
+    setup_system();
+    setup_quadrature_point_data();
+
+    parallel::distributed::SolutionTransfer<dim, TrilinosWrappers::MPI::Vector> transfer(
+      dof_handler);
+    transfer.deserialize(committed_solution);
+    solution         = committed_solution;
+    ghosted_solution = solution;
+
+    const unsigned int handle = triangulation.register_data_attach(
+      [](const CellIterator &, const auto) { return std::vector<char>(); }, true);
+    triangulation.notify_ready_to_unpack(
+      handle, [this](const CellIterator &cell, const auto, const auto &range) {
+        std::istringstream in(std::string(range.begin(), range.end()), std::ios::binary);
+        for (const auto &data : qp_data.get_data(cell))
+        {
+          in.read(reinterpret_cast<char *>(&data->committed_strain),
+                  sizeof(data->committed_strain));
+          data->point->load(in);
+          data->trial_strain = data->committed_strain;
+        }
+      });
+    pcout << "restarted from '" << directory << "' at t = " << current_time << " (step "
+          << step_number << ")" << std::endl;
+  }
+
+  template void Solid<2>::save_checkpoint() const;
+  template void Solid<3>::save_checkpoint() const;
+  template void Solid<2>::load_checkpoint(const std::string &);
+  template void Solid<3>::load_checkpoint(const std::string &);
+} // namespace fe2dem::fem

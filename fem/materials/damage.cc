@@ -1,0 +1,191 @@
+#include "damage.h"
+
+#include "elastic.h"
+
+#include <cmath>
+#include <istream>
+#include <ostream>
+#include <stdexcept>
+
+namespace fe2dem::fem
+{
+  namespace
+  {
+    struct DamageState
+    {
+      SymmetricTensor<2, 3> strain; // stored in 3D so one layout serves both dimensions
+      double                kappa            = 0.0;
+      double                residual_damage  = 0.0;
+      double                damage           = 0.0;
+      double                healed           = 0.0; // 0 or 1 (a double keeps the state POD)
+    };
+
+    template <int dim>
+    SymmetricTensor<2, 3> to_3d(const SymmetricTensor<2, dim> &t)
+    {
+      SymmetricTensor<2, 3> r;
+      for (unsigned int i = 0; i < dim; ++i)
+        for (unsigned int j = i; j < dim; ++j)
+          r[i][j] = t[i][j];
+      return r;
+    }
+
+    template <int dim>
+    SymmetricTensor<2, dim> from_3d(const SymmetricTensor<2, 3> &t)
+    {
+      SymmetricTensor<2, dim> r;
+      for (unsigned int i = 0; i < dim; ++i)
+        for (unsigned int j = i; j < dim; ++j)
+          r[i][j] = t[i][j];
+      return r;
+    }
+
+    template <int dim>
+    class DamagePoint : public MaterialPoint<dim>
+    {
+    public:
+      DamagePoint(const DamageParameters &parameters, const SymmetricTensor<4, dim> &stiffness)
+        : parameters(parameters), stiffness(stiffness)
+      {
+        committed.kappa = parameters.virgin.threshold_strain;
+        trial           = committed;
+      }
+
+      bool evaluate(const EvaluationContext &, const SymmetricTensor<2, dim> &strain_increment,
+                    MaterialResponse<dim> &response, std::string &) override
+      {
+        const SymmetricTensor<2, dim> strain = from_3d<dim>(committed.strain) + strain_increment;
+        const SymmetricTensor<2, dim> elastic_stress = stiffness * strain;
+        const double                  E              = parameters.youngs_modulus;
+        const double eps_eq  = std::sqrt(std::max(0.0, strain * elastic_stress / E));
+        const bool   loading = eps_eq > committed.kappa;
+
+        trial        = committed;
+        trial.strain = to_3d(strain);
+        trial.kappa  = loading ? eps_eq : committed.kappa;
+
+        const auto [w, dw] = DamageMaterial<dim>::softening(current_law(), parameters.max_damage,
+                                                            trial.kappa);
+        trial.damage       = 1.0 - (1.0 - committed.residual_damage) * (1.0 - w);
+
+        response.stress = (1.0 - trial.damage) * elastic_stress;
+        switch (parameters.tangent)
+        {
+          case TangentKind::consistent:
+            response.tangent = (1.0 - trial.damage) * stiffness;
+            if (loading && dw > 0.0)
+              response.tangent -= (1.0 - committed.residual_damage) * dw / (E * eps_eq)
+                                  * dealii::outer_product(elastic_stress, elastic_stress);
+            break;
+          case TangentKind::secant:
+            response.tangent = (1.0 - trial.damage) * stiffness;
+            break;
+          case TangentKind::elastic:
+            response.tangent = stiffness;
+            break;
+        }
+        return true;
+      }
+
+      void commit(const EvaluationContext &context) override
+      {
+        committed = trial;
+        if (committed.healed == 0.0 && heals_now(context))
+        {
+          committed.residual_damage = (1.0 - parameters.healing_fraction) * committed.damage;
+          committed.damage          = committed.residual_damage;
+          committed.kappa           = parameters.healed.threshold_strain;
+          committed.healed          = 1.0;
+        }
+        trial = committed;
+      }
+
+      void rollback() override { trial = committed; }
+
+      std::vector<double> internal_variables() const override
+      {
+        return {committed.damage, committed.kappa, committed.residual_damage, committed.healed};
+      }
+
+      void save(std::ostream &out) const override
+      {
+        out.write(reinterpret_cast<const char *>(&committed), sizeof(committed));
+      }
+      void load(std::istream &in) override
+      {
+        in.read(reinterpret_cast<char *>(&committed), sizeof(committed));
+        trial = committed;
+      }
+
+    private:
+      const SofteningParameters &current_law() const
+      {
+        return committed.healed != 0.0 ? parameters.healed : parameters.virgin;
+      }
+
+      bool heals_now(const EvaluationContext &context) const
+      {
+        switch (parameters.healing_trigger)
+        {
+          case HealingTrigger::none:
+            return false;
+          case HealingTrigger::time:
+            return context.time >= parameters.healing_time;
+          case HealingTrigger::damage_level:
+            return committed.damage >= parameters.healing_level;
+        }
+        return false;
+      }
+
+      const DamageParameters &       parameters;
+      const SymmetricTensor<4, dim> &stiffness;
+      DamageState                    committed, trial;
+    };
+
+    void check(const SofteningParameters &law, const char *which)
+    {
+      if (!(law.threshold_strain > 0.0 && law.peak_strain > law.threshold_strain))
+        throw std::runtime_error(std::string("Material/Damage: the ") + which +
+                                 " law needs 0 < threshold strain < peak strain");
+    }
+  } // namespace
+
+  template <int dim>
+  std::pair<double, double> DamageMaterial<dim>::softening(const SofteningParameters &law,
+                                                           const double max_damage,
+                                                           const double kappa)
+  {
+    const double k0 = law.threshold_strain, kp = law.peak_strain;
+    if (kappa <= k0)
+      return {0.0, 0.0};
+    const double intact = std::exp(-(kappa - k0) / kp); // 1 - w
+    if (1.0 - intact >= max_damage)
+      return {max_damage, 0.0};
+    return {1.0 - intact, intact / kp};
+  }
+
+  template <int dim>
+  DamageMaterial<dim>::DamageMaterial(const DamageParameters &parameters)
+    : parameters(parameters)
+    , stiffness(isotropic_stiffness<dim>(parameters.youngs_modulus, parameters.poisson_ratio))
+  {
+    check(parameters.virgin, "virgin");
+    if (parameters.healing_trigger != HealingTrigger::none)
+      check(parameters.healed, "healed");
+  }
+
+  template <int dim>
+  std::unique_ptr<MaterialPoint<dim>> DamageMaterial<dim>::create_point(const Point<dim> &) const
+  {
+    return std::make_unique<DamagePoint<dim>>(parameters, stiffness);
+  }
+
+  template <int dim>
+  std::vector<std::string> DamageMaterial<dim>::internal_variable_names() const
+  {
+    return {"damage", "kappa", "residual_damage", "healed"};
+  }
+
+  template class DamageMaterial<2>;
+  template class DamageMaterial<3>;
+} // namespace fe2dem::fem

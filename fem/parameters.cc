@@ -1,0 +1,308 @@
+#include "parameters.h"
+
+#include <stdexcept>
+
+namespace fe2dem::fem
+{
+  using dealii::Patterns::Bool;
+  using dealii::Patterns::Double;
+  using dealii::Patterns::Integer;
+  using dealii::Patterns::Selection;
+
+  namespace
+  {
+    const Double positive(1e-300);
+    const Double non_negative(0.0);
+  } // namespace
+
+  void MeshParameters::declare(ParameterHandler &prm)
+  {
+    prm.enter_subsection("Mesh");
+    prm.declare_entry("Type", "bar", Selection("bar|notched bar|plate with hole|quarter annulus|gmsh"),
+                      "Geometry. bar: box [0,L]x[0,W]x[0,T]; notched bar: the bar with two "
+                      "opposite notches of the given depth and width at x = L/2 (cut from y = 0 "
+                      "and y = W); both number their faces x=0: 0, x=L: 1, y=0: 2, y=W: 3, z=0: 4, "
+                      "z=T: 5, notch faces: 6. plate with hole: [0,L]x[0,W] (x T in 3D) with a "
+                      "central hole (deal.II plate_with_a_hole ids: x: 0/1, y: 2/3, hole: 4, "
+                      "z: 5/6). quarter annulus (2D): inner radius 0, outer 1, x=0 edge 2, y=0 "
+                      "edge 3. gmsh: read 'File' (physical tags become boundary ids).");
+    prm.declare_entry("File", "", dealii::Patterns::Anything(), "Gmsh .msh file for Type = gmsh.");
+    prm.declare_entry("Length", "1", positive, "L: extent in x.");
+    prm.declare_entry("Width", "0.2", positive, "W: extent in y.");
+    prm.declare_entry("Thickness", "0.1", positive, "T: extent in z (3D only).");
+    prm.declare_entry("Coarse cell size", "0.1", positive,
+                      "Edge length of the coarse cells of bar and notched bar (L, W, T and the "
+                      "notch must be multiples of it for the notched bar).");
+    prm.declare_entry("Notch depth", "0.05", positive, "Depth of each notch (notched bar).");
+    prm.declare_entry("Notch width", "0.1", positive, "Width of the notches in x (notched bar).");
+    prm.declare_entry("Hole radius", "0.05", positive, "Radius of the hole (plate with hole), < W/2.");
+    prm.declare_entry("Inner radius", "0.5", positive, "Inner radius (quarter annulus).");
+    prm.declare_entry("Outer radius", "1", positive, "Outer radius (quarter annulus).");
+    prm.declare_entry("Global refinements", "0", Integer(0, 12),
+                      "Number of uniform refinements of the coarse mesh.");
+    prm.declare_entry("Random distortion", "0", Double(0.0, 0.4),
+                      "Move interior coarse vertices randomly by this fraction of the local cell "
+                      "size (tests on distorted meshes); 0 keeps the mesh regular.");
+    prm.leave_subsection();
+  }
+
+  void MeshParameters::parse(ParameterHandler &prm)
+  {
+    prm.enter_subsection("Mesh");
+    type             = prm.get("Type");
+    file             = prm.get("File");
+    length           = prm.get_double("Length");
+    width            = prm.get_double("Width");
+    thickness        = prm.get_double("Thickness");
+    coarse_cell_size = prm.get_double("Coarse cell size");
+    notch_depth      = prm.get_double("Notch depth");
+    notch_width      = prm.get_double("Notch width");
+    hole_radius      = prm.get_double("Hole radius");
+    inner_radius     = prm.get_double("Inner radius");
+    outer_radius     = prm.get_double("Outer radius");
+    refinements      = prm.get_integer("Global refinements");
+    distortion       = prm.get_double("Random distortion");
+    prm.leave_subsection();
+  }
+
+  void BoundaryParameters::declare(ParameterHandler &prm)
+  {
+    prm.enter_subsection("Boundary conditions");
+    prm.declare_entry("Displacement", "", dealii::Patterns::Anything(),
+                      "Prescribed displacements, ';'-separated entries 'boundary id: components: "
+                      "programme', e.g. '0: xyz: 0; 1: x: 0 0, 1 1e-3' (components among x, y, z; "
+                      "programme: a number or a piecewise-linear table 't0 v0, t1 v1, ...').");
+    prm.declare_entry("Symmetry", "", dealii::Patterns::Anything(),
+                      "Symmetry planes (zero normal displacement), entries 'boundary id: normal "
+                      "component', e.g. '2: y; 4: z'. The plane must be normal to that axis.");
+    prm.declare_entry("Traction", "", dealii::Patterns::Anything(),
+                      "Tractions (force per area), entries 'boundary id: direction vector: "
+                      "programme', e.g. '1: 1 0: 0 0, 1 1e6' (traction = direction * programme).");
+    prm.declare_entry("Pressure", "", dealii::Patterns::Anything(),
+                      "Pressures (traction -p n, positive pushes into the body), entries "
+                      "'boundary id: programme', e.g. '0: 0 0, 1 1e6'.");
+    prm.leave_subsection();
+  }
+
+  void BoundaryParameters::parse(ParameterHandler &prm, const unsigned int dim)
+  {
+    prm.enter_subsection("Boundary conditions");
+    const std::string section = "Boundary conditions/";
+    conditions.displacement =
+      parse_displacement_conditions(prm.get("Displacement"), section + "Displacement");
+    for (auto &c : parse_symmetry_conditions(prm.get("Symmetry"), section + "Symmetry"))
+      conditions.displacement.push_back(c);
+    conditions.traction = parse_traction_conditions(prm.get("Traction"), dim, section + "Traction");
+    conditions.pressure = parse_pressure_conditions(prm.get("Pressure"), section + "Pressure");
+    for (const auto &c : conditions.displacement)
+      if (dim == 2 && c.components[2])
+        throw std::runtime_error(section + "Displacement/Symmetry: component z on boundary "
+                                 + std::to_string(c.boundary_id) + " does not exist in 2D");
+    prm.leave_subsection();
+  }
+
+  void MaterialParameters::declare(ParameterHandler &prm)
+  {
+    prm.enter_subsection("Material");
+    prm.declare_entry("Model", "elastic", dealii::Patterns::Anything(),
+                      "Constitutive model of every material point: elastic | damage.");
+    prm.declare_entry("Young's modulus", "1e9", positive, "E (stress units).");
+    prm.declare_entry("Poisson's ratio", "0.25", Double(-0.99, 0.49), "nu (2D: plane strain).");
+    prm.enter_subsection("Damage");
+    prm.declare_entry("Threshold strain", "1e-4", positive,
+                      "k0: equivalent strain where damage starts (end of the linear range).");
+    prm.declare_entry("Peak strain", "1e-3", positive,
+                      "kp > k0: strain at the peak of the uniaxial stress-strain curve; also "
+                      "the e-folding strain of the softening branch (larger is more ductile).");
+    prm.declare_entry("Maximum damage", "0.99", Double(0.0, 0.9999),
+                      "Cap on damage (keeps a residual stiffness).");
+    prm.declare_entry("Tangent", "consistent", Selection("consistent|secant|elastic"),
+                      "Tangent returned to Newton: consistent (quadratic convergence), secant "
+                      "(1-d)C or elastic C (both linear convergence; stand-ins for an RVE whose "
+                      "tangent is approximate).");
+    prm.declare_entry("Healing trigger", "none", Selection("none|time|damage level"),
+                      "none; time: every point heals at 'Healing time'; damage level: each point "
+                      "heals once its committed damage reaches 'Healing level'.");
+    prm.declare_entry("Healing time", "1", non_negative, "Pseudo-time of healing (trigger time).");
+    prm.declare_entry("Healing level", "0.5", Double(0.0, 1.0),
+                      "Damage that triggers healing (trigger damage level).");
+    prm.declare_entry("Healing fraction", "1", Double(0.0, 1.0),
+                      "eta: fraction of the damage removed by healing.");
+    prm.declare_entry("Healed threshold strain", "1e-4", positive, "k0 after healing.");
+    prm.declare_entry("Healed peak strain", "1e-3", positive, "kp after healing.");
+    prm.leave_subsection();
+    prm.leave_subsection();
+  }
+
+  void MaterialParameters::parse(ParameterHandler &prm)
+  {
+    prm.enter_subsection("Material");
+    model                  = prm.get("Model");
+    elastic.youngs_modulus = prm.get_double("Young's modulus");
+    elastic.poisson_ratio  = prm.get_double("Poisson's ratio");
+    damage.youngs_modulus  = elastic.youngs_modulus;
+    damage.poisson_ratio   = elastic.poisson_ratio;
+    prm.enter_subsection("Damage");
+    damage.virgin.threshold_strain = prm.get_double("Threshold strain");
+    damage.virgin.peak_strain      = prm.get_double("Peak strain");
+    damage.max_damage              = prm.get_double("Maximum damage");
+    const std::string tangent      = prm.get("Tangent");
+    damage.tangent                 = tangent == "consistent" ? TangentKind::consistent :
+                                     tangent == "secant"     ? TangentKind::secant :
+                                                               TangentKind::elastic;
+    const std::string trigger      = prm.get("Healing trigger");
+    damage.healing_trigger         = trigger == "none" ? HealingTrigger::none :
+                                     trigger == "time" ? HealingTrigger::time :
+                                                         HealingTrigger::damage_level;
+    damage.healing_time            = prm.get_double("Healing time");
+    damage.healing_level           = prm.get_double("Healing level");
+    damage.healing_fraction        = prm.get_double("Healing fraction");
+    damage.healed.threshold_strain = prm.get_double("Healed threshold strain");
+    damage.healed.peak_strain      = prm.get_double("Healed peak strain");
+    prm.leave_subsection();
+    prm.leave_subsection();
+  }
+
+  void LoadSteppingParameters::declare(ParameterHandler &prm)
+  {
+    prm.enter_subsection("Load stepping");
+    prm.declare_entry("End time", "1", positive, "Pseudo-time at which the job ends.");
+    prm.declare_entry("Initial step", "0.1", positive, "First load step.");
+    prm.declare_entry("Minimum step", "1e-4", positive,
+                      "The run stops (saving the last converged state) when a step this small "
+                      "still fails.");
+    prm.declare_entry("Maximum step", "0.1", positive, "Largest load step.");
+    prm.declare_entry("Growth factor", "1.5", Double(1.0, 10.0),
+                      "Step growth after an easy step (at most 'Easy iterations' iterations).");
+    prm.declare_entry("Cut factor", "0.5", Double(0.01, 0.99), "Step reduction after a failure.");
+    prm.declare_entry("Easy iterations", "4", Integer(1, 1000),
+                      "A step converging in at most this many iterations is easy.");
+    prm.leave_subsection();
+  }
+
+  void LoadSteppingParameters::parse(ParameterHandler &prm)
+  {
+    prm.enter_subsection("Load stepping");
+    end_time        = prm.get_double("End time");
+    initial_step    = prm.get_double("Initial step");
+    min_step        = prm.get_double("Minimum step");
+    max_step        = prm.get_double("Maximum step");
+    growth_factor   = prm.get_double("Growth factor");
+    cut_factor      = prm.get_double("Cut factor");
+    easy_iterations = prm.get_integer("Easy iterations");
+    prm.leave_subsection();
+    if (!(min_step <= initial_step && initial_step <= max_step))
+      throw std::runtime_error("Load stepping: need Minimum step <= Initial step <= Maximum step");
+  }
+
+  void NewtonParameters::declare(ParameterHandler &prm)
+  {
+    prm.enter_subsection("Newton");
+    prm.declare_entry("Maximum iterations", "25", Integer(1, 10000),
+                      "Iterations before the load step is cut.");
+    prm.declare_entry("Residual tolerance", "1e-8", positive,
+                      "Converged when |residual| <= this * |internal force| (free dofs; the force "
+                      "scale is the largest seen so far) ...");
+    prm.declare_entry("Increment tolerance", "1e-8", positive,
+                      "... and |Newton correction| <= this * |displacement increment of the step|.");
+    prm.declare_entry("Line search", "true", Bool(),
+                      "Backtracking line search on the residual norm (needed with approximate "
+                      "tangents and softening).");
+    prm.declare_entry("Maximum line search steps", "6", Integer(1, 50),
+                      "Halvings of the step length before the last one is taken anyway.");
+    prm.leave_subsection();
+  }
+
+  void NewtonParameters::parse(ParameterHandler &prm)
+  {
+    prm.enter_subsection("Newton");
+    max_iterations      = prm.get_integer("Maximum iterations");
+    residual_tolerance  = prm.get_double("Residual tolerance");
+    increment_tolerance = prm.get_double("Increment tolerance");
+    line_search         = prm.get_bool("Line search");
+    max_line_search     = prm.get_integer("Maximum line search steps");
+    prm.leave_subsection();
+  }
+
+  void LinearSolverParameters::declare(ParameterHandler &prm)
+  {
+    prm.enter_subsection("Linear solver");
+    prm.declare_entry("Type", "CG", Selection("CG|GMRES|direct"),
+                      "CG (symmetric tangents) or GMRES, both with Trilinos ML AMG; direct: "
+                      "Amesos KLU (small problems).");
+    prm.declare_entry("Relative tolerance", "1e-10", positive, "Relative residual of the solve.");
+    prm.declare_entry("Maximum iterations", "2000", Integer(1, 1000000), "Krylov iterations.");
+    prm.leave_subsection();
+  }
+
+  void LinearSolverParameters::parse(ParameterHandler &prm)
+  {
+    prm.enter_subsection("Linear solver");
+    type               = prm.get("Type");
+    relative_tolerance = prm.get_double("Relative tolerance");
+    max_iterations     = prm.get_integer("Maximum iterations");
+    prm.leave_subsection();
+  }
+
+  void OutputParameters::declare(ParameterHandler &prm)
+  {
+    prm.enter_subsection("Output");
+    prm.declare_entry("Directory", "output", dealii::Patterns::Anything(),
+                      "Where solution.pvd, the VTU files, curve.csv and the checkpoint go.");
+    prm.declare_entry("VTU interval", "1", Integer(0, 100000),
+                      "Write fields every this many converged steps (and at the end); 0: never.");
+    prm.declare_entry("Checkpoint interval", "0", Integer(0, 100000),
+                      "Checkpoint every this many steps; 0: only at the end or when the run "
+                      "stops early.");
+    prm.declare_entry("Restart from", "", dealii::Patterns::Anything(),
+                      "A checkpoint directory (e.g. output/checkpoint) to continue from; empty: "
+                      "start at time 0. The mesh and boundary parameters must be the same.");
+    prm.leave_subsection();
+  }
+
+  void OutputParameters::parse(ParameterHandler &prm)
+  {
+    prm.enter_subsection("Output");
+    directory           = prm.get("Directory");
+    vtu_interval        = prm.get_integer("VTU interval");
+    checkpoint_interval = prm.get_integer("Checkpoint interval");
+    restart_from        = prm.get("Restart from");
+    prm.leave_subsection();
+  }
+
+  void Parameters::declare(ParameterHandler &prm)
+  {
+    prm.declare_entry("Dimension", "2", Integer(2, 3), "2 (plane strain) or 3.");
+    prm.declare_entry("Polynomial degree", "1", Integer(1, 2), "1: Q1 elements, 2: Q2 elements.");
+    MeshParameters::declare(prm);
+    BoundaryParameters::declare(prm);
+    MaterialParameters::declare(prm);
+    LoadSteppingParameters::declare(prm);
+    NewtonParameters::declare(prm);
+    LinearSolverParameters::declare(prm);
+    OutputParameters::declare(prm);
+  }
+
+  void Parameters::parse(ParameterHandler &prm)
+  {
+    dimension = prm.get_integer("Dimension");
+    degree    = prm.get_integer("Polynomial degree");
+    mesh.parse(prm);
+    boundary.parse(prm, dimension);
+    material.parse(prm);
+    stepping.parse(prm);
+    newton.parse(prm);
+    linear_solver.parse(prm);
+    output.parse(prm);
+  }
+
+  Parameters parameters_from_string(const std::string &prm_text)
+  {
+    ParameterHandler prm;
+    Parameters::declare(prm);
+    prm.parse_input_from_string(prm_text);
+    Parameters p;
+    p.parse(prm);
+    return p;
+  }
+} // namespace fe2dem::fem
