@@ -1,1 +1,4 @@
-# bench-A entry points (see docs/performance.md)
+# bench-A entry point (docs/performance.md); built with the project, run by hand or by
+# bench/run_peers.sh, never by ctest.
+add_executable(bench_a bench_a.cc)
+target_link_libraries(bench_a fe2dem_dem)

@@ -29,6 +29,26 @@ namespace fe2dem::dem
 
     std::size_t size() const { return touching.size(); }
 
+    /// Switches to the entries of effects e: history of modes kept stays, new modes start from
+    /// zero springs, dropped ones are discarded. A plastic history cannot be invented: returns
+    /// false (and changes nothing) if e adds plasticity.
+    bool adapt_to(const Effects &e)
+    {
+      if (e.plastic && !effects.plastic)
+        return false;
+      const std::size_t n = size();
+      if (!e.plastic)
+        delta_max.clear();
+      if (e.sliding != effects.sliding)
+        xi_t.assign(e.sliding ? n : 0, Vec3::Zero());
+      if (e.rolling != effects.rolling)
+        xi_r.assign(e.rolling ? n : 0, Vec3::Zero());
+      if (e.torsion != effects.torsion)
+        xi_o.assign(e.torsion ? n : 0, 0.0);
+      effects = e;
+      return true;
+    }
+
     /// True if a list made with effects e keeps the same history entries.
     bool same_entries(const Effects &e) const
     {

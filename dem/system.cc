@@ -255,8 +255,18 @@ namespace fe2dem::dem
     return s;
   }
 
-  void System::restore(const SystemState &s)
+  void System::restore(const SystemState &s_in, bool adapt_effects)
   {
+    SystemState adapted;
+    if (adapt_effects)
+    {
+      adapted = s_in;
+      for (std::size_t w = 0; w < std::min(adapted.neighbours.walls.size(), neighbours_.walls.size());
+           ++w)
+        adapted.neighbours.walls[w].history.adapt_to(neighbours_.walls[w].history.effects);
+      adapted.neighbours.pairs.history.adapt_to(neighbours_.pairs.history.effects);
+    }
+    const SystemState &s = adapt_effects ? adapted : s_in;
     if (s.particles.size() != particles_.size() || s.wall_position.size() != walls_.size())
       throw std::invalid_argument("the saved state has " + std::to_string(s.particles.size()) +
                                   " particles and " + std::to_string(s.wall_position.size()) +

@@ -85,7 +85,10 @@ namespace fe2dem::dem
 
     SystemState state() const;
     /// Continues exactly from a state saved with the same scene; throws on a size mismatch.
-    void restore(const SystemState &s);
+    /// With `adapt_effects`, a state saved with other effects is accepted: springs of
+    /// modes this scene adds start at zero, dropped ones are discarded; plasticity may be dropped,
+    /// not added.
+    void restore(const SystemState &s, bool adapt_effects = false);
 
     /// Steps between internal snapshots that a diverging run falls back to.
     std::uint64_t good_state_interval = 1000;

@@ -104,10 +104,24 @@ namespace
   }
 } // namespace
 
-TEST(Homogenisation, StaticStressEqualsWallForceOverArea)
+class StaticStress : public testing::TestWithParam<bool>
+{
+};
+
+// With frictionless walls the volume-averaged stress equals each wall's force over its area;
+// particle friction does not change that (wall friction would: it carries load, as in a silo).
+TEST_P(StaticStress, EqualsWallForceOverArea)
 {
   const double p = 2500;
-  System sys = compressed_packing(200, p, linear_law(k));
+  ContactParameters law = linear_law(k);
+  if (GetParam())
+    law.sliding = {0.2 * k, 1e-4, 0.5};
+  PackingScene scene = loose_packing(200, linear_law(k));
+  SimulationSettings s = settings(pair_tc() / 50);
+  s.background_damping = 2e-3;
+  s.background_spin_damping = 2e-3;
+  System sys(std::move(scene.particles), scene.box, scene.walls, law, s);
+  compress_to(sys, p, 200000);
   sys.evaluate_forces(true);
   const Observables o = observe(sys);
   ASSERT_LT(o.kinetic, 1e-6 * o.stored_normal) << "not static";
@@ -122,6 +136,8 @@ TEST(Homogenisation, StaticStressEqualsWallForceOverArea)
   EXPECT_GT(o.coordination, 3.0);
   EXPECT_GT(o.solid_fraction, 0.5);
 }
+
+INSTANTIATE_TEST_SUITE_P(ParticleFriction, StaticStress, testing::Bool());
 
 TEST(Restart, SavedAndLoadedStateContinuesBitIdentically)
 {

@@ -1,0 +1,320 @@
+#include "prm_dem.h"
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <stdexcept>
+
+namespace fe2dem::apps
+{
+  using dealii::ParameterHandler;
+  using dealii::Patterns::Anything;
+  using dealii::Patterns::Bool;
+  using dealii::Patterns::Double;
+  using dealii::Patterns::Integer;
+  using dealii::Patterns::List;
+  using dealii::Patterns::Selection;
+
+  namespace
+  {
+    const char *const kFaces[] = {"x-", "x+", "y-", "y+", "z-", "z+"};
+
+    dem::Vec3 parse_vector(const std::string &text)
+    {
+      std::stringstream s(text);
+      dem::Vec3 v;
+      char comma;
+      s >> v[0] >> comma >> v[1] >> comma >> v[2];
+      return v;
+    }
+
+    void declare_slider(ParameterHandler &prm, const std::string &mode, const char *what)
+    {
+      prm.declare_entry(mode + " stiffness", "0", Double(0),
+                        std::string("Spring stiffness of the ") + what + " slider [N/m].");
+      prm.declare_entry(mode + " viscosity", "0", Double(0),
+                        std::string("Viscosity of the ") + what + " slider [kg/s].");
+      prm.declare_entry(mode + " friction", "0", Double(0),
+                        std::string("Coulomb coefficient of the ") + what +
+                          " slider; 0 switches the mode off entirely (not evaluated).");
+    }
+
+    dem::SliderParameters parse_slider(ParameterHandler &prm, const std::string &mode)
+    {
+      return {prm.get_double(mode + " stiffness"), prm.get_double(mode + " viscosity"),
+              prm.get_double(mode + " friction")};
+    }
+  } // namespace
+
+  void declare_contact_parameters(ParameterHandler &prm)
+  {
+    prm.declare_entry("k1", "2.5e6", Double(0),
+                      "Plastic (virgin) loading stiffness [N/m]. k1 = k2 gives a linear spring.");
+    prm.declare_entry("k2", "5e6", Double(0),
+                      "Maximal elastic un/reloading stiffness k^_2 [N/m].");
+    prm.declare_entry("kc", "0", Double(0),
+                      "Adhesion stiffness [N/m]: the tensile branch -kc delta.");
+    prm.declare_entry("phi_f", "0.05", Double(0),
+                      "Plasticity depth: delta_max* = k2/(k2-k1) phi_f 2 R. 0: linear spring k2.");
+    prm.declare_entry("gamma", "0", Double(0), "Normal viscosity [kg/s]; 0: not evaluated.");
+    declare_slider(prm, "Sliding", "sliding (tangential)");
+    declare_slider(prm, "Rolling", "rolling");
+    declare_slider(prm, "Torsion", "torsion");
+  }
+
+  dem::ContactParameters parse_contact_parameters(ParameterHandler &prm)
+  {
+    dem::ContactParameters p;
+    p.k1 = prm.get_double("k1");
+    p.k2_max = prm.get_double("k2");
+    p.kc = prm.get_double("kc");
+    p.phi_f = prm.get_double("phi_f");
+    p.gamma = prm.get_double("gamma");
+    p.sliding = parse_slider(prm, "Sliding");
+    p.rolling = parse_slider(prm, "Rolling");
+    p.torsion = parse_slider(prm, "Torsion");
+    return p;
+  }
+
+  void declare_rve_parameters(ParameterHandler &prm)
+  {
+    prm.enter_subsection("Simulation");
+    prm.declare_entry("Time step", "0", Double(0),
+                      "Time step [s]. 0: Time step fraction times the shortest contact time tc. "
+                      "Above tc/10 the run is refused, above tc/50 it warns.");
+    prm.declare_entry("Time step fraction", "0.02", Double(0, 0.1),
+                      "Time step as a fraction of tc, used when Time step = 0.");
+    prm.declare_entry("Number of steps", "1000", Integer(0), "Steps to run (if End time = 0).");
+    prm.declare_entry("End time", "0", Double(0),
+                      "Simulated time [s] to reach; > 0 overrides Number of steps.");
+    prm.declare_entry("Output interval", "100", Integer(0),
+                      "Steps between rows of curve.csv (0: first and last only).");
+    prm.declare_entry("Snapshot interval", "0", Integer(0),
+                      "Steps between VTU particle snapshots for ParaView (0: none).");
+    prm.declare_entry("Neighbour skin", "0.2", Double(0.001),
+                      "Verlet-list skin in units of the smallest radius (speed knob, no effect "
+                      "on results).");
+    prm.declare_entry("Track energy", "true", Bool(),
+                      "Keep the energy ledger (dissipation per mechanism, balance residual); "
+                      "costs a measured force evaluation every step.");
+    prm.declare_entry("Gravity", "0, 0, 0", List(Double(), 3, 3), "Gravity vector [m/s^2].");
+    prm.declare_entry("Background damping", "0", Double(0),
+                      "gamma_b [kg/s]: force -gamma_b v on every particle.");
+    prm.declare_entry("Background rotational damping", "0", Double(0),
+                      "gamma_br [kg/s]: torque -gamma_br a^2 w on every particle.");
+    prm.declare_entry("Allow initial overlaps", "false", Bool(),
+                      "Accept particles that overlap at the start (e.g. a dense packing from a "
+                      "file); otherwise overlaps are an input error.");
+    prm.declare_entry("Restart file", "", Anything(),
+                      "HDF5 state (state_final.h5 of an earlier run of this scene) to continue "
+                      "from exactly; empty: start from the particles below.");
+    prm.declare_entry("Progress", "true", Bool(),
+                      "Print a progress line (steps/s, ETA) on stderr for long runs.");
+    prm.leave_subsection();
+
+    prm.enter_subsection("Particles");
+    prm.declare_entry("Source", "generate", Selection("generate|file"),
+                      "generate: a random loose packing; file: the CSV below.");
+    prm.declare_entry("File", "", Anything(),
+                      "CSV with header x,y,z,radius[,vx,vy,vz,wx,wy,wz] (SI units).");
+    prm.declare_entry("Density", "2000", Double(0), "Particle density [kg/m^3].");
+    prm.enter_subsection("Generate");
+    prm.declare_entry("Count", "200", Integer(1), "Number of spheres.");
+    prm.declare_entry("Mean radius", "5e-6", Double(0), "Mean of the Gaussian radii [m].");
+    prm.declare_entry("Radius standard deviation", "0.1", Double(0),
+                      "Standard deviation of the radii, relative to the mean.");
+    prm.declare_entry("Radius truncation", "2", Double(0),
+                      "Radii beyond mean +- this many standard deviations are redrawn.");
+    prm.declare_entry("Seed", "1", Integer(0), "Random seed.");
+    prm.declare_entry("Solid fraction", "0.3", Double(0, 0.4),
+                      "Target solid fraction: the box is scaled about its centre to reach it "
+                      "(0: use the box as given). Random placement jams near 0.35.");
+    prm.declare_entry("Initial speed", "0", Double(0),
+                      "Velocity components uniform in [-s, s] [m/s].");
+    prm.leave_subsection();
+    prm.leave_subsection();
+
+    prm.enter_subsection("Box");
+    prm.declare_entry("Lower corner", "0, 0, 0", List(Double(), 3, 3), "[m]");
+    prm.declare_entry("Upper corner", "1e-4, 1e-4, 1e-4", List(Double(), 3, 3), "[m]");
+    prm.leave_subsection();
+
+    prm.enter_subsection("Contact");
+    declare_contact_parameters(prm);
+    prm.leave_subsection();
+
+    prm.enter_subsection("Wall contact");
+    declare_contact_parameters(prm);
+    prm.leave_subsection();
+
+    prm.enter_subsection("Walls");
+    for (const char *face : kFaces)
+    {
+      prm.enter_subsection(face);
+      prm.declare_entry("Enabled", "true", Bool(), "A planar wall on this face of the box.");
+      prm.declare_entry("Control", "fixed", Selection("fixed|velocity|cosine|stress"),
+                        "Motion along its normal: fixed; velocity (constant inward speed); "
+                        "cosine (s(t) = amplitude (1 - cos(2 pi t/period))/2); stress (servo "
+                        "holding Target stress).");
+      prm.declare_entry("Velocity", "0", Double(), "Inward speed [m/s] (velocity control).");
+      prm.declare_entry("Amplitude", "0", Double(), "Inward displacement [m] (cosine control).");
+      prm.declare_entry("Period", "1e-6", Double(0), "Period [s] (cosine control).");
+      prm.declare_entry("Target stress", "0", Double(), "Compressive stress [Pa] (stress control).");
+      prm.declare_entry("Servo damping", "0", Double(0),
+                        "Servo dashpot [kg/s]; 0: automatic, stable for the wall's contacts.");
+      prm.declare_entry("Maximum speed", "0", Double(0),
+                        "Servo speed cap [m/s]; 0: 1 % of the mean radius per contact time.");
+      prm.declare_entry("Contact law", "walls", Selection("walls|particles|own"),
+                        "walls: the top-level Wall contact law; particles: the particle-particle "
+                        "law; own: the Contact subsection of this wall.");
+      prm.enter_subsection("Contact");
+      declare_contact_parameters(prm);
+      prm.leave_subsection();
+      prm.leave_subsection();
+    }
+    prm.leave_subsection();
+  }
+
+  RveScene parse_rve_parameters(ParameterHandler &prm)
+  {
+    RveScene s;
+    prm.enter_subsection("Simulation");
+    s.settings.time_step = prm.get_double("Time step");
+    s.time_step_fraction = prm.get_double("Time step fraction");
+    s.steps = prm.get_integer("Number of steps");
+    s.end_time = prm.get_double("End time");
+    s.plan.output_interval = prm.get_integer("Output interval");
+    s.plan.snapshot_interval = prm.get_integer("Snapshot interval");
+    s.skin_in_radii = prm.get_double("Neighbour skin");
+    s.settings.track_energy = prm.get_bool("Track energy");
+    s.settings.gravity = parse_vector(prm.get("Gravity"));
+    s.settings.background_damping = prm.get_double("Background damping");
+    s.settings.background_spin_damping = prm.get_double("Background rotational damping");
+    s.allow_overlaps = prm.get_bool("Allow initial overlaps");
+    s.restart_file = prm.get("Restart file");
+    s.plan.progress = prm.get_bool("Progress");
+    if (s.settings.time_step == 0 && s.time_step_fraction == 0)
+      throw std::invalid_argument(
+        "Simulation/Time step and Simulation/Time step fraction are both 0: set one of them");
+    prm.leave_subsection();
+
+    prm.enter_subsection("Particles");
+    s.generate = prm.get("Source") == "generate";
+    s.particle_file = prm.get("File");
+    s.density = prm.get_double("Density");
+    if (!s.generate && s.particle_file.empty())
+      throw std::invalid_argument("Particles/Source = file needs Particles/File");
+    prm.enter_subsection("Generate");
+    s.packing.count = prm.get_integer("Count");
+    s.packing.radii.mean = prm.get_double("Mean radius");
+    s.packing.radii.std = prm.get_double("Radius standard deviation") * s.packing.radii.mean;
+    s.packing.radii.truncation = prm.get_double("Radius truncation");
+    s.packing.seed = prm.get_integer("Seed");
+    s.packing.solid_fraction = prm.get_double("Solid fraction");
+    s.packing.initial_speed = prm.get_double("Initial speed");
+    s.packing.density = s.density;
+    prm.leave_subsection();
+    prm.leave_subsection();
+
+    prm.enter_subsection("Box");
+    s.box.lower = parse_vector(prm.get("Lower corner"));
+    s.box.upper = parse_vector(prm.get("Upper corner"));
+    prm.leave_subsection();
+    if (!((s.box.upper - s.box.lower).minCoeff() > 0))
+      throw std::invalid_argument("Box/Upper corner must exceed Box/Lower corner in x, y and z");
+
+    prm.enter_subsection("Contact");
+    s.contact = parse_contact_parameters(prm);
+    prm.leave_subsection();
+    prm.enter_subsection("Wall contact");
+    const dem::ContactParameters wall_law = parse_contact_parameters(prm);
+    prm.leave_subsection();
+
+    prm.enter_subsection("Walls");
+    for (int f = 0; f < 6; ++f)
+    {
+      prm.enter_subsection(kFaces[f]);
+      if (prm.get_bool("Enabled"))
+      {
+        dem::Wall w;
+        w.axis = f / 2;
+        w.side = f % 2 == 0 ? 1 : -1;
+        const std::string control = prm.get("Control");
+        w.programme.control = control == "fixed"      ? dem::WallControl::fixed
+                              : control == "velocity" ? dem::WallControl::velocity
+                              : control == "cosine"   ? dem::WallControl::cosine
+                                                      : dem::WallControl::stress;
+        w.programme.velocity = prm.get_double("Velocity");
+        w.programme.amplitude = prm.get_double("Amplitude");
+        w.programme.period = prm.get_double("Period");
+        w.programme.target_stress = prm.get_double("Target stress");
+        w.programme.servo_damping = prm.get_double("Servo damping");
+        w.programme.max_speed = prm.get_double("Maximum speed");
+        const std::string law = prm.get("Contact law");
+        prm.enter_subsection("Contact");
+        w.contact = law == "own" ? parse_contact_parameters(prm) : law == "walls" ? wall_law : s.contact;
+        prm.leave_subsection();
+        s.walls.push_back(w);
+      }
+      prm.leave_subsection();
+    }
+    prm.leave_subsection();
+    return s;
+  }
+
+  void read_parameters(ParameterHandler &prm, const std::string &file,
+                       const std::vector<std::string> &overrides)
+  {
+    if (!file.empty())
+    {
+      std::ifstream in(file);
+      if (!in)
+        throw std::runtime_error("cannot open the parameter file '" + file + "'");
+      // `include` lines name files relative to the including file: parse from its folder.
+      const std::filesystem::path cwd = std::filesystem::current_path();
+      const std::filesystem::path folder = std::filesystem::absolute(file).parent_path();
+      try
+      {
+        std::filesystem::current_path(folder);
+        prm.parse_input(in, file);
+        std::filesystem::current_path(cwd);
+      }
+      catch (const dealii::ExceptionBase &e)
+      {
+        std::filesystem::current_path(cwd);
+        std::ostringstream s;
+        e.print_info(s);
+        throw std::invalid_argument("in '" + file + "': " + s.str() +
+                                    " (run with --print-parameters for every valid name)");
+      }
+    }
+    for (const std::string &o : overrides)
+    {
+      const auto eq = o.find('=');
+      if (eq == std::string::npos)
+        throw std::invalid_argument("--set '" + o + "': expected \"Section/Name=value\"");
+      std::string path = o.substr(0, eq);
+      const std::string value = o.substr(eq + 1);
+      int depth = 0;
+      std::size_t slash;
+      try
+      {
+        while ((slash = path.find('/')) != std::string::npos)
+        {
+          prm.enter_subsection(path.substr(0, slash));
+          path = path.substr(slash + 1);
+          ++depth;
+        }
+        prm.set(path, value);
+      }
+      catch (const dealii::ExceptionBase &e)
+      {
+        std::ostringstream s;
+        e.print_info(s);
+        throw std::invalid_argument("--set '" + o + "': " + s.str());
+      }
+      for (; depth > 0; --depth)
+        prm.leave_subsection();
+    }
+  }
+} // namespace fe2dem::apps

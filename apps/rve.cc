@@ -1,0 +1,147 @@
+// `fe2dem rve SCENE.prm`: a standalone DEM run (a representative volume between walls).
+#include "prm_dem.h"
+#include "subcommands.h"
+
+#include "dem/io/particles_csv.h"
+#include "dem/io/state_file.h"
+#include "dem/runner.h"
+
+#include <cmath>
+#include <cstring>
+#include <filesystem>
+#include <iostream>
+#include <sstream>
+
+namespace fe2dem::apps
+{
+  namespace
+  {
+    const char *const kUsage =
+      "usage: fe2dem rve SCENE.prm [--set \"Section/Name=value\"]... [--output DIR]\n"
+      "       fe2dem rve --print-parameters\n"
+      "Runs a DEM scene; writes curve.csv, particles_final.csv, state_final.h5 and (with a\n"
+      "Snapshot interval) particles.pvd + VTU files to DIR (default: output/rve).\n";
+
+    dem::Particles make_particles(RveScene &scene)
+    {
+      if (!scene.generate)
+        return dem::io::read_particles_csv(scene.particle_file, scene.density);
+      return dem::generate_random_packing(scene.packing, scene.box);
+    }
+
+    /// Places every wall on its face of the (possibly resized) box.
+    void place_walls(RveScene &scene)
+    {
+      for (dem::Wall &w : scene.walls)
+        w.position = w.start_position = w.side > 0 ? scene.box.lower[w.axis] : scene.box.upper[w.axis];
+    }
+
+    void check_no_overlaps(const dem::System &system)
+    {
+      const auto &pairs = system.neighbours().pairs;
+      for (std::size_t c = 0; c < pairs.size(); ++c)
+        if (pairs.history.touching[c])
+        {
+          const auto &P = system.particles();
+          const auto i = pairs.i[c], j = pairs.j[c];
+          const double overlap = P.radius[i] + P.radius[j] - (P.position[i] - P.position[j]).norm();
+          std::ostringstream s;
+          s << "particles " << i << " and " << j << " overlap by " << overlap << " m ("
+            << 100 * overlap / std::min(P.radius[i], P.radius[j])
+            << " % of the smaller radius) at the start; fix the particle file, or set "
+               "Simulation/Allow initial overlaps = true if the packing is meant to be dense";
+          throw std::invalid_argument(s.str());
+        }
+    }
+
+    double time_step(const RveScene &scene, const dem::Particles &P)
+    {
+      if (scene.settings.time_step > 0)
+        return scene.settings.time_step;
+      return scene.time_step_fraction * dem::shortest_contact_time(P, scene.contact, scene.walls).tc;
+    }
+  } // namespace
+
+  int rve_main(int argc, char **argv)
+  {
+    dealii::ParameterHandler prm;
+    declare_rve_parameters(prm);
+    std::string file, output = "output/rve";
+    std::vector<std::string> overrides;
+    for (int a = 1; a < argc; ++a)
+    {
+      const std::string arg = argv[a];
+      if (arg == "--print-parameters")
+      {
+        prm.print_parameters(std::cout, dealii::ParameterHandler::PRM);
+        return 0;
+      }
+      if (arg == "--help" || arg == "-h")
+      {
+        std::cout << kUsage;
+        return 0;
+      }
+      if ((arg == "--set" || arg == "--output") && a + 1 < argc)
+        (arg == "--set" ? (void)overrides.push_back(argv[++a]) : (void)(output = argv[++a]));
+      else if (arg.rfind("--", 0) == 0 || !file.empty())
+      {
+        std::cerr << "fe2dem rve: unexpected argument '" << arg << "'\n" << kUsage;
+        return 2;
+      }
+      else
+        file = arg;
+    }
+    if (file.empty() && overrides.empty())
+    {
+      std::cerr << kUsage;
+      return 2;
+    }
+    read_parameters(prm, file, overrides);
+    RveScene scene = parse_rve_parameters(prm);
+    // data files named in the scene are relative to the scene file
+    const std::filesystem::path folder =
+      file.empty() ? std::filesystem::current_path() : std::filesystem::absolute(file).parent_path();
+    for (std::string *path : {&scene.particle_file, &scene.restart_file})
+      if (!path->empty() && std::filesystem::path(*path).is_relative())
+        *path = (folder / *path).string();
+
+    dem::Particles particles = make_particles(scene);
+    place_walls(scene);
+    scene.settings.time_step = time_step(scene, particles);
+    scene.settings.skin = scene.skin_in_radii * particles.min_radius();
+    dem::System system(std::move(particles), scene.box, scene.walls, scene.contact, scene.settings);
+    if (!system.time_step_warning().empty())
+      std::cerr << "fe2dem rve: " << system.time_step_warning() << '\n';
+
+    std::filesystem::create_directories(output);
+    scene.plan.output_dir = output;
+    if (!scene.restart_file.empty())
+    {
+      system.restore(dem::io::load_state(scene.restart_file));
+      scene.plan.continued = std::filesystem::exists(output + "/curve.csv");
+    }
+    else if (!scene.allow_overlaps)
+      check_no_overlaps(system);
+
+    const double dt = system.settings().time_step;
+    scene.plan.steps =
+      scene.end_time > 0
+        ? std::uint64_t(std::max(0.0, std::ceil((scene.end_time - system.time()) / dt - 1e-9)))
+        : scene.steps;
+    std::cerr << "fe2dem rve: " << system.particles().size() << " particles, "
+              << system.walls().size() << " walls, dt = " << dt << " s = tc/"
+              << system.contact_time().tc / dt << " (tc = " << system.contact_time().tc
+              << " s), " << scene.plan.steps << " steps -> " << output << '\n';
+    try
+    {
+      dem::run(system, scene.plan);
+    }
+    catch (const dem::SimulationDiverged &e)
+    {
+      std::cerr << "fe2dem rve: error: " << e.what() << "; the last good state is in " << output
+                << "/state_last_good.h5\n";
+      return 3;
+    }
+    return 0;
+  }
+} // namespace fe2dem::apps

@@ -1,0 +1,227 @@
+// bench-A (../shared/spec/bench-A.md): throughput of the DEM engine on a dense packing of 1728
+// spheres between six walls. Prepares the dense state once (cached as HDF5), then times windows
+// of steps from it for several effect sets. A benchmark, not a test: it prints figures.
+//
+//   bench_a [--steps N] [--repeats R] [--state FILE] [--variants full,normal,rt,rt0,linear]
+#include "dem/generate.h"
+#include "dem/io/state_file.h"
+#include "dem/observables.h"
+#include "dem/system.h"
+
+#include <sys/resource.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <cstring>
+#include <filesystem>
+#include <map>
+#include <sstream>
+#include <string>
+#include <vector>
+
+using namespace fe2dem::dem;
+
+namespace
+{
+  constexpr double kDt = 5e-10;
+  constexpr double kDenseSide = 1.15e-4;
+
+  /// The bench-A law; `variant` selects the effect set timed.
+  ContactParameters law(const std::string &variant)
+  {
+    ContactParameters p;
+    p.k1 = 250;
+    p.k2_max = 500;
+    p.kc = 100;
+    p.phi_f = 0.05;
+    p.gamma = 5e-7;
+    p.sliding = {100, 1e-7, 1.0};
+    p.rolling = {50, 0, 0};
+    p.torsion = {50, 0, 0};
+    if (variant == "normal")
+      p.sliding.mu = 0;
+    if (variant == "rt")
+      p.rolling.mu = p.torsion.mu = 0.1;
+    if (variant == "linear") // the peers' law: linear spring-dashpot + sliding friction
+    {
+      p.k1 = p.k2_max;
+      p.kc = 0;
+      p.phi_f = 0;
+    }
+    return p; // "full" and "rt0" (rolling/torsion springs present, mu = 0)
+  }
+
+  std::vector<Wall> walls(const ContactParameters &p, const Box &box)
+  {
+    std::vector<Wall> w;
+    for (int axis = 0; axis < 3; ++axis)
+      for (int side : {1, -1})
+      {
+        Wall wall;
+        wall.axis = axis;
+        wall.side = side;
+        wall.contact = p;
+        wall.position = wall.start_position = side > 0 ? box.lower[axis] : box.upper[axis];
+        w.push_back(wall);
+      }
+    return w;
+  }
+
+  Box loose_box()
+  {
+    Box box;
+    box.upper = Vec3::Constant(1.45e-4);
+    return box;
+  }
+
+  Particles loose_particles(Box &box)
+  {
+    PackingSpec spec;
+    spec.count = 1728;
+    spec.radii = {5e-6, 5e-7, 2};
+    spec.density = 2000;
+    spec.seed = 2024;
+    spec.solid_fraction = 0.30;
+    spec.initial_speed = 1e-3;
+    return generate_random_packing(spec, box);
+  }
+
+  /// Loose packing compressed isotropically by the six walls (cosine programme) to the dense
+  /// side, then held with background damping until nearly static.
+  SystemState prepare(const std::string &path)
+  {
+    Box box = loose_box();
+    Particles P = loose_particles(box);
+    const ContactParameters p = law("full");
+    std::vector<Wall> w = walls(p, box);
+    const double travel = 0.5 * ((box.upper - box.lower)[0] - kDenseSide);
+    const double compression_time = 5e-5;
+    for (Wall &wall : w)
+    {
+      wall.programme.control = WallControl::cosine;
+      wall.programme.amplitude = travel;
+      wall.programme.period = 2 * compression_time;
+    }
+    SimulationSettings s;
+    s.time_step = kDt;
+    s.background_damping = 5e-7;
+    s.background_spin_damping = 2e-6;
+    System system(std::move(P), box, w, p, s);
+    std::fprintf(stderr, "bench-A: preparing the dense state (%zu particles)...\n",
+                 system.particles().size());
+    const auto steps = std::uint64_t(compression_time / kDt);
+    for (std::uint64_t n = 0; n < steps; ++n)
+      system.step(false);
+    for (Wall &wall : system.walls())
+      wall.programme.control = WallControl::fixed;
+    for (std::uint64_t n = 0; n < 100000; ++n)
+    {
+      const bool check = n % 5000 == 4999;
+      system.step(check);
+      if (check)
+      {
+        const Observables o = observe(system);
+        std::fprintf(stderr, "  hold %6llu: kinetic/stored %.2e, C %.2f, wall contacts %zu\n",
+                     (unsigned long long)n + 1, (o.kinetic + o.rotational) / o.stored_normal,
+                     2.0 * o.contacts / system.particles().size(), o.wall_contacts);
+        if (o.kinetic + o.rotational < 1e-4 * o.stored_normal)
+          break;
+      }
+    }
+    io::save_state(path, system.state());
+    return system.state();
+  }
+
+  struct Timing
+  {
+    double seconds, contacts, wall_contacts, pairs_listed;
+  };
+
+  std::size_t touching(const ContactHistory &h)
+  {
+    return std::size_t(std::count(h.touching.begin(), h.touching.end(), 1));
+  }
+
+  Timing time_window(const SystemState &dense, const std::string &variant, std::uint64_t steps)
+  {
+    Box box = loose_box();
+    Particles P = loose_particles(box); // same radii and order as the saved state
+    const ContactParameters p = law(variant);
+    SimulationSettings s;
+    s.time_step = kDt;
+    System system(std::move(P), box, walls(p, box), p, s);
+    system.restore(dense, /*adapt_effects=*/true);
+    for (Wall &w : system.walls())
+      w.programme.control = WallControl::fixed;
+    double contacts = 0, wall_contacts = 0;
+    auto sample = [&]() {
+      contacts += double(touching(system.neighbours().pairs.history));
+      for (const WallList &l : system.neighbours().walls)
+        wall_contacts += double(touching(l.history));
+    };
+    sample();
+    const auto start = std::chrono::steady_clock::now();
+    for (std::uint64_t n = 0; n < steps; ++n)
+      system.step(false);
+    const double seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    sample();
+    return {seconds, contacts / 2, wall_contacts / 2, double(system.neighbours().pairs.size())};
+  }
+} // namespace
+
+int main(int argc, char **argv)
+{
+  std::uint64_t steps = 20000;
+  int repeats = 3;
+  std::string state_path = "bench_a_dense.h5";
+  std::string variants = "full,normal,rt0,rt,linear";
+  for (int a = 1; a + 1 < argc; a += 2)
+  {
+    const std::string arg = argv[a];
+    if (arg == "--steps")
+      steps = std::stoull(argv[a + 1]);
+    else if (arg == "--repeats")
+      repeats = std::stoi(argv[a + 1]);
+    else if (arg == "--state")
+      state_path = argv[a + 1];
+    else if (arg == "--variants")
+      variants = argv[a + 1];
+    else
+    {
+      std::fprintf(stderr, "unknown option %s\n", argv[a]);
+      return 2;
+    }
+  }
+  const SystemState dense =
+    std::filesystem::exists(state_path) ? io::load_state(state_path) : prepare(state_path);
+
+  std::vector<std::string> names;
+  std::stringstream list(variants);
+  for (std::string v; std::getline(list, v, ',');)
+    names.push_back(v);
+  // Interleave the variants so that machine noise hits them alike; report medians.
+  std::map<std::string, std::vector<Timing>> timings;
+  for (int r = 0; r < repeats; ++r)
+    for (const std::string &v : names)
+      timings[v].push_back(time_window(dense, v, steps));
+
+  struct rusage usage;
+  getrusage(RUSAGE_SELF, &usage);
+  std::printf("bench-A: %zu particles, %llu steps per window, %d repeats (median), peak RSS %.0f MB\n",
+              dense.particles.size(), (unsigned long long)steps, repeats, usage.ru_maxrss / 1024.0);
+  std::printf("%-8s %10s %14s %12s %10s %10s %12s\n", "variant", "steps/s", "particle-st/s",
+              "ns/contact", "contacts", "wall-c", "listed pairs");
+  for (const std::string &v : names)
+  {
+    auto t = timings[v];
+    std::sort(t.begin(), t.end(), [](const Timing &a, const Timing &b) { return a.seconds < b.seconds; });
+    const Timing &m = t[t.size() / 2];
+    const double rate = double(steps) / m.seconds;
+    std::printf("%-8s %10.0f %14.3e %12.1f %10.0f %10.0f %12.0f\n", v.c_str(), rate,
+                rate * double(dense.particles.size()), 1e9 / rate / (m.contacts + m.wall_contacts),
+                m.contacts, m.wall_contacts, m.pairs_listed);
+  }
+  return 0;
+}
