@@ -68,7 +68,7 @@ namespace fe2dem::dem
     if (tc.tc == 0)
       return {};
     std::ostringstream s;
-    s << "time step " << dt << " s is " << tc.tc / dt << " times below the shortest contact time tc = "
+    s << "time step " << dt << " s = tc/" << tc.tc / dt << ", with the shortest contact time tc = "
       << tc.tc << " s (" << tc.limited << ")";
     if (dt > tc.tc / 10)
     {

@@ -1,0 +1,42 @@
+# End-to-end tests of the fe2dem command: examples run, restart is exact, bad input fails
+# clearly (non-zero exit and a message naming the cause).
+set(FE2DEM $<TARGET_FILE:fe2dem>)
+set(EX ${PROJECT_SOURCE_DIR}/examples/rve)
+set(HERE ${CMAKE_CURRENT_SOURCE_DIR})
+set(ERR ${HERE}/expect_error.sh)
+
+add_test(NAME cli.rve.print_parameters COMMAND ${FE2DEM} rve --print-parameters)
+set_tests_properties(cli.rve.print_parameters PROPERTIES
+  PASS_REGULAR_EXPRESSION "Time step fraction.*Servo damping")
+
+foreach(example two_particle_collision wall_impact)
+  add_test(NAME cli.rve.example.${example}
+           COMMAND ${FE2DEM} rve ${EX}/${example}.prm --output ${CMAKE_CURRENT_BINARY_DIR}/${example})
+endforeach()
+add_test(NAME cli.rve.example.random_packing_short
+         COMMAND ${FE2DEM} rve ${EX}/random_packing.prm --set "Simulation/Number of steps=2000"
+                 --output ${CMAKE_CURRENT_BINARY_DIR}/random_packing)
+
+add_test(NAME cli.rve.restart_continues_exactly
+         COMMAND ${HERE}/restart_continues.sh ${FE2DEM} ${EX}/random_packing.prm
+                 ${CMAKE_CURRENT_BINARY_DIR}/restart)
+
+add_test(NAME cli.rve.error.unknown_parameter
+         COMMAND ${ERR} "Time stepp" ${FE2DEM} rve ${EX}/random_packing.prm
+                 --set "Simulation/Time stepp=1")
+add_test(NAME cli.rve.error.out_of_range
+         COMMAND ${ERR} "Time step fraction" ${FE2DEM} rve ${EX}/random_packing.prm
+                 --set "Simulation/Time step fraction=0.5")
+add_test(NAME cli.rve.error.unstable_time_step
+         COMMAND ${ERR} "tc/10" ${FE2DEM} rve ${EX}/random_packing.prm
+                 --set "Simulation/Time step=1e-10")
+add_test(NAME cli.rve.error.overlapping_particles
+         COMMAND ${ERR} "particles 0 and 1 overlap.*Allow initial overlaps" ${FE2DEM} rve
+                 ${EX}/two_particle_collision.prm --set "Particles/File=${HERE}/overlapping.csv")
+add_test(NAME cli.rve.error.corrupt_restart
+         COMMAND ${ERR} "not_a_state.h5" ${FE2DEM} rve ${EX}/random_packing.prm
+                 --set "Simulation/Restart file=${HERE}/not_a_state.h5")
+add_test(NAME cli.rve.error.missing_particle_file
+         COMMAND ${ERR} "no_such.csv" ${FE2DEM} rve ${EX}/two_particle_collision.prm
+                 --set "Particles/File=no_such.csv")
+add_test(NAME cli.unknown_subcommand COMMAND ${ERR} "unknown subcommand" ${FE2DEM} frobnicate)
