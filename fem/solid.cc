@@ -346,7 +346,10 @@ namespace fe2dem::fem
     {
       reason = "linear solver (" + ls.type + ") failed after " +
                std::to_string(control.last_step()) + " iterations (residual " +
-               std::to_string(control.last_value()) + "); try Linear solver/Type = GMRES";
+               std::to_string(control.last_value()) + ")" +
+               (ls.type == "CG" ? "; a softening tangent is not positive definite: try "
+                                  "Linear solver/Type = GMRES" :
+                                  "; try Linear solver/Type = direct or more iterations");
       return false;
     }
     return true;

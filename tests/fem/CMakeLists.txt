@@ -8,8 +8,10 @@ add_executable(fem_tests
   newton_test.cc
   parallel_test.cc
   restart_test.cc
+  load_stepping_test.cc
   bad_input_test.cc)
 target_link_libraries(fem_tests fe2dem_fem GTest::gtest)
+target_compile_definitions(fem_tests PRIVATE FE2DEM_FEM_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
 deal_ii_setup_target(fem_tests)
 
 # Serial tests (the Parallel suite needs 2 ranks and runs below).

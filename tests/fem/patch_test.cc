@@ -43,7 +43,7 @@ namespace
   }
 
   template <int dim>
-  void expect_exact(const Parameters &parameters)
+  void expect_exact(const Parameters &parameters, const double section = dim == 2 ? 0.2 : 0.04)
   {
     Solid<dim> solid(parameters, MPI_COMM_WORLD, fe2dem::fem::testing::quiet());
     ASSERT_TRUE(solid.run().completed);
@@ -67,8 +67,7 @@ namespace
     EXPECT_LT(worst, 1e-9 * sigma) << "stress error at the quadrature points";
 
     // The reaction on the symmetry plane x = 0 balances the applied force.
-    const double area = dim == 2 ? 0.2 : 0.2 * 0.2;
-    EXPECT_NEAR(solid.boundary_results()[0].force[0], -sigma * area, 1e-9 * sigma * area);
+    EXPECT_NEAR(solid.boundary_results()[0].force[0], -sigma * section, 1e-9 * sigma * section);
   }
 
   const std::string traction = " set Traction = 1: 1 0: 0 0, 1 1e6";
@@ -92,4 +91,18 @@ TEST(PatchTest, DisplacementQ1In2D)
 TEST(PatchTest, DisplacementQ2In3D)
 {
   expect_exact<3>(fe2dem::fem::testing::job(bar_job(3, 2, displacement(3))));
+}
+
+TEST(PatchTest, GmshMeshQ1In2D)
+{
+  // [0,2]x[0,1] in two skewed quads; physical tags: x=0: 10, x=2: 11, y=0: 12.
+  auto parameters = fe2dem::fem::testing::job(
+    "set Dimension = 2\nsubsection Mesh\n set Type = gmsh\n set File = " FE2DEM_FEM_TEST_DATA
+    "/two_quads.msh\n set Global refinements = 2\nend\n"
+    "subsection Boundary conditions\n set Symmetry = 10: x; 12: y\n"
+    " set Traction = 11: 1 0: 0 0, 1 1e6\nend\n"
+    "subsection Material\n set Young's modulus = 2e9\n set Poisson's ratio = 0.3\nend\n"
+    "subsection Load stepping\n set Initial step = 1\n set Maximum step = 1\nend\n"
+    "subsection Linear solver\n set Relative tolerance = 1e-13\nend\n");
+  expect_exact<2>(parameters, 1.0);
 }
