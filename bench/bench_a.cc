@@ -2,7 +2,12 @@
 // spheres between six walls. Prepares the dense state once (cached as HDF5), then times windows
 // of steps from it for several effect sets. A benchmark, not a test: it prints figures.
 //
-//   bench_a [--steps N] [--repeats R] [--state FILE] [--variants full,normal,rt,rt0,linear]
+//   bench_a [--steps N] [--repeats R] [--state FILE] [--skin S]
+//           [--variants full,normal,rt,rt0,linear,energy]
+// Variants: full = Luding + viscosity + sliding friction (the bench-A law); normal = without
+// friction; rt0 = rolling/torsion springs given but mu_r = mu_o = 0; rt = mu_r = mu_o = 0.1;
+// linear = the peers' linear spring-dashpot + sliding; energy = full with the energy ledger.
+// S: neighbour skin in units of the smallest radius (default 0.1).
 #include "dem/generate.h"
 #include "dem/io/state_file.h"
 #include "dem/observables.h"
@@ -143,13 +148,16 @@ namespace
     return std::size_t(std::count(h.touching.begin(), h.touching.end(), 1));
   }
 
-  Timing time_window(const SystemState &dense, const std::string &variant, std::uint64_t steps)
+  Timing time_window(const SystemState &dense, const std::string &variant, std::uint64_t steps,
+                     double skin)
   {
     Box box = loose_box();
     Particles P = loose_particles(box); // same radii and order as the saved state
     const ContactParameters p = law(variant);
     SimulationSettings s;
     s.time_step = kDt;
+    s.skin = skin * P.min_radius();
+    s.track_energy = variant == "energy";
     System system(std::move(P), box, walls(p, box), p, s);
     system.restore(dense, /*adapt_effects=*/true);
     for (Wall &w : system.walls())
@@ -176,7 +184,8 @@ int main(int argc, char **argv)
   std::uint64_t steps = 20000;
   int repeats = 3;
   std::string state_path = "bench_a_dense.h5";
-  std::string variants = "full,normal,rt0,rt,linear";
+  std::string variants = "full,normal,rt0,rt,linear,energy";
+  double skin = 0.1;
   for (int a = 1; a + 1 < argc; a += 2)
   {
     const std::string arg = argv[a];
@@ -188,6 +197,8 @@ int main(int argc, char **argv)
       state_path = argv[a + 1];
     else if (arg == "--variants")
       variants = argv[a + 1];
+    else if (arg == "--skin")
+      skin = std::stod(argv[a + 1]);
     else
     {
       std::fprintf(stderr, "unknown option %s\n", argv[a]);
@@ -205,12 +216,14 @@ int main(int argc, char **argv)
   std::map<std::string, std::vector<Timing>> timings;
   for (int r = 0; r < repeats; ++r)
     for (const std::string &v : names)
-      timings[v].push_back(time_window(dense, v, steps));
+      timings[v].push_back(time_window(dense, v, steps, skin));
 
   struct rusage usage;
   getrusage(RUSAGE_SELF, &usage);
-  std::printf("bench-A: %zu particles, %llu steps per window, %d repeats (median), peak RSS %.0f MB\n",
-              dense.particles.size(), (unsigned long long)steps, repeats, usage.ru_maxrss / 1024.0);
+  std::printf("bench-A: %zu particles, %llu steps per window, %d repeats (median), skin %.2f a_min, "
+              "peak RSS %.0f MB\n",
+              dense.particles.size(), (unsigned long long)steps, repeats, skin,
+              usage.ru_maxrss / 1024.0);
   std::printf("%-8s %10s %14s %12s %10s %10s %12s\n", "variant", "steps/s", "particle-st/s",
               "ns/contact", "contacts", "wall-c", "listed pairs");
   for (const std::string &v : names)

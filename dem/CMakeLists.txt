@@ -12,6 +12,12 @@ add_library(fe2dem_dem
   system.cc
   wall_kernels.cc
   walls.cc
+  protocols/damage.cc
+  protocols/healing.cc
+  protocols/relaxation.cc
+  protocols/sintering.cc
+  protocols/stage.cc
+  protocols/uniaxial.cc
   io/curve_writer.cc
   io/hdf5_file.cc
   io/particles_csv.cc

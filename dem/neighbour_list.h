@@ -47,6 +47,8 @@ namespace fe2dem::dem
     }
 
     double skin() const { return skin_; }
+    /// A new skin takes effect with the next build (callers rebuild at once).
+    void set_skin(double skin) { skin_ = skin; }
 
     PairList pairs;
     std::vector<WallList> walls;

@@ -87,6 +87,18 @@ namespace fe2dem::dem
     dt_warning_ = check_time_step(settings_.time_step, contact_time_);
   }
 
+  void System::set_wall_adhesion(std::size_t w, double kc)
+  {
+    Wall &wall = walls_.at(w);
+    if (kc > 0 && !wall.contact.plastic())
+      throw std::invalid_argument("adhesion on wall " + wall.name() +
+                                  " needs its plastic normal law (k1 < k2 and phi_f > 0)");
+    wall.contact.kc = kc;
+    wall.contact.check(("wall " + wall.name()).c_str());
+    contact_time_ = shortest_contact_time(particles_, pair_contact_, walls_);
+    dt_warning_ = check_time_step(settings_.time_step, contact_time_);
+  }
+
   void System::evaluate_forces(bool measure)
   {
     compute_forces(0.0, measure);
@@ -255,50 +267,51 @@ namespace fe2dem::dem
     return s;
   }
 
-  void System::restore(const SystemState &s_in, bool adapt_effects)
+  void System::restore(const SystemState &saved, bool adapt_effects)
   {
-    SystemState adapted;
-    if (adapt_effects)
-    {
-      adapted = s_in;
-      for (std::size_t w = 0; w < std::min(adapted.neighbours.walls.size(), neighbours_.walls.size());
-           ++w)
-        adapted.neighbours.walls[w].history.adapt_to(neighbours_.walls[w].history.effects);
-      adapted.neighbours.pairs.history.adapt_to(neighbours_.pairs.history.effects);
-    }
-    const SystemState &s = adapt_effects ? adapted : s_in;
-    if (s.particles.size() != particles_.size() || s.wall_position.size() != walls_.size())
-      throw std::invalid_argument("the saved state has " + std::to_string(s.particles.size()) +
-                                  " particles and " + std::to_string(s.wall_position.size()) +
+    if (saved.particles.size() != particles_.size() || saved.wall_position.size() != walls_.size())
+      throw std::invalid_argument("the saved state has " + std::to_string(saved.particles.size()) +
+                                  " particles and " + std::to_string(saved.wall_position.size()) +
                                   " walls, the scene " + std::to_string(particles_.size()) +
                                   " and " + std::to_string(walls_.size()));
-    particles_ = s.particles;
+    NeighbourList lists = saved.neighbours;
+    // This scene's effects decide the history entries; a state made with other ones is only
+    // accepted when asked to adapt (and plasticity cannot be added).
+    bool same = true;
+    auto take_effects = [&](ContactHistory &h, const ContactHistory &own) {
+      if (adapt_effects && !h.same_entries(own.effects))
+        h.adapt_to(own.effects);
+      same = same && h.same_entries(own.effects);
+      h.effects = own.effects;
+    };
+    take_effects(lists.pairs.history, neighbours_.pairs.history);
     for (std::size_t w = 0; w < walls_.size(); ++w)
-    {
-      walls_[w].position = s.wall_position[w];
-      walls_[w].start_position = s.wall_start_position[w];
-      walls_[w].start_time = s.wall_start_time[w];
-      walls_[w].velocity = s.wall_velocity[w];
-      walls_[w].normal_force = s.wall_normal_force[w];
-    }
-    // A state saved by a scene with other history-carrying effects cannot be continued here.
-    bool same = s.neighbours.pairs.history.same_entries(neighbours_.pairs.history.effects) &&
-                s.neighbours.walls.size() == neighbours_.walls.size();
-    for (std::size_t w = 0; same && w < neighbours_.walls.size(); ++w)
-      same = s.neighbours.walls[w].history.same_entries(neighbours_.walls[w].history.effects);
+      take_effects(lists.walls[w].history, neighbours_.walls[w].history);
     if (!same)
       throw std::invalid_argument(
         "the saved state was made with other contact effects (plasticity or friction modes) "
         "than the scene; continue it with the scene that made it");
-    const NeighbourList own = neighbours_;
-    neighbours_ = s.neighbours;
-    neighbours_.pairs.history.effects = own.pairs.history.effects;
-    for (std::size_t w = 0; w < neighbours_.walls.size(); ++w)
-      neighbours_.walls[w].history.effects = own.walls[w].history.effects;
-    ledger_ = s.ledger;
-    time_ = s.time;
-    step_ = s.step;
-    broken_ = s.broken_contacts;
+
+    particles_ = saved.particles;
+    for (std::size_t w = 0; w < walls_.size(); ++w)
+    {
+      walls_[w].position = saved.wall_position[w];
+      walls_[w].start_position = saved.wall_start_position[w];
+      walls_[w].start_time = saved.wall_start_time[w];
+      walls_[w].velocity = saved.wall_velocity[w];
+      walls_[w].normal_force = saved.wall_normal_force[w];
+    }
+    neighbours_ = std::move(lists);
+    // The skin is this scene's setting (a speed knob: results do not depend on it).
+    if (neighbours_.skin() != settings_.skin)
+    {
+      neighbours_.set_skin(settings_.skin);
+      neighbours_.build(particles_, walls_);
+    }
+    ledger_ = saved.ledger;
+    time_ = saved.time;
+    step_ = saved.step;
+    broken_ = saved.broken_contacts;
     contacts_of_.assign(particles_.size(), 0);
   }
 } // namespace fe2dem::dem

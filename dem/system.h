@@ -79,6 +79,9 @@ namespace fe2dem::dem
     /// Changes the particle-particle adhesion kc of all contacts, existing and new (healing);
     /// the history is kept. Effects stay those chosen at construction.
     void set_pair_adhesion(double kc);
+    /// Changes the adhesion kc of wall w (e.g. the loading walls that pull the end layers in
+    /// tension) for its existing and new contacts; the time-step check is redone.
+    void set_wall_adhesion(std::size_t w, double kc);
 
     /// Re-evaluates forces (without advancing springs), e.g. after a change of parameters.
     void evaluate_forces(bool measure);
@@ -88,7 +91,7 @@ namespace fe2dem::dem
     /// With `adapt_effects`, a state saved with other effects is accepted: springs of
     /// modes this scene adds start at zero, dropped ones are discarded; plasticity may be dropped,
     /// not added.
-    void restore(const SystemState &s, bool adapt_effects = false);
+    void restore(const SystemState &saved, bool adapt_effects = false);
 
     /// Steps between internal snapshots that a diverging run falls back to.
     std::uint64_t good_state_interval = 1000;

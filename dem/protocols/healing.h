@@ -1,0 +1,60 @@
+#pragma once
+// Stage 5 of the study: healing. At a trigger (axial strain, time in the stage, or a damage
+// indicator passing a level) the adhesion kc of all particle contacts, existing and new, changes
+// to a new value, either at once (the paper) or ramped linearly over a time span. The contact
+// history (delta_max, springs) is kept: set_pair_adhesion only changes the parameter.
+#include "damage.h"
+
+#include <string>
+#include <vector>
+
+namespace fe2dem::dem::protocols
+{
+  enum class HealingTrigger
+  {
+    strain,         ///< |axial strain| >= at (compression or tension alike)
+    time,           ///< time since the loading stage started >= at [s]
+    stiffness_loss, ///< DamageMonitor::stiffness_loss() >= at (e.g. 0.5: tangent at C1/2)
+    broken_rate     ///< DamageMonitor::broken_rate() >= at
+  };
+
+  struct HealingEvent
+  {
+    HealingTrigger trigger = HealingTrigger::strain;
+    double at = 0;
+    double kc = 0;   ///< adhesion reached [N/m]
+    double ramp = 0; ///< [s] time over which kc rises linearly to its new value; 0: at once
+  };
+
+  /// The state a healing trigger looks at.
+  struct LoadingState
+  {
+    double strain = 0, stage_time = 0;
+    const DamageMonitor *damage = nullptr;
+  };
+
+  /// What happened, for the record.
+  struct HealingRecord
+  {
+    double strain = 0, time = 0, kc_from = 0, kc_to = 0;
+  };
+
+  /// Fires each event once, in order of the list (an event waits for the earlier ones).
+  class HealingSchedule
+  {
+  public:
+    explicit HealingSchedule(std::vector<HealingEvent> events);
+    /// Applies what is due; returns true when an event fired or a ramp ended at this call.
+    bool update(System &system, const LoadingState &s);
+    const std::vector<HealingRecord> &records() const { return records_; }
+    bool ramping() const { return ramp_end_ > ramp_start_; }
+
+  private:
+    std::vector<HealingEvent> events_;
+    std::size_t next_ = 0;
+    double ramp_start_ = 0, ramp_end_ = 0, kc_from_ = 0, kc_to_ = 0;
+    std::vector<HealingRecord> records_;
+  };
+
+  HealingTrigger parse_healing_trigger(const std::string &name); ///< throws naming the choices
+} // namespace fe2dem::dem::protocols

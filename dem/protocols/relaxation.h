@@ -1,0 +1,21 @@
+#pragma once
+// Stage 3 of the study: stress relaxation. The particle adhesion is set to kc (paper: k^_2/5) and
+// the wall pressure lowered to p_r ("virtually zero"); the adhesion keeps the sample standing.
+// The pressure is lowered linearly over ramp_time (a sudden drop releases the stored elastic
+// energy at once: the sample bursts open dynamically and loses contacts that a slow unloading
+// keeps), then the stage runs until static again.
+#include "stage.h"
+
+namespace fe2dem::dem::protocols
+{
+  struct RelaxationConfig
+  {
+    double pressure = 0; ///< p_r [Pa], > 0 (a servo needs a target it can hold)
+    double pair_kc = 0;  ///< [N/m]
+    double ramp_time = 0; ///< [s] from the walls' current stress down to p_r; 0: at once
+    StaticCriterion until;
+    std::uint64_t output_interval = 0;
+  };
+
+  StageOutcome relax(System &system, const RelaxationConfig &c, Recorder *recorder = nullptr);
+} // namespace fe2dem::dem::protocols
