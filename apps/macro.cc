@@ -127,7 +127,8 @@ namespace fe2dem::apps
     if (print_parameters)
     {
       if (dealii::Utilities::MPI::this_mpi_process(MPI_COMM_WORLD) == 0)
-        prm.print_parameters(std::cout, dealii::ParameterHandler::PRM);
+        prm.print_parameters(std::cout, dealii::ParameterHandler::PRM |
+                                            dealii::ParameterHandler::KeepDeclarationOrder);
       return 0;
     }
 

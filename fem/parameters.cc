@@ -204,7 +204,8 @@ namespace fe2dem::fem
                       "Converged when |residual| <= this * |internal force| (free dofs; the force "
                       "scale is the largest seen so far) ...");
     prm.declare_entry("Increment tolerance", "1e-8", positive,
-                      "... and |Newton correction| <= this * |displacement increment of the step|.");
+                      "... and |Newton correction| <= this * max(|displacement increment of the step|, "
+                      "|displacement|).");
     prm.declare_entry("Line search", "true", Bool(),
                       "Backtracking line search on the residual norm (needed with approximate "
                       "tangents and softening).");

@@ -422,8 +422,11 @@ namespace fe2dem::fem
 
       if (!std::isfinite(residual_norm) || !std::isfinite(increment))
         return fail("Newton diverged (residual not finite)");
-      if (residual_norm <= newton.residual_tolerance * force_scale
-          && increment <= newton.increment_tolerance * step_increment.l2_norm())
+      // The correction is measured against the step's increment, or against the displacement
+      // itself in steps that hardly move (a hold).
+      if (residual_norm <= newton.residual_tolerance * force_scale &&
+          increment <= newton.increment_tolerance *
+                         std::max(step_increment.l2_norm(), solution.l2_norm()))
       {
         report.converged    = true;
         report.wall_seconds = timer.wall_time();

@@ -39,4 +39,21 @@ namespace fe2dem::fem::testing
                                           "\n set VTU interval = 0\nend\n");
     return p;
   }
+
+  /// A notched bar with damage: pulled to 3e-4 at t = 0.4, unloaded at 0.6 (when it heals),
+  /// pulled again to 3e-4 at t = 1. The steps land on 0.4 (a kink), where restart tests stop.
+  inline std::string notched_bar_with_healing()
+  {
+    return "set Dimension = 2\nsubsection Mesh\n set Type = notched bar\n set Length = 1\n"
+           " set Width = 0.4\n set Coarse cell size = 0.1\n set Notch depth = 0.1\n"
+           " set Notch width = 0.2\n set Global refinements = 1\nend\n"
+           "subsection Boundary conditions\n"
+           " set Displacement = 0: xy: 0; 1: x: 0 0, 0.4 3e-4, 0.6 0, 1 3e-4\nend\n"
+           "subsection Material\n set Model = damage\n set Young's modulus = 1e9\n"
+           " subsection Damage\n  set Threshold strain = 1e-4\n  set Peak strain = 2e-3\n"
+           "  set Healing trigger = time\n  set Healing time = 0.6\n  set Healing fraction = 0.5\n"
+           " end\nend\n"
+           "subsection Load stepping\n set Initial step = 0.1\n set Maximum step = 0.2\nend\n"
+           "subsection Linear solver\n set Type = GMRES\n set Relative tolerance = 1e-12\nend\n";
+  }
 } // namespace fe2dem::fem::testing

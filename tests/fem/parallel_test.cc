@@ -56,3 +56,30 @@ TEST(Parallel, TwoRanksEqualOneRank)
   EXPECT_NEAR(distributed.displacement_norm, serial.displacement_norm,
               1e-10 * serial.displacement_norm);
 }
+
+TEST(Parallel, RestartOnAnotherRankCount)
+{
+  // Checkpoint written by 2 ranks at t = 0.4, continued by each rank alone to t = 1.
+  const unsigned int rank = dealii::Utilities::MPI::this_mpi_process(MPI_COMM_WORLD);
+  if (dealii::Utilities::MPI::n_mpi_processes(MPI_COMM_WORLD) < 2)
+    GTEST_SKIP() << "run with mpirun -np 2 (ctest fem.Parallel)";
+  const std::string job = fe2dem::fem::testing::notched_bar_with_healing();
+  auto              first = fe2dem::fem::testing::job(job, ".first");
+  first.stepping.end_time = 0.4;
+  {
+    Solid<2> solid(first, MPI_COMM_WORLD, fe2dem::fem::testing::quiet());
+    ASSERT_TRUE(solid.run().completed);
+  }
+  const std::string suffix = ".rank" + std::to_string(rank);
+  Solid<2>          reference(fe2dem::fem::testing::job(job, suffix + ".whole"), MPI_COMM_SELF,
+                     fe2dem::fem::testing::quiet());
+  ASSERT_TRUE(reference.run().completed);
+  auto second                = fe2dem::fem::testing::job(job, suffix + ".second");
+  second.output.restart_from = first.output.directory + "/checkpoint";
+  Solid<2> continued(second, MPI_COMM_SELF, fe2dem::fem::testing::quiet());
+  EXPECT_EQ(continued.time(), 0.4);
+  ASSERT_TRUE(continued.run().completed);
+  const double force = reference.boundary_results()[1].force[0];
+  EXPECT_NEAR(continued.boundary_results()[1].force[0], force, 1e-10 * std::abs(force));
+  EXPECT_NEAR(continued.mean_internal_variable(0), reference.mean_internal_variable(0), 1e-12);
+}

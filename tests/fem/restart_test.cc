@@ -9,34 +9,22 @@
 #include <sstream>
 
 using namespace fe2dem::fem;
+using fe2dem::fem::testing::notched_bar_with_healing;
 
-namespace
-{
-  const std::string job_text =
-    "set Dimension = 2\nsubsection Mesh\n set Type = notched bar\n set Length = 1\n"
-    " set Width = 0.4\n set Coarse cell size = 0.1\n set Notch depth = 0.1\n"
-    " set Notch width = 0.2\n set Global refinements = 1\nend\n"
-    "subsection Boundary conditions\n set Displacement = 0: xy: 0; 1: x: 0 0, 0.4 3e-4, 0.6 0, 1 3e-4\n"
-    "end\nsubsection Material\n set Model = damage\n set Young's modulus = 1e9\n"
-    " subsection Damage\n  set Threshold strain = 1e-4\n  set Peak strain = 2e-3\n"
-    "  set Healing trigger = time\n  set Healing time = 0.6\n  set Healing fraction = 0.5\n"
-    " end\nend\n"
-    "subsection Load stepping\n set Initial step = 0.1\n set Maximum step = 0.2\nend\n";
-} // namespace
 
 TEST(Restart, ContinuesExactly)
 {
-  auto whole = fe2dem::fem::testing::job(job_text, ".whole");
+  auto whole = fe2dem::fem::testing::job(notched_bar_with_healing(), ".whole");
   Solid<2> reference(whole, MPI_COMM_WORLD, fe2dem::fem::testing::quiet());
   ASSERT_TRUE(reference.run().completed);
 
-  auto first = fe2dem::fem::testing::job(job_text, ".first");
+  auto first = fe2dem::fem::testing::job(notched_bar_with_healing(), ".first");
   first.stepping.end_time = 0.4; // a breakpoint: the step sequence is the same as in one run
   {
     Solid<2> solid(first, MPI_COMM_WORLD, fe2dem::fem::testing::quiet());
     ASSERT_TRUE(solid.run().completed);
   }
-  auto second = fe2dem::fem::testing::job(job_text, ".second");
+  auto second = fe2dem::fem::testing::job(notched_bar_with_healing(), ".second");
   second.output.restart_from = first.output.directory + "/checkpoint";
   Solid<2> continued(second, MPI_COMM_WORLD, fe2dem::fem::testing::quiet());
   EXPECT_EQ(continued.time(), 0.4);
