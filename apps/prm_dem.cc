@@ -36,7 +36,7 @@ namespace fe2dem::apps
                         std::string("Viscosity of the ") + what + " slider [kg/s].");
       prm.declare_entry(mode + " friction", "0", Double(0),
                         std::string("Coulomb coefficient of the ") + what +
-                          " slider; 0 switches the mode off entirely (not evaluated).");
+                            " slider; 0 switches the mode off entirely (not evaluated).");
     }
 
     dem::SliderParameters parse_slider(ParameterHandler &prm, const std::string &mode)
@@ -50,8 +50,7 @@ namespace fe2dem::apps
   {
     prm.declare_entry("k1", "2.5e6", Double(0),
                       "Plastic (virgin) loading stiffness [N/m]. k1 = k2 gives a linear spring.");
-    prm.declare_entry("k2", "5e6", Double(0),
-                      "Maximal elastic un/reloading stiffness k^_2 [N/m].");
+    prm.declare_entry("k2", "5e6", Double(0), "Maximal elastic un/reloading stiffness k^_2 [N/m].");
     prm.declare_entry("kc", "0", Double(0),
                       "Adhesion stiffness [N/m]: the tensile branch -kc delta.");
     prm.declare_entry("phi_f", "0.05", Double(0),
@@ -159,7 +158,8 @@ namespace fe2dem::apps
       prm.declare_entry("Velocity", "0", Double(), "Inward speed [m/s] (velocity control).");
       prm.declare_entry("Amplitude", "0", Double(), "Inward displacement [m] (cosine control).");
       prm.declare_entry("Period", "1e-6", Double(0), "Period [s] (cosine control).");
-      prm.declare_entry("Target stress", "0", Double(), "Compressive stress [Pa] (stress control).");
+      prm.declare_entry("Target stress", "0", Double(),
+                        "Compressive stress [Pa] (stress control).");
       prm.declare_entry("Servo damping", "0", Double(0),
                         "Servo dashpot [kg/s]; 0: automatic, stable for the wall's contacts.");
       prm.declare_entry("Maximum speed", "0", Double(0),
@@ -195,7 +195,7 @@ namespace fe2dem::apps
     s.plan.progress = prm.get_bool("Progress");
     if (s.settings.time_step == 0 && s.time_step_fraction == 0)
       throw std::invalid_argument(
-        "Simulation/Time step and Simulation/Time step fraction are both 0: set one of them");
+          "Simulation/Time step and Simulation/Time step fraction are both 0: set one of them");
     prm.leave_subsection();
 
     prm.enter_subsection("Particles");
@@ -252,7 +252,9 @@ namespace fe2dem::apps
         w.programme.max_speed = prm.get_double("Maximum speed");
         const std::string law = prm.get("Contact law");
         prm.enter_subsection("Contact");
-        w.contact = law == "own" ? parse_contact_parameters(prm) : law == "walls" ? wall_law : s.contact;
+        w.contact = law == "own"     ? parse_contact_parameters(prm)
+                    : law == "walls" ? wall_law
+                                     : s.contact;
         prm.leave_subsection();
         s.walls.push_back(w);
       }

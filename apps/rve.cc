@@ -1,5 +1,6 @@
 // `fe2dem rve SCENE.prm`: a standalone DEM run (a representative volume between walls).
 #include "prm_dem.h"
+#include "prm_protocol.h"
 #include "subcommands.h"
 
 #include "dem/io/particles_csv.h"
@@ -10,6 +11,7 @@
 #include <cstring>
 #include <filesystem>
 #include <iostream>
+#include <memory>
 #include <sstream>
 
 namespace fe2dem::apps
@@ -17,10 +19,12 @@ namespace fe2dem::apps
   namespace
   {
     const char *const kUsage =
-      "usage: fe2dem rve SCENE.prm [--set \"Section/Name=value\"]... [--output DIR]\n"
-      "       fe2dem rve --print-parameters\n"
-      "Runs a DEM scene; writes curve.csv, particles_final.csv, state_final.h5 and (with a\n"
-      "Snapshot interval) particles.pvd + VTU files to DIR (default: output/rve).\n";
+        "usage: fe2dem rve SCENE.prm [--set \"Section/Name=value\"]... [--output DIR]\n"
+        "       fe2dem rve --print-parameters\n"
+        "Runs a DEM scene; writes curve.csv, particles_final.csv, state_final.h5 and (with a\n"
+        "Snapshot interval) particles.pvd + VTU files to DIR (default: output/rve).\n"
+        "With Protocol/Stages (sinter, relax, uniaxial) it runs the self-healing study's stages\n"
+        "instead and writes curve.csv, stages.csv and the states after each stage.\n";
 
     dem::Particles make_particles(RveScene &scene)
     {
@@ -33,7 +37,8 @@ namespace fe2dem::apps
     void place_walls(RveScene &scene)
     {
       for (dem::Wall &w : scene.walls)
-        w.position = w.start_position = w.side > 0 ? scene.box.lower[w.axis] : scene.box.upper[w.axis];
+        w.position = w.start_position =
+            w.side > 0 ? scene.box.lower[w.axis] : scene.box.upper[w.axis];
     }
 
     void check_no_overlaps(const dem::System &system)
@@ -58,7 +63,8 @@ namespace fe2dem::apps
     {
       if (scene.settings.time_step > 0)
         return scene.settings.time_step;
-      return scene.time_step_fraction * dem::shortest_contact_time(P, scene.contact, scene.walls).tc;
+      return scene.time_step_fraction *
+             dem::shortest_contact_time(P, scene.contact, scene.walls).tc;
     }
   } // namespace
 
@@ -66,6 +72,7 @@ namespace fe2dem::apps
   {
     dealii::ParameterHandler prm;
     declare_rve_parameters(prm);
+    declare_protocol_parameters(prm);
     std::string file, output = "output/rve";
     std::vector<std::string> overrides;
     for (int a = 1; a < argc; ++a)
@@ -98,14 +105,20 @@ namespace fe2dem::apps
     }
     read_parameters(prm, file, overrides);
     RveScene scene = parse_rve_parameters(prm);
+    const ProtocolScene protocol = parse_protocol_parameters(prm);
     // data files named in the scene are relative to the scene file
-    const std::filesystem::path folder =
-      file.empty() ? std::filesystem::current_path() : std::filesystem::absolute(file).parent_path();
+    const std::filesystem::path folder = file.empty()
+                                             ? std::filesystem::current_path()
+                                             : std::filesystem::absolute(file).parent_path();
     for (std::string *path : {&scene.particle_file, &scene.restart_file})
       if (!path->empty() && std::filesystem::path(*path).is_relative())
         *path = (folder / *path).string();
 
-    dem::Particles particles = make_particles(scene);
+    // A protocol continuing a saved sample takes its particles (and so its time step) from it.
+    std::unique_ptr<dem::SystemState> saved;
+    if (!protocol.stages.empty() && !scene.restart_file.empty())
+      saved = std::make_unique<dem::SystemState>(dem::io::load_state(scene.restart_file));
+    dem::Particles particles = saved ? saved->particles : make_particles(scene);
     place_walls(scene);
     scene.settings.time_step = time_step(scene, particles);
     scene.settings.skin = scene.skin_in_radii * particles.min_radius();
@@ -115,6 +128,30 @@ namespace fe2dem::apps
 
     std::filesystem::create_directories(output);
     scene.plan.output_dir = output;
+    if (!protocol.stages.empty())
+    {
+      if (saved)
+        system.restore(*saved, true); // a variant may add friction modes (springs start at 0)
+      else if (!scene.allow_overlaps)
+        check_no_overlaps(system);
+      std::string stages;
+      for (const std::string &st : protocol.stages)
+        stages += (stages.empty() ? "" : ", ") + st;
+      std::cerr << "fe2dem rve: protocol " << stages << ", " << system.particles().size()
+                << " particles, dt = " << system.settings().time_step << " s = tc/"
+                << system.contact_time().tc / system.settings().time_step << " -> " << output
+                << '\n';
+      try
+      {
+        return run_protocol(system, protocol, output);
+      }
+      catch (const dem::SimulationDiverged &e)
+      {
+        std::cerr << "fe2dem rve: error: " << e.what() << '\n';
+        dem::io::save_state(output + "/state_last_good.h5", system.state());
+        return 3;
+      }
+    }
     if (!scene.restart_file.empty())
     {
       system.restore(dem::io::load_state(scene.restart_file));
@@ -125,13 +162,13 @@ namespace fe2dem::apps
 
     const double dt = system.settings().time_step;
     scene.plan.steps =
-      scene.end_time > 0
-        ? std::uint64_t(std::max(0.0, std::ceil((scene.end_time - system.time()) / dt - 1e-9)))
-        : scene.steps;
+        scene.end_time > 0
+            ? std::uint64_t(std::max(0.0, std::ceil((scene.end_time - system.time()) / dt - 1e-9)))
+            : scene.steps;
     std::cerr << "fe2dem rve: " << system.particles().size() << " particles, "
               << system.walls().size() << " walls, dt = " << dt << " s = tc/"
-              << system.contact_time().tc / dt << " (tc = " << system.contact_time().tc
-              << " s), " << scene.plan.steps << " steps -> " << output << '\n';
+              << system.contact_time().tc / dt << " (tc = " << system.contact_time().tc << " s), "
+              << scene.plan.steps << " steps -> " << output << '\n';
     try
     {
       dem::run(system, scene.plan);

@@ -163,7 +163,8 @@ namespace
     for (Wall &w : system.walls())
       w.programme.control = WallControl::fixed;
     double contacts = 0, wall_contacts = 0;
-    auto sample = [&]() {
+    auto sample = [&]()
+    {
       contacts += double(touching(system.neighbours().pairs.history));
       for (const WallList &l : system.neighbours().walls)
         wall_contacts += double(touching(l.history));
@@ -173,7 +174,7 @@ namespace
     for (std::uint64_t n = 0; n < steps; ++n)
       system.step(false);
     const double seconds =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     sample();
     return {seconds, contacts / 2, wall_contacts / 2, double(system.neighbours().pairs.size())};
   }
@@ -206,7 +207,7 @@ int main(int argc, char **argv)
     }
   }
   const SystemState dense =
-    std::filesystem::exists(state_path) ? io::load_state(state_path) : prepare(state_path);
+      std::filesystem::exists(state_path) ? io::load_state(state_path) : prepare(state_path);
 
   std::vector<std::string> names;
   std::stringstream list(variants);
@@ -220,16 +221,17 @@ int main(int argc, char **argv)
 
   struct rusage usage;
   getrusage(RUSAGE_SELF, &usage);
-  std::printf("bench-A: %zu particles, %llu steps per window, %d repeats (median), skin %.2f a_min, "
-              "peak RSS %.0f MB\n",
-              dense.particles.size(), (unsigned long long)steps, repeats, skin,
-              usage.ru_maxrss / 1024.0);
+  std::printf(
+      "bench-A: %zu particles, %llu steps per window, %d repeats (median), skin %.2f a_min, "
+      "peak RSS %.0f MB\n",
+      dense.particles.size(), (unsigned long long)steps, repeats, skin, usage.ru_maxrss / 1024.0);
   std::printf("%-8s %10s %14s %12s %10s %10s %12s\n", "variant", "steps/s", "particle-st/s",
               "ns/contact", "contacts", "wall-c", "listed pairs");
   for (const std::string &v : names)
   {
     auto t = timings[v];
-    std::sort(t.begin(), t.end(), [](const Timing &a, const Timing &b) { return a.seconds < b.seconds; });
+    std::sort(t.begin(), t.end(),
+              [](const Timing &a, const Timing &b) { return a.seconds < b.seconds; });
     const Timing &m = t[t.size() / 2];
     const double rate = double(steps) / m.seconds;
     std::printf("%-8s %10.0f %14.3e %12.1f %10.0f %10.0f %12.0f\n", v.c_str(), rate,

@@ -43,9 +43,9 @@ for line in open(f"{work}/fe2dem.txt"):
         fe.setdefault(m.group(1), []).append(float(m.group(2)))
 peers = {}
 for line in open(f"{work}/summary.txt"):
-    m = re.match(r"(\S+-(?:hooke|luding))\s+.*?\s([\d.]+)\s+([\d.]+)\s+([\d.e+]+)\s", line)
-    if m:
-        peers[m.group(1)] = float(m.group(3))
+    fields = line.split()
+    if fields and re.fullmatch(r"\S+-(hooke|luding)", fields[0]) and len(fields) >= 6:
+        peers.setdefault(fields[0], float(fields[-3]))  # steps/s column of the first table
 print("\nfe2dem steps/s (median over reps) and ratio to each peer's steps/s:")
 for v, rates in fe.items():
     r = statistics.median(rates)

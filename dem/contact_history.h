@@ -65,12 +65,6 @@ namespace fe2dem::dem
       xi_o.assign(effects.torsion ? n : 0, 0.0);
     }
 
-    HistoryRef at(std::size_t c)
-    {
-      return {effects.plastic ? &delta_max[c] : nullptr, effects.sliding ? &xi_t[c] : nullptr,
-              effects.rolling ? &xi_r[c] : nullptr, effects.torsion ? &xi_o[c] : nullptr};
-    }
-
     /// The pair separated: its history is deleted.
     void clear(std::size_t c)
     {

@@ -14,8 +14,8 @@
 namespace fe2dem::dem
 {
   /// Bit set of compiled-in effects; kMeasure adds the stress/energy tally.
-  inline constexpr unsigned kPlastic = 1, kViscous = 2, kSliding = 4, kRolling = 8,
-                            kTorsion = 16, kMeasure = 32, kAllEffectBits = 64;
+  inline constexpr unsigned kPlastic = 1, kViscous = 2, kSliding = 4, kRolling = 8, kTorsion = 16,
+                            kMeasure = 32, kAllEffectBits = 64;
 
   inline unsigned effect_bits(const Effects &e, bool measure)
   {
@@ -34,10 +34,10 @@ namespace fe2dem::dem
     Vec3 dv;             ///< v_i - v_j (v_j: the wall's velocity)
     Vec3 w_i, w_j;       ///< spins (w_j = 0 for a wall); only read by friction modes
     // read when measuring only:
-    bool fresh;          ///< not touching at the previous step
-    Vec3 step;           ///< relative displacement of the centres over the step, dt (v_i - v_j)
-    Vec3 n_prev;         ///< normal at the step's start
-    double delta_prev;   ///< overlap at the step's start
+    bool fresh;        ///< not touching at the previous step
+    Vec3 step;         ///< relative displacement of the centres over the step, dt (v_i - v_j)
+    Vec3 n_prev;       ///< normal at the step's start
+    double delta_prev; ///< overlap at the step's start
   };
 
   struct ContactResponse
@@ -60,6 +60,13 @@ namespace fe2dem::dem
 
     const ContactParameters &p;
 
+    /// The history entries of contact c that this law uses (no run-time test of the effects).
+    static HistoryRef history(ContactHistory &h, std::size_t c)
+    {
+      return {plastic ? &h.delta_max[c] : nullptr, sliding ? &h.xi_t[c] : nullptr,
+              rolling ? &h.xi_r[c] : nullptr, torsion ? &h.xi_o[c] : nullptr};
+    }
+
     ContactResponse evaluate(const ContactGeometry &g, const HistoryRef &h, double dt,
                              ContactTally &tally) const
     {
@@ -76,7 +83,7 @@ namespace fe2dem::dem
         slope = lf.slope;
         if constexpr (measure)
           tally.stored_normal +=
-            luding_stored_energy(p.k1, p.k2_max, d_star, g.delta, *h.delta_max);
+              luding_stored_energy(p.k1, p.k2_max, d_star, g.delta, *h.delta_max);
       }
       else
       {
@@ -159,9 +166,10 @@ namespace fe2dem::dem
       if constexpr (plastic)
       {
         double delta_max = *h.delta_max;
-        f_prev = luding_force(p.k1, p.k2_max, p.kc, luding_delta_max_star(p.k1, p.k2_max, p.phi_f, R),
-                              delta_prev, delta_max)
-                   .f;
+        f_prev =
+            luding_force(p.k1, p.k2_max, p.kc, luding_delta_max_star(p.k1, p.k2_max, p.phi_f, R),
+                         delta_prev, delta_max)
+                .f;
       }
       else
         f_prev = p.k2_max * delta_prev;

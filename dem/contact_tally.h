@@ -15,11 +15,11 @@ namespace fe2dem::dem
     Mat3 moment = Mat3::Zero(); ///< sum over touching contacts of f (on i) (x) branch vector
     double stored_normal = 0;   ///< elastic energy on the k2 lines (linear: k delta^2 / 2)
     double stored_sliding = 0, stored_rolling = 0, stored_torsion = 0; ///< k xi^2 / 2
-    double work_normal = 0;  ///< work absorbed by the hysteretic normal force
+    double work_normal = 0; ///< work absorbed by the hysteretic normal force
     double work_sliding = 0, work_rolling = 0, work_torsion = 0; ///< absorbed by the springs
-    double viscous = 0;      ///< dissipated by contact viscosity (all modes)
-    std::size_t touching = 0;        ///< particle-particle contacts
-    std::size_t wall_touching = 0;   ///< particle-wall contacts
+    double viscous = 0;            ///< dissipated by contact viscosity (all modes)
+    std::size_t touching = 0;      ///< particle-particle contacts
+    std::size_t wall_touching = 0; ///< particle-wall contacts
     std::vector<std::uint32_t> *contacts_of = nullptr; ///< per-particle count, when wanted
 
     void reset()

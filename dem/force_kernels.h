@@ -17,8 +17,8 @@ namespace fe2dem::dem
                               ContactTally &, std::uint64_t &broken);
 
   /// Same against one wall; also accumulates the wall's normal force.
-  using WallKernel = void (*)(const ContactParameters &, WallList &, Wall &, Particles &,
-                              double dt, ContactTally &, std::uint64_t &broken);
+  using WallKernel = void (*)(const ContactParameters &, WallList &, Wall &, Particles &, double dt,
+                              ContactTally &, std::uint64_t &broken);
 
   PairKernel select_pair_kernel(const Effects &effects, bool measure);
   WallKernel select_wall_kernel(const Effects &effects, bool measure);

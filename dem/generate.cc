@@ -30,7 +30,10 @@ namespace fe2dem::dem
     class PlacementGrid
     {
     public:
-      PlacementGrid(double cell) : inv_(1.0 / cell) {}
+      PlacementGrid(double cell)
+          : inv_(1.0 / cell)
+      {
+      }
 
       bool overlaps(const Particles &P, const Vec3 &x, double a) const
       {
@@ -75,7 +78,7 @@ namespace fe2dem::dem
     const RadiusDistribution &r = spec.radii;
     if (spec.count == 0 || !(r.mean > 0) || r.std < 0 || !(spec.density > 0))
       throw std::invalid_argument(
-        "packing: count, mean radius and density must be > 0 and the radius std >= 0");
+          "packing: count, mean radius and density must be > 0 and the radius std >= 0");
     Random rng(spec.seed);
     std::vector<double> radii(spec.count);
     for (double &a : radii)

@@ -33,7 +33,10 @@ namespace fe2dem::dem
   class Random
   {
   public:
-    explicit Random(std::uint64_t seed) : state_(seed ? seed : 0x9e3779b97f4a7c15ull) {}
+    explicit Random(std::uint64_t seed)
+        : state_(seed ? seed : 0x9e3779b97f4a7c15ull)
+    {
+    }
     std::uint64_t next();
     double uniform() { return double(next() >> 11) * 0x1.0p-53; } ///< [0, 1)
     double normal();

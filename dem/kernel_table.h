@@ -17,7 +17,7 @@ namespace fe2dem::dem
   Fn select_kernel(const Effects &effects, bool measure)
   {
     static constexpr auto table =
-      make_kernel_table<Fn, Kernel>(std::make_index_sequence<kAllEffectBits>{});
+        make_kernel_table<Fn, Kernel>(std::make_index_sequence<kAllEffectBits>{});
     return table[effect_bits(effects, measure)];
   }
 } // namespace fe2dem::dem

@@ -42,7 +42,8 @@ namespace fe2dem::dem
           lo = lo.cwiseMin(p);
           hi = hi.cwiseMax(p);
         }
-        // Never more cells than about 8 per particle (a dilute gas would otherwise need huge grids).
+        // Never more cells than about 8 per particle (a dilute gas would otherwise need huge
+        // grids).
         double size = min_size;
         const Vec3 span = hi - lo;
         while ((span / size).array().floor().max(1.0).prod() > 8.0 * double(x.size()) + 27)

@@ -52,7 +52,7 @@ namespace fe2dem::dem
 
     PairList pairs;
     std::vector<WallList> walls;
-    std::vector<Vec3> reference_position;       ///< particle positions at the last build
+    std::vector<Vec3> reference_position;        ///< particle positions at the last build
     std::vector<double> reference_wall_position; ///< wall positions at the last build
     std::uint64_t builds = 0;
 

@@ -57,8 +57,8 @@ namespace fe2dem::dem
   }
 
   /// Elastic energy recoverable along the current k2 line.
-  inline double luding_stored_energy(double k1, double k2_max, double delta_max_star,
-                                     double delta, double delta_max)
+  inline double luding_stored_energy(double k1, double k2_max, double delta_max_star, double delta,
+                                     double delta_max)
   {
     const LudingLine line = luding_line(k1, k2_max, delta_max, delta_max_star);
     const double e = delta - line.delta0;

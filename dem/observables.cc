@@ -12,8 +12,9 @@ namespace fe2dem::dem
     {
       const double m = P.mass[i], I = 1.0 / P.inv_inertia[i];
       e += 0.5 * m * P.velocity[i].squaredNorm() + 0.5 * I * P.spin[i].squaredNorm() -
-           dt * dt / 8 * (P.force[i].squaredNorm() * P.inv_mass[i] +
-                          P.torque[i].squaredNorm() * P.inv_inertia[i]);
+           dt * dt / 8 *
+               (P.force[i].squaredNorm() * P.inv_mass[i] +
+                P.torque[i].squaredNorm() * P.inv_inertia[i]);
     }
     return e;
   }
@@ -60,7 +61,7 @@ namespace fe2dem::dem
     }
     o.coordination = double(sum) / double(P.size());
     o.coordination_without_rattlers =
-      o.rattlers < P.size() ? double(sum_stable) / double(P.size() - o.rattlers) : 0.0;
+        o.rattlers < P.size() ? double(sum_stable) / double(P.size() - o.rattlers) : 0.0;
 
     o.stored_normal = t.stored_normal;
     o.stored_springs = t.stored_sliding + t.stored_rolling + t.stored_torsion;
@@ -78,10 +79,10 @@ namespace fe2dem::dem
     o.plastic = l.normal_work - (o.stored_normal - l.initial_stored_normal);
     o.friction = l.sliding_work + l.rolling_work + l.torsion_work -
                  (o.stored_springs - l.initial_stored_springs);
-    const double now = shadow_kinetic_energy(P, system.settings().time_step) + o.stored_normal +
-                       o.stored_springs;
-    o.energy_residual = now + o.viscous + o.plastic + o.friction + o.background -
-                        (l.initial_energy + o.work_in);
+    const double now =
+        shadow_kinetic_energy(P, system.settings().time_step) + o.stored_normal + o.stored_springs;
+    o.energy_residual =
+        now + o.viscous + o.plastic + o.friction + o.background - (l.initial_energy + o.work_in);
     return o;
   }
 } // namespace fe2dem::dem

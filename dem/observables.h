@@ -16,7 +16,7 @@ namespace fe2dem::dem
     double kinetic = 0, rotational = 0;       ///< sum m v^2/2, sum I w^2/2
     double stored_normal = 0, stored_springs = 0;
     // from the ledger; NaN unless the run tracks energy
-    double work_in = 0;  ///< walls + gravity
+    double work_in = 0; ///< walls + gravity
     double viscous = 0, plastic = 0, friction = 0, background = 0;
     /// (K~ + R~ + stored + dissipated) - (initial energy + work in), with K~, R~ velocity
     /// Verlet's shadow kinetic energies (K - dt^2 |f|^2 / 8m), which its steps conserve.

@@ -41,7 +41,7 @@ namespace fe2dem::dem
                 const double r_prev = d_prev.norm();
                 const double vn = -step.dot(d) / (dt * std::sqrt(r_sq));
                 law.tally_opening(touch - r_prev, d_prev.dot(step) / r_prev, vn,
-                                  a[i] * a[j] / touch, history.at(c), dt, tally);
+                                  a[i] * a[j] / touch, Law::history(history, c), dt, tally);
               }
               history.clear(c);
               ++broken;
@@ -77,7 +77,7 @@ namespace fe2dem::dem
             g.w_i = w[i];
             g.w_j = w[j];
           }
-          const ContactResponse r_ij = law.evaluate(g, history.at(c), dt, tally);
+          const ContactResponse r_ij = law.evaluate(g, Law::history(history, c), dt, tally);
           f[i] += r_ij.force_i;
           f[j] -= r_ij.force_i;
           if constexpr (Law::friction)

@@ -20,13 +20,22 @@ namespace fe2dem::dem
     inv_inertia.push_back(1.0 / (0.4 * m * a * a));
   }
 
-  double Particles::min_radius() const { return *std::min_element(radius.begin(), radius.end()); }
-  double Particles::max_radius() const { return *std::max_element(radius.begin(), radius.end()); }
+  double Particles::min_radius() const
+  {
+    return *std::min_element(radius.begin(), radius.end());
+  }
+  double Particles::max_radius() const
+  {
+    return *std::max_element(radius.begin(), radius.end());
+  }
   double Particles::mean_radius() const
   {
     return std::accumulate(radius.begin(), radius.end(), 0.0) / double(size());
   }
-  double Particles::min_mass() const { return *std::min_element(mass.begin(), mass.end()); }
+  double Particles::min_mass() const
+  {
+    return *std::min_element(mass.begin(), mass.end());
+  }
   double Particles::total_volume() const
   {
     double v = 0;

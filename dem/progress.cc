@@ -5,8 +5,11 @@
 namespace fe2dem::dem
 {
   Progress::Progress(std::string label, std::uint64_t total_steps, bool enabled)
-    : label_(std::move(label)), total_(total_steps), enabled_(enabled), start_(Clock::now()),
-      last_(start_)
+      : label_(std::move(label))
+      , total_(total_steps)
+      , enabled_(enabled)
+      , start_(Clock::now())
+      , last_(start_)
   {
   }
 
@@ -24,10 +27,10 @@ namespace fe2dem::dem
     printed_ = true;
     const double rate = done / (elapsed > 0 ? elapsed : 1e-9);
     const double eta = rate > 0 ? double(total_ - done) / rate : 0;
-    std::fprintf(stderr, "\r%s: step %llu/%llu (%.0f%%), %.3g steps/s, elapsed %.0f s, ETA %.0f s   %s",
-                 label_.c_str(), (unsigned long long)done, (unsigned long long)total_,
-                 100.0 * double(done) / double(total_ ? total_ : 1), rate, elapsed, eta,
-                 final ? "\n" : "");
+    std::fprintf(
+        stderr, "\r%s: step %llu/%llu (%.0f%%), %.3g steps/s, elapsed %.0f s, ETA %.0f s   %s",
+        label_.c_str(), (unsigned long long)done, (unsigned long long)total_,
+        100.0 * double(done) / double(total_ ? total_ : 1), rate, elapsed, eta, final ? "\n" : "");
     std::fflush(stderr);
   }
 

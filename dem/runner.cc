@@ -16,7 +16,8 @@ namespace fe2dem::dem
     const std::string dir = plan.output_dir + "/";
     io::CurveWriter curve(dir + "curve.csv", system.walls(), plan.continued);
     io::PvdCollection pvd(dir + "particles.pvd");
-    auto snapshot = [&]() {
+    auto snapshot = [&]()
+    {
       char name[64];
       std::snprintf(name, sizeof name, "particles_%08llu.vtu",
                     (unsigned long long)system.step_count());

@@ -8,8 +8,14 @@
 
 namespace fe2dem::dem
 {
-  inline double squared_norm(double x) { return x * x; }
-  inline double squared_norm(const Vec3 &x) { return x.squaredNorm(); }
+  inline double squared_norm(double x)
+  {
+    return x * x;
+  }
+  inline double squared_norm(const Vec3 &x)
+  {
+    return x.squaredNorm();
+  }
 
   /// Advances the spring xi by the relative displacement of the step (v dt) and returns the
   /// mode's force at the step's end for relative velocity v and Coulomb limit f_coulomb >= 0.

@@ -59,7 +59,8 @@ namespace fe2dem::dem
     if (particles.size() > 1)
       check_contact(result, pairs, small, small, "two smallest particles");
     for (const Wall &w : walls)
-      check_contact(result, w.contact, small, Body{0, 0, 0}, "smallest particle on wall " + w.name());
+      check_contact(result, w.contact, small, Body{0, 0, 0},
+                    "smallest particle on wall " + w.name());
     return result;
   }
 
@@ -68,8 +69,8 @@ namespace fe2dem::dem
     if (tc.tc == 0)
       return {};
     std::ostringstream s;
-    s << "time step " << dt << " s = tc/" << tc.tc / dt << ", with the shortest contact time tc = "
-      << tc.tc << " s (" << tc.limited << ")";
+    s << "time step " << dt << " s = tc/" << tc.tc / dt
+      << ", with the shortest contact time tc = " << tc.tc << " s (" << tc.limited << ")";
     if (dt > tc.tc / 10)
     {
       s << "; the explicit integration is unstable above tc/10 = " << tc.tc / 10

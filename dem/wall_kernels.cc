@@ -30,8 +30,8 @@ namespace fe2dem::dem
               if constexpr (Law::measure)
               {
                 const double n_step = dt * (P.velocity[i] - wall_velocity).dot(n);
-                law.tally_opening(a - distance + n_step, n_step, -n_step / dt, a, history.at(c), dt,
-                                  tally);
+                law.tally_opening(a - distance + n_step, n_step, -n_step / dt, a,
+                                  Law::history(history, c), dt, tally);
               }
               history.clear(c);
               ++broken;
@@ -60,7 +60,7 @@ namespace fe2dem::dem
             g.w_i = P.spin[i];
             g.w_j.setZero();
           }
-          const ContactResponse r = law.evaluate(g, history.at(c), dt, tally);
+          const ContactResponse r = law.evaluate(g, Law::history(history, c), dt, tally);
           P.force[i] += r.force_i;
           if constexpr (Law::friction)
             P.torque[i] += r.torque_i;

@@ -6,7 +6,7 @@
 namespace fe2dem::dem::io
 {
   CurveWriter::CurveWriter(const std::string &path, const std::vector<Wall> &walls, bool append)
-    : out_(path, append ? std::ios::app : std::ios::trunc)
+      : out_(path, append ? std::ios::app : std::ios::trunc)
   {
     if (!out_)
       throw std::runtime_error("cannot write '" + path + "'");
@@ -34,8 +34,8 @@ namespace fe2dem::dem::io
          << ',' << o.contacts << ',' << o.wall_contacts << ',' << system.broken_contacts() << ','
          << o.solid_fraction << ',' << o.volume << ',' << o.kinetic << ',' << o.rotational << ','
          << o.stored_normal << ',' << o.stored_springs << ',' << o.work_in << ',' << o.viscous
-         << ',' << o.plastic << ',' << o.friction << ',' << o.background << ','
-         << o.energy_residual << '\n';
+         << ',' << o.plastic << ',' << o.friction << ',' << o.background << ',' << o.energy_residual
+         << '\n';
     out_.flush();
   }
 } // namespace fe2dem::dem::io

@@ -28,9 +28,9 @@ namespace fe2dem::dem::io
       const hsize_t dims[2] = {data.size() / width, width};
       const hid_t space = H5Screate_simple(width == 1 ? 1 : 2, dims, nullptr);
       const hid_t set =
-        H5Dcreate2(file, name.c_str(), type, space, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
+          H5Dcreate2(file, name.c_str(), type, space, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
       const herr_t ok =
-        set < 0 ? -1 : H5Dwrite(set, type, H5S_ALL, H5S_ALL, H5P_DEFAULT, data.data());
+          set < 0 ? -1 : H5Dwrite(set, type, H5S_ALL, H5S_ALL, H5P_DEFAULT, data.data());
       if (set >= 0)
         H5Dclose(set);
       H5Sclose(space);
@@ -48,8 +48,7 @@ namespace fe2dem::dem::io
       const hid_t space = H5Dget_space(set);
       const hssize_t n = H5Sget_simple_extent_npoints(space);
       std::vector<T> data(n > 0 ? std::size_t(n) : 0);
-      const herr_t ok =
-        n == 0 ? 0 : H5Dread(set, type, H5S_ALL, H5S_ALL, H5P_DEFAULT, data.data());
+      const herr_t ok = n == 0 ? 0 : H5Dread(set, type, H5S_ALL, H5S_ALL, H5P_DEFAULT, data.data());
       H5Sclose(space);
       H5Dclose(set);
       if (ok < 0 || n < 0)
@@ -58,7 +57,8 @@ namespace fe2dem::dem::io
     }
   } // namespace
 
-  Hdf5File::Hdf5File(const std::string &path, Mode mode) : path_(path)
+  Hdf5File::Hdf5File(const std::string &path, Mode mode)
+      : path_(path)
   {
     id_ = mode == Mode::read ? H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT)
                              : H5Fcreate(path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
@@ -107,8 +107,8 @@ namespace fe2dem::dem::io
   void Hdf5File::write_attribute(const std::string &name, double value)
   {
     const hid_t space = H5Screate(H5S_SCALAR);
-    const hid_t a = H5Acreate2(hid_t(id_), name.c_str(), H5T_NATIVE_DOUBLE, space, H5P_DEFAULT,
-                               H5P_DEFAULT);
+    const hid_t a =
+        H5Acreate2(hid_t(id_), name.c_str(), H5T_NATIVE_DOUBLE, space, H5P_DEFAULT, H5P_DEFAULT);
     const herr_t ok = a < 0 ? -1 : H5Awrite(a, H5T_NATIVE_DOUBLE, &value);
     if (a >= 0)
       H5Aclose(a);

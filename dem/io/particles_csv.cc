@@ -44,7 +44,8 @@ namespace fe2dem::dem::io
     for (const char *required : {"x", "y", "z", "radius"})
       if (!column.count(required))
         throw std::runtime_error("particle file '" + path + "': the header has no column '" +
-                                 required + "' (needed: x, y, z, radius; optional: vx, vy, vz, "
+                                 required +
+                                 "' (needed: x, y, z, radius; optional: vx, vy, vz, "
                                  "wx, wy, wz)");
     const bool has_v = column.count("vx") && column.count("vy") && column.count("vz");
     const bool has_w = column.count("wx") && column.count("wy") && column.count("wz");
@@ -57,7 +58,8 @@ namespace fe2dem::dem::io
       if (line.find_first_not_of(" \t\r") == std::string::npos)
         continue;
       const auto f = split(line);
-      auto value = [&](const char *name) {
+      auto value = [&](const char *name)
+      {
         const std::size_t c = column.at(name);
         double v;
         try
@@ -72,16 +74,15 @@ namespace fe2dem::dem::io
           v = NAN;
         }
         if (!std::isfinite(v))
-          throw std::runtime_error("particle file '" + path + "', line " +
-                                   std::to_string(line_no) + ": column '" + name +
-                                   "' is not a number");
+          throw std::runtime_error("particle file '" + path + "', line " + std::to_string(line_no) +
+                                   ": column '" + name + "' is not a number");
         return v;
       };
       const Vec3 x(value("x"), value("y"), value("z"));
       const double a = value("radius");
       if (!(a > 0))
-        throw std::runtime_error("particle file '" + path + "', line " +
-                                 std::to_string(line_no) + ": radius must be > 0");
+        throw std::runtime_error("particle file '" + path + "', line " + std::to_string(line_no) +
+                                 ": radius must be > 0");
       const Vec3 v = has_v ? Vec3(value("vx"), value("vy"), value("vz")) : Vec3::Zero();
       const Vec3 w = has_w ? Vec3(value("wx"), value("wy"), value("wz")) : Vec3::Zero();
       P.add(x, a, density, v, w);
@@ -93,18 +94,20 @@ namespace fe2dem::dem::io
 
   void write_particles_csv(const std::string &path, const Particles &P)
   {
-    write_atomically(path, [&](const std::string &tmp) {
-      std::ofstream out(tmp);
-      if (!out)
-        throw std::runtime_error("cannot write '" + tmp + "'");
-      out << "id,x,y,z,vx,vy,vz,wx,wy,wz,radius\n" << std::setprecision(17);
-      for (std::size_t i = 0; i < P.size(); ++i)
-      {
-        out << i;
-        for (const Vec3 *v : {&P.position[i], &P.velocity[i], &P.spin[i]})
-          out << ',' << (*v)[0] << ',' << (*v)[1] << ',' << (*v)[2];
-        out << ',' << P.radius[i] << '\n';
-      }
-    });
+    write_atomically(path,
+                     [&](const std::string &tmp)
+                     {
+                       std::ofstream out(tmp);
+                       if (!out)
+                         throw std::runtime_error("cannot write '" + tmp + "'");
+                       out << "id,x,y,z,vx,vy,vz,wx,wy,wz,radius\n" << std::setprecision(17);
+                       for (std::size_t i = 0; i < P.size(); ++i)
+                       {
+                         out << i;
+                         for (const Vec3 *v : {&P.position[i], &P.velocity[i], &P.spin[i]})
+                           out << ',' << (*v)[0] << ',' << (*v)[1] << ',' << (*v)[2];
+                         out << ',' << P.radius[i] << '\n';
+                       }
+                     });
   }
 } // namespace fe2dem::dem::io

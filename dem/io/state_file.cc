@@ -21,8 +21,8 @@ namespace fe2dem::dem::io
       return out;
     }
 
-    std::vector<Vec3> unflatten(const std::vector<double> &v, std::size_t n, const std::string &what,
-                                const std::string &path)
+    std::vector<Vec3> unflatten(const std::vector<double> &v, std::size_t n,
+                                const std::string &what, const std::string &path)
     {
       if (v.size() != 3 * n)
         throw std::runtime_error("state file '" + path + "': '" + what + "' has " +
@@ -57,9 +57,9 @@ namespace fe2dem::dem::io
     {
       f.create_group(g);
       f.write(g + "/touching", std::vector<std::uint64_t>(h.touching.begin(), h.touching.end()));
-      f.write(g + "/effects", std::vector<std::uint64_t>{h.effects.plastic, h.effects.viscous,
-                                                         h.effects.sliding, h.effects.rolling,
-                                                         h.effects.torsion});
+      f.write(g + "/effects",
+              std::vector<std::uint64_t>{h.effects.plastic, h.effects.viscous, h.effects.sliding,
+                                         h.effects.rolling, h.effects.torsion});
       f.write(g + "/delta_max", h.delta_max);
       f.write(g + "/xi_t", flatten(h.xi_t), 3);
       f.write(g + "/xi_r", flatten(h.xi_r), 3);
@@ -80,78 +80,95 @@ namespace fe2dem::dem::io
       h.touching.assign(touching.begin(), touching.end());
       h.delta_max = checked(f.read_doubles(g + "/delta_max"), h.effects.plastic ? n : 0,
                             g + "/delta_max", f.path());
-      h.xi_t = unflatten(f.read_doubles(g + "/xi_t"), h.effects.sliding ? n : 0, g + "/xi_t",
-                         f.path());
-      h.xi_r = unflatten(f.read_doubles(g + "/xi_r"), h.effects.rolling ? n : 0, g + "/xi_r",
-                         f.path());
-      h.xi_o = checked(f.read_doubles(g + "/xi_o"), h.effects.torsion ? n : 0, g + "/xi_o",
-                       f.path());
+      h.xi_t =
+          unflatten(f.read_doubles(g + "/xi_t"), h.effects.sliding ? n : 0, g + "/xi_t", f.path());
+      h.xi_r =
+          unflatten(f.read_doubles(g + "/xi_r"), h.effects.rolling ? n : 0, g + "/xi_r", f.path());
+      h.xi_o =
+          checked(f.read_doubles(g + "/xi_o"), h.effects.torsion ? n : 0, g + "/xi_o", f.path());
       return h;
     }
 
-    const char *const kLedgerNames[] = {"wall_work",    "gravity_work",  "background",
-                                        "viscous",      "normal_work",   "sliding_work",
-                                        "rolling_work", "torsion_work",  "initial_energy",
-                                        "initial_stored_normal", "initial_stored_springs"};
+    const char *const kLedgerNames[] = {"wall_work",
+                                        "gravity_work",
+                                        "background",
+                                        "viscous",
+                                        "normal_work",
+                                        "sliding_work",
+                                        "rolling_work",
+                                        "torsion_work",
+                                        "initial_energy",
+                                        "initial_stored_normal",
+                                        "initial_stored_springs"};
     double *ledger_fields(EnergyLedger &l, int k)
     {
-      double *fields[] = {&l.wall_work,    &l.gravity_work,       &l.background,
-                          &l.viscous,      &l.normal_work,        &l.sliding_work,
-                          &l.rolling_work, &l.torsion_work,       &l.initial_energy,
-                          &l.initial_stored_normal, &l.initial_stored_springs};
+      double *fields[] = {&l.wall_work,
+                          &l.gravity_work,
+                          &l.background,
+                          &l.viscous,
+                          &l.normal_work,
+                          &l.sliding_work,
+                          &l.rolling_work,
+                          &l.torsion_work,
+                          &l.initial_energy,
+                          &l.initial_stored_normal,
+                          &l.initial_stored_springs};
       return fields[k];
     }
   } // namespace
 
   void save_state(const std::string &path, const SystemState &s)
   {
-    write_atomically(path, [&](const std::string &tmp) {
-      Hdf5File f(tmp, Hdf5File::Mode::create);
-      f.write_attribute("format", kFormat);
-      f.write_attribute("version", kVersion);
-      f.write_attribute("time", s.time);
-      f.write_attribute("step", double(s.step));
-      f.write_attribute("broken_contacts", double(s.broken_contacts));
-      EnergyLedger ledger = s.ledger;
-      for (int k = 0; k < 11; ++k)
-        f.write_attribute(std::string("ledger_") + kLedgerNames[k], *ledger_fields(ledger, k));
+    write_atomically(path,
+                     [&](const std::string &tmp)
+                     {
+                       Hdf5File f(tmp, Hdf5File::Mode::create);
+                       f.write_attribute("format", kFormat);
+                       f.write_attribute("version", kVersion);
+                       f.write_attribute("time", s.time);
+                       f.write_attribute("step", double(s.step));
+                       f.write_attribute("broken_contacts", double(s.broken_contacts));
+                       EnergyLedger ledger = s.ledger;
+                       for (int k = 0; k < 11; ++k)
+                         f.write_attribute(std::string("ledger_") + kLedgerNames[k],
+                                           *ledger_fields(ledger, k));
 
-      const Particles &P = s.particles;
-      f.create_group("particles");
-      f.write("particles/position", flatten(P.position), 3);
-      f.write("particles/velocity", flatten(P.velocity), 3);
-      f.write("particles/spin", flatten(P.spin), 3);
-      f.write("particles/force", flatten(P.force), 3);
-      f.write("particles/torque", flatten(P.torque), 3);
-      f.write("particles/radius", P.radius);
-      f.write("particles/mass", P.mass);
-      f.write("particles/inv_mass", P.inv_mass);
-      f.write("particles/inv_inertia", P.inv_inertia);
+                       const Particles &P = s.particles;
+                       f.create_group("particles");
+                       f.write("particles/position", flatten(P.position), 3);
+                       f.write("particles/velocity", flatten(P.velocity), 3);
+                       f.write("particles/spin", flatten(P.spin), 3);
+                       f.write("particles/force", flatten(P.force), 3);
+                       f.write("particles/torque", flatten(P.torque), 3);
+                       f.write("particles/radius", P.radius);
+                       f.write("particles/mass", P.mass);
+                       f.write("particles/inv_mass", P.inv_mass);
+                       f.write("particles/inv_inertia", P.inv_inertia);
 
-      f.create_group("walls");
-      f.write("walls/position", s.wall_position);
-      f.write("walls/start_position", s.wall_start_position);
-      f.write("walls/start_time", s.wall_start_time);
-      f.write("walls/velocity", s.wall_velocity);
-      f.write("walls/normal_force", s.wall_normal_force);
+                       f.create_group("walls");
+                       f.write("walls/position", s.wall_position);
+                       f.write("walls/start_position", s.wall_start_position);
+                       f.write("walls/start_time", s.wall_start_time);
+                       f.write("walls/velocity", s.wall_velocity);
+                       f.write("walls/normal_force", s.wall_normal_force);
 
-      const NeighbourList &nl = s.neighbours;
-      f.create_group("neighbours");
-      f.write("neighbours/skin", std::vector<double>{nl.skin()});
-      f.write("neighbours/builds", std::vector<std::uint64_t>{nl.builds});
-      f.write("neighbours/reference_position", flatten(nl.reference_position), 3);
-      f.write("neighbours/reference_wall_position", nl.reference_wall_position);
-      f.write("neighbours/pair_i", widen(nl.pairs.i));
-      f.write("neighbours/pair_j", widen(nl.pairs.j));
-      write_history(f, "neighbours/pair_history", nl.pairs.history);
-      for (std::size_t w = 0; w < nl.walls.size(); ++w)
-      {
-        const std::string g = "neighbours/wall" + std::to_string(w);
-        f.create_group(g);
-        f.write(g + "/particle", widen(nl.walls[w].particle));
-        write_history(f, g + "/history", nl.walls[w].history);
-      }
-    });
+                       const NeighbourList &nl = s.neighbours;
+                       f.create_group("neighbours");
+                       f.write("neighbours/skin", std::vector<double>{nl.skin()});
+                       f.write("neighbours/builds", std::vector<std::uint64_t>{nl.builds});
+                       f.write("neighbours/reference_position", flatten(nl.reference_position), 3);
+                       f.write("neighbours/reference_wall_position", nl.reference_wall_position);
+                       f.write("neighbours/pair_i", widen(nl.pairs.i));
+                       f.write("neighbours/pair_j", widen(nl.pairs.j));
+                       write_history(f, "neighbours/pair_history", nl.pairs.history);
+                       for (std::size_t w = 0; w < nl.walls.size(); ++w)
+                       {
+                         const std::string g = "neighbours/wall" + std::to_string(w);
+                         f.create_group(g);
+                         f.write(g + "/particle", widen(nl.walls[w].particle));
+                         write_history(f, g + "/history", nl.walls[w].history);
+                       }
+                     });
   }
 
   SystemState load_state(const std::string &path)
@@ -174,7 +191,7 @@ namespace fe2dem::dem::io
     P.mass = checked(f.read_doubles("particles/mass"), n, "particles/mass", path);
     P.inv_mass = checked(f.read_doubles("particles/inv_mass"), n, "particles/inv_mass", path);
     P.inv_inertia =
-      checked(f.read_doubles("particles/inv_inertia"), n, "particles/inv_inertia", path);
+        checked(f.read_doubles("particles/inv_inertia"), n, "particles/inv_inertia", path);
     P.position = unflatten(f.read_doubles("particles/position"), n, "particles/position", path);
     P.velocity = unflatten(f.read_doubles("particles/velocity"), n, "particles/velocity", path);
     P.spin = unflatten(f.read_doubles("particles/spin"), n, "particles/spin", path);
@@ -184,12 +201,12 @@ namespace fe2dem::dem::io
     s.wall_position = f.read_doubles("walls/position");
     const std::size_t n_walls = s.wall_position.size();
     s.wall_start_position =
-      checked(f.read_doubles("walls/start_position"), n_walls, "walls/start_position", path);
+        checked(f.read_doubles("walls/start_position"), n_walls, "walls/start_position", path);
     s.wall_start_time =
-      checked(f.read_doubles("walls/start_time"), n_walls, "walls/start_time", path);
+        checked(f.read_doubles("walls/start_time"), n_walls, "walls/start_time", path);
     s.wall_velocity = checked(f.read_doubles("walls/velocity"), n_walls, "walls/velocity", path);
     s.wall_normal_force =
-      checked(f.read_doubles("walls/normal_force"), n_walls, "walls/normal_force", path);
+        checked(f.read_doubles("walls/normal_force"), n_walls, "walls/normal_force", path);
 
     NeighbourList &nl = s.neighbours;
     const double skin = checked(f.read_doubles("neighbours/skin"), 1, "neighbours/skin", path)[0];
@@ -207,7 +224,7 @@ namespace fe2dem::dem::io
     nl.init(skin, pair_history.effects, wall_effects);
     nl.builds = f.read_uints("neighbours/builds").at(0);
     nl.reference_position =
-      unflatten(f.read_doubles("neighbours/reference_position"), n, "reference_position", path);
+        unflatten(f.read_doubles("neighbours/reference_position"), n, "reference_position", path);
     nl.reference_wall_position = checked(f.read_doubles("neighbours/reference_wall_position"),
                                          n_walls, "reference_wall_position", path);
     nl.pairs.i = narrow(pair_i);

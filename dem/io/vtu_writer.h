@@ -16,7 +16,10 @@ namespace fe2dem::dem::io
   class PvdCollection
   {
   public:
-    explicit PvdCollection(std::string pvd_path) : path_(std::move(pvd_path)) {}
+    explicit PvdCollection(std::string pvd_path)
+        : path_(std::move(pvd_path))
+    {
+    }
     /// `file` relative to the .pvd's directory.
     void add(double time, const std::string &file);
 

@@ -109,7 +109,8 @@ TEST(WallImpact, LinearRestitutionUsesParticleMass)
   P.add(Vec3(0, 0, kRadius), kRadius, kDensity, Vec3(0, 0, -v));
   Box box;
   box.upper = Vec3::Constant(1);
-  System s(std::move(P), box, {floor_wall(linear_law(k, gamma))}, linear_law(k), settings(tc / 2000));
+  System s(std::move(P), box, {floor_wall(linear_law(k, gamma))}, linear_law(k),
+           settings(tc / 2000));
   std::uint64_t n = 0;
   for (; n < 10000 && s.particles().position[0][2] <= kRadius * (1 + 1e-12); ++n)
     s.step(false);

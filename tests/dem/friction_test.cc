@@ -142,7 +142,8 @@ namespace
     System sys(std::move(P), box, {floor_wall(p)}, p, s);
     // normal: the centre's vertical speed; tangential: the slip speed of the contact point (the
     // centre also drifts in the rolling mode, which has no restoring force)
-    auto speed = [&]() {
+    auto speed = [&]()
+    {
       const Particles &Q = sys.particles();
       return tangential ? Q.velocity[0][0] - kRadius * Q.spin[0][1] : Q.velocity[0][2];
     };
@@ -189,7 +190,8 @@ TEST(Slider, SlidingSphereDeceleratesAtMuG)
   SimulationSettings s = settings(M_PI * std::sqrt(m / k) / 200);
   s.gravity = Vec3(0, 0, -g);
   System sys(std::move(P), box, {floor_wall(p)}, p, s);
-  // while sliding: dv/dt = -mu g, d(spin)/dt = mu m g a / I; it rolls once v = a w (t = 2 v0/(7 mu g))
+  // while sliding: dv/dt = -mu g, d(spin)/dt = mu m g a / I; it rolls once v = a w (t = 2 v0/(7 mu
+  // g))
   const double t_roll = 2 * v0 / (7 * mu * g);
   while (sys.time() < 0.5 * t_roll)
     sys.step(false);

@@ -34,7 +34,8 @@ namespace
 
 TEST(VelocityVerlet, SecondOrderInTimeStep)
 {
-  const double e1 = oscillation_error(100), e2 = oscillation_error(200), e3 = oscillation_error(400);
+  const double e1 = oscillation_error(100), e2 = oscillation_error(200),
+               e3 = oscillation_error(400);
   EXPECT_NEAR(std::log2(e1 / e2), 2.0, 0.1);
   EXPECT_NEAR(std::log2(e2 / e3), 2.0, 0.1);
 }

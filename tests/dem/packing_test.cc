@@ -17,7 +17,10 @@ using namespace fe2dem::dem::test;
 namespace
 {
   const double k = 1e3;
-  double pair_tc() { return M_PI / std::sqrt(k / (0.5 * sphere_mass(0.8 * kRadius))); }
+  double pair_tc()
+  {
+    return M_PI / std::sqrt(k / (0.5 * sphere_mass(0.8 * kRadius)));
+  }
 
   /// Touching pairs and wall contacts found by checking every pair.
   std::set<std::pair<std::uint32_t, std::uint32_t>> brute_force_contacts(const System &s)
@@ -282,7 +285,8 @@ TEST(EnergyBalance, ClosesWithAllDissipationOn)
   s.background_damping = 1e-3;
   s.background_spin_damping = 1e-3;
   s.gravity = Vec3(0, 0, -9.81);
-  auto run = [&](double dt, double &dissipated) {
+  auto run = [&](double dt, double &dissipated)
+  {
     SimulationSettings sd = s;
     sd.time_step = dt;
     System sys = shaken(dense, law, sd, 0.02);

@@ -6,7 +6,7 @@
 
 namespace fe2dem::dem::test
 {
-  inline constexpr double kRadius = 1e-3;   // [m]
+  inline constexpr double kRadius = 1e-3;  // [m]
   inline constexpr double kDensity = 2000; // [kg/m^3]
 
   inline double sphere_mass(double a = kRadius)
