@@ -35,8 +35,11 @@ namespace fe2dem::dem
 
   System::System(Particles particles, const Box &box, std::vector<Wall> walls,
                  const ContactParameters &pair_contact, const SimulationSettings &settings)
-    : particles_(std::move(particles)), box_(box), walls_(std::move(walls)),
-      pair_contact_(pair_contact), settings_(settings)
+      : particles_(std::move(particles))
+      , box_(box)
+      , walls_(std::move(walls))
+      , pair_contact_(pair_contact)
+      , settings_(settings)
   {
     if (particles_.size() == 0)
       throw std::invalid_argument("the scene has no particles");
@@ -80,7 +83,7 @@ namespace fe2dem::dem
   {
     if (kc > 0 && !pair_contact_.plastic())
       throw std::invalid_argument(
-        "adhesion needs the plastic normal law (k1 < k2 and phi_f > 0) in the scene");
+          "adhesion needs the plastic normal law (k1 < k2 and phi_f > 0) in the scene");
     pair_contact_.kc = kc;
     pair_contact_.check("particle contact");
     contact_time_ = shortest_contact_time(particles_, pair_contact_, walls_);
@@ -128,8 +131,8 @@ namespace fe2dem::dem
       std::fill(contacts_of_.begin(), contacts_of_.end(), 0);
       tally_.reset();
     }
-    (measure ? pair_kernel_measure_ : pair_kernel_)(pair_contact_, neighbours_.pairs, P, dt,
-                                                    tally_, broken_);
+    (measure ? pair_kernel_measure_ : pair_kernel_)(pair_contact_, neighbours_.pairs, P, dt, tally_,
+                                                    broken_);
     for (std::size_t w = 0; w < walls_.size(); ++w)
       (measure ? wall_kernels_measure_ : wall_kernels_)[w](walls_[w].contact, neighbours_.walls[w],
                                                            walls_[w], P, dt, tally_, broken_);
@@ -182,10 +185,10 @@ namespace fe2dem::dem
         const Vec3 v_mid = P.velocity[i] - half * P.inv_mass[i] * P.force[i];
         const Vec3 w_mid = P.spin[i] - half * P.inv_inertia[i] * P.torque[i];
         ledger_.gravity_work += P.mass[i] * settings_.gravity.dot(v_mid) * dt;
-        ledger_.background += (settings_.background_damping * v_mid.squaredNorm() +
-                               settings_.background_spin_damping * P.radius[i] * P.radius[i] *
-                                 w_mid.squaredNorm()) *
-                              dt;
+        ledger_.background +=
+            (settings_.background_damping * v_mid.squaredNorm() +
+             settings_.background_spin_damping * P.radius[i] * P.radius[i] * w_mid.squaredNorm()) *
+            dt;
       }
     }
     time_ += dt;
@@ -229,8 +232,8 @@ namespace fe2dem::dem
       {
         const std::uint32_t o = pairs.i[c] == worst ? pairs.j[c] : pairs.i[c];
         const double delta =
-          P.radius[worst] + P.radius[o] - (last_good_.particles.position[worst] -
-                                           last_good_.particles.position[o]).norm();
+            P.radius[worst] + P.radius[o] -
+            (last_good_.particles.position[worst] - last_good_.particles.position[o]).norm();
         if (delta > deepest)
         {
           deepest = delta;
@@ -278,7 +281,8 @@ namespace fe2dem::dem
     // This scene's effects decide the history entries; a state made with other ones is only
     // accepted when asked to adapt (and plasticity cannot be added).
     bool same = true;
-    auto take_effects = [&](ContactHistory &h, const ContactHistory &own) {
+    auto take_effects = [&](ContactHistory &h, const ContactHistory &own)
+    {
       if (adapt_effects && !h.same_entries(own.effects))
         h.adapt_to(own.effects);
       same = same && h.same_entries(own.effects);
@@ -289,8 +293,8 @@ namespace fe2dem::dem
       take_effects(lists.walls[w].history, neighbours_.walls[w].history);
     if (!same)
       throw std::invalid_argument(
-        "the saved state was made with other contact effects (plasticity or friction modes) "
-        "than the scene; continue it with the scene that made it");
+          "the saved state was made with other contact effects (plasticity or friction modes) "
+          "than the scene; continue it with the scene that made it");
 
     particles_ = saved.particles;
     for (std::size_t w = 0; w < walls_.size(); ++w)

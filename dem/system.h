@@ -19,12 +19,12 @@ namespace fe2dem::dem
 {
   struct SimulationSettings
   {
-    double time_step = 0;                   ///< [s]
-    Vec3 gravity = Vec3::Zero();            ///< [m/s^2]
-    double background_damping = 0;          ///< gamma_b [kg/s]: f_i -= gamma_b v_i
-    double background_spin_damping = 0;     ///< gamma_br [kg/s]: q_i -= gamma_br a_i^2 w_i
-    double skin = 0;                        ///< neighbour-list skin [m]
-    bool track_energy = false;              ///< keep the dissipation ledger (every step measured)
+    double time_step = 0;               ///< [s]
+    Vec3 gravity = Vec3::Zero();        ///< [m/s^2]
+    double background_damping = 0;      ///< gamma_b [kg/s]: f_i -= gamma_b v_i
+    double background_spin_damping = 0; ///< gamma_br [kg/s]: q_i -= gamma_br a_i^2 w_i
+    double skin = 0;                    ///< neighbour-list skin [m]
+    bool track_energy = false;          ///< keep the dissipation ledger (every step measured)
   };
 
   /// Thrown when the state stops being finite or a particle runs away; the system has been
@@ -39,7 +39,7 @@ namespace fe2dem::dem
   {
     Particles particles;
     std::vector<double> wall_position, wall_start_position, wall_start_time, wall_velocity,
-      wall_normal_force;
+        wall_normal_force;
     NeighbourList neighbours;
     EnergyLedger ledger;
     double time = 0;

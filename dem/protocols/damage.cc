@@ -8,7 +8,7 @@ namespace fe2dem::dem::protocols
   void DamageMonitor::update(double strain, double stress, std::uint64_t broken,
                              std::size_t contacts)
   {
-    const double e = std::abs(strain), s = std::abs(stress);
+    const double e = strain, s = stress;
     if (!started_)
     {
       started_ = true;

@@ -9,8 +9,9 @@
 
 namespace fe2dem::dem::protocols
 {
-  /// Fed with (strain, axial stress, broken-contact count) after each step; updates its
-  /// indicators once the strain has advanced by `window` since the last update.
+  /// Fed after each step with the strain and stress in the loading sense (both growing from 0
+  /// as the sample is loaded: for tension pass -eps and -sigma) and the broken-contact count;
+  /// updates its indicators once the strain has advanced by `window` since the last update.
   class DamageMonitor
   {
   public:
@@ -19,7 +20,7 @@ namespace fe2dem::dem::protocols
 
     void update(double strain, double stress, std::uint64_t broken, std::size_t contacts);
 
-    /// 1 - (d sigma / d eps) / C1 over the last window (0 until C1 is known); sign-independent.
+    /// 1 - (d sigma / d eps) / C1 over the last window (0 until C1 is known).
     double stiffness_loss() const { return stiffness_loss_; }
     /// Broken contacts per contact per unit strain over the last window.
     double broken_rate() const { return broken_rate_; }

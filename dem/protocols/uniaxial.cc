@@ -144,7 +144,7 @@ namespace fe2dem::dem::protocols
       eps = axial_strain(system, c.axis);
       const double axial_wall_stress =
         0.5 * (wall_stress(system, *ax.moving) + wall_stress(system, *ax.fixed));
-      damage.update(eps, axial_wall_stress, system.broken_contacts(),
+      damage.update(sign * eps, sign * axial_wall_stress, system.broken_contacts(),
                     std::max<std::size_t>(1, system.last_tally().touching));
       const bool snap = snaps.due(eps), save = saves.due(eps);
       recorded_last = false;

@@ -4,6 +4,7 @@ add_executable(dem_tests
   friction_test.cc
   integrator_test.cc
   packing_test.cc
+  protocol_test.cc
 )
 target_link_libraries(dem_tests fe2dem_dem GTest::gtest_main)
 gtest_discover_tests(dem_tests DISCOVERY_TIMEOUT 60)

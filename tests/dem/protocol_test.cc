@@ -1,0 +1,325 @@
+// The study's protocols (dem/protocols/): the static criterion, sintering, relaxation, uniaxial
+// loading, healing and the damage indicators, on a 216-sphere sample of the paper's material.
+#include "dem/io/state_file.h"
+#include "dem/observables.h"
+#include "study_scene.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+
+using namespace fe2dem::dem;
+using namespace fe2dem::dem::protocols;
+using namespace fe2dem::dem::test;
+
+namespace
+{
+  /// Collects (strain, axial Love-Weber stress, axial wall stress) of the rows.
+  struct Rows : Recorder
+  {
+    std::vector<double> strain, stress, wall, kc;
+    void row(const System &s, const Observables &o, const StageRow &r) override
+    {
+      strain.push_back(r.strain);
+      stress.push_back(o.stress(2, 2));
+      wall.push_back(0.5 * (wall_stress(s, s.walls()[4]) + wall_stress(s, s.walls()[5])));
+      kc.push_back(r.pair_kc);
+    }
+    std::vector<SystemState> saved;
+    void save_state(const System &s, const StageRow &) override { saved.push_back(s.state()); }
+  };
+
+  /// Linear interpolation of the rows' stress at |strain| e.
+  double stress_at(const Rows &r, double e)
+  {
+    for (std::size_t k = 1; k < r.strain.size(); ++k)
+      if (std::abs(r.strain[k]) >= e)
+      {
+        const double a = std::abs(r.strain[k - 1]), b = std::abs(r.strain[k]);
+        const double f = b > a ? (e - a) / (b - a) : 1.0;
+        return r.stress[k - 1] + f * (r.stress[k] - r.stress[k - 1]);
+      }
+    return r.stress.back();
+  }
+} // namespace
+
+TEST(StaticCriterion, NeedsNegligibleKineticEnergyAndWallsAtTarget)
+{
+  System s = relaxed_copy();
+  s.evaluate_forces(true);
+  const StaticCriterion c = study_static();
+  std::string why;
+  EXPECT_TRUE(is_static(s, observe(s), c, &why)) << why;
+  // a velocity that carries 10x the criterion's kinetic energy makes it not static
+  const Observables o = observe(s);
+  const double e = 10 * c.energy_ratio * (o.stored_normal + o.stored_springs);
+  s.particles().velocity[0] = Vec3(std::sqrt(2 * e / s.particles().mass[0]), 0, 0);
+  EXPECT_FALSE(is_static(s, observe(s), c, &why));
+  EXPECT_NE(why.find("(K+R)/E"), std::string::npos) << why;
+  // a wall target the wall does not carry makes it not static
+  s.particles().velocity[0].setZero();
+  s.walls()[0].programme.control = WallControl::stress;
+  s.walls()[0].programme.target_stress = 2 * kRelaxedPressure;
+  EXPECT_FALSE(is_static(s, observe(s), c, &why));
+  EXPECT_NE(why.find("wall x-"), std::string::npos) << why;
+}
+
+TEST(Sintering, ReachesThePressureStaticWithLoveWeberEqualToWallStress)
+{
+  const PreparedSample &p = prepared_sample(true);
+  ASSERT_TRUE(p.sinter.converged);
+  System s = study_system(216, 0.02);
+  s.restore(p.sintered);
+  s.evaluate_forces(true);
+  const Observables o = observe(s);
+  EXPECT_LT((o.kinetic + o.rotational) / (o.stored_normal + o.stored_springs), 1e-5);
+  for (const Wall &w : s.walls())
+  {
+    EXPECT_NEAR(wall_stress(s, w) / kSinterPressure, 1.0, 0.02) << w.name();
+    // static: the volume average equals the wall reading (walls nearly frictionless, mu 0.01)
+    EXPECT_NEAR(o.stress(w.axis, w.axis) / wall_stress(s, w), 1.0, 0.02) << w.name();
+  }
+  // bands for 216 spheres with walls (the paper's 1728: nu 0.676, C 7.17; a small sample has a
+  // larger share of loose wall layers): see docs/validation.md for the measured values
+  EXPECT_GT(o.solid_fraction, 0.60);
+  EXPECT_LT(o.solid_fraction, 0.70);
+  EXPECT_GT(o.coordination, 5.5);
+  EXPECT_LT(o.coordination, 7.5);
+}
+
+TEST(Relaxation, AdhesionKeepsTheSampleStandingAtLowPressure)
+{
+  const PreparedSample &p = prepared_sample(true);
+  ASSERT_TRUE(p.relax.converged);
+  const double nu_s = p.sinter.last.solid_fraction, nu_r = p.relax.last.solid_fraction;
+  // Unloading gives back the elastic part of the overlaps (normal and tangential springs): the
+  // sample expands and loses contacts, but stays a solid (bands measured, docs/validation.md)
+  EXPECT_LT(nu_r, nu_s);
+  EXPECT_GT(nu_r, 0.75 * nu_s);
+  EXPECT_GT(p.relax.last.coordination, 4.0);
+  EXPECT_LT(p.relax.last.coordination, p.sinter.last.coordination);
+  System s = relaxed_copy();
+  s.evaluate_forces(true);
+  const Observables o = observe(s);
+  for (const Wall &w : s.walls())
+  {
+    EXPECT_NEAR(wall_stress(s, w) / kRelaxedPressure, 1.0, 0.02) << w.name();
+    std::printf("relaxed: wall %s %g Pa, Love-Weber %g Pa\n", w.name().c_str(), wall_stress(s, w),
+                o.stress(w.axis, w.axis));
+  }
+  EXPECT_EQ(s.pair_contact().kc, kWeakKc);
+}
+
+TEST(Uniaxial, WallFollowsTheCosineProgrammeAndStrainIsMeasuredBetweenTheWalls)
+{
+  System s = relaxed_copy();
+  UniaxialConfig u = study_loading(false, 0.01);
+  u.max_steps = 3000;
+  const double dt = s.settings().time_step, t0 = s.time();
+  double L0 = 0;
+  for (const Wall &w : s.walls())
+    if (w.axis == 2)
+      L0 += w.side > 0 ? -w.position : w.position;
+  load_uniaxially(s, u, nullptr);
+  const double t = s.time() - t0;
+  EXPECT_NEAR(t, 3000 * dt, 1e-9 * t);
+  // eps(t) = eps_end (1 - cos(2 pi t / T)) / 2 exactly (the lower wall does not move)
+  const double expected = 0.5 * u.end_strain * (1 - std::cos(2 * M_PI * t / u.period));
+  EXPECT_NEAR(axial_strain(s, 2), expected, 1e-9 * expected);
+  EXPECT_EQ(s.walls()[4].position, s.walls()[4].start_position);
+  EXPECT_EQ(s.walls()[0].programme.control, WallControl::stress);
+  EXPECT_EQ(s.walls()[0].programme.target_stress, kRelaxedPressure);
+  EXPECT_EQ(s.walls()[4].contact.kc, 1e8);
+  EXPECT_GT(L0, 0);
+}
+
+TEST(Uniaxial, CompressionAndTensionShareTheInitialStiffnessAndCompressionIsStronger)
+{
+  Rows rc, rt;
+  System c = relaxed_copy(), t = relaxed_copy();
+  const UniaxialOutcome oc = load_uniaxially(c, study_loading(false, 0.03), &rc);
+  const UniaxialOutcome ot = load_uniaxially(t, study_loading(true, 0.03), &rt);
+  std::printf("C1 compression %g, tension %g sigma0; peaks %g at %g, %g at %g; end of tension "
+              "%g\n",
+              oc.initial_stiffness / kSigma0, ot.initial_stiffness / kSigma0,
+              oc.peak_stress / kSigma0, oc.peak_strain, ot.peak_stress / kSigma0, ot.peak_strain,
+              rt.stress.back() / kSigma0);
+  ASSERT_TRUE(oc.converged);
+  ASSERT_TRUE(ot.converged);
+  // the same sample on the same k2 lines: C1 equal in tension and compression (paper: 0.26
+  // sigma0 for every kc, within the scatter of the small sample)
+  EXPECT_GT(oc.initial_stiffness, 0);
+  EXPECT_NEAR(ot.initial_stiffness / oc.initial_stiffness, 1.0, 0.25);
+  // signs: compression positive, tension negative; a peak inside the range, then softening
+  EXPECT_GT(oc.peak_stress, 0);
+  EXPECT_LT(ot.peak_stress, 0);
+  EXPECT_LT(std::abs(ot.peak_strain), 0.03 - 3e-3);
+  EXPECT_LT(std::abs(rt.stress.back()), 0.9 * std::abs(ot.peak_stress));
+  // compressive peak several times the tensile one (paper: about 5)
+  EXPECT_GT(oc.peak_stress / -ot.peak_stress, 2.0);
+}
+
+TEST(Healing, ChangesKcOfAllContactsAtTheStrainAndKeepsTheHistory)
+{
+  System s = relaxed_copy();
+  UniaxialConfig u = study_loading(true, 0.004);
+  u.healing = {{HealingTrigger::strain, 0.002, 5e6, 0}};
+  u.save_strains = {0.002};
+  Rows rows;
+  const UniaxialOutcome o = load_uniaxially(s, u, &rows);
+  ASSERT_EQ(o.healing.size(), 1u);
+  EXPECT_GE(std::abs(o.healing[0].strain), 0.002);
+  EXPECT_EQ(o.healing[0].kc_from, kWeakKc);
+  EXPECT_EQ(s.pair_contact().kc, 5e6);
+  // the state saved at the healing strain is the weak one; healing there keeps delta_max
+  ASSERT_EQ(rows.saved.size(), 1u);
+  System b = relaxed_copy();
+  b.restore(rows.saved[0]);
+  const std::vector<double> before = b.neighbours().pairs.history.delta_max;
+  b.set_pair_adhesion(5e6);
+  EXPECT_EQ(b.neighbours().pairs.history.delta_max, before);
+  EXPECT_EQ(b.pair_contact().kc, 5e6);
+}
+
+TEST(Healing, RampRaisesKcLinearlyInTime)
+{
+  System s = relaxed_copy();
+  HealingSchedule h({{HealingTrigger::time, 0.0, 5e6, 1000 * s.settings().time_step}});
+  const DamageMonitor d(1e-3, 1e-3);
+  const double t0 = s.time();
+  EXPECT_TRUE(h.update(s, {0, 0, &d}));
+  EXPECT_EQ(s.pair_contact().kc, kWeakKc);
+  for (int n = 0; n < 500; ++n)
+  {
+    s.step(false);
+    h.update(s, {0, s.time() - t0, &d});
+  }
+  EXPECT_NEAR(s.pair_contact().kc, 0.5 * (kWeakKc + 5e6), 1e-6 * 5e6);
+  EXPECT_TRUE(h.ramping());
+  for (int n = 0; n < 600; ++n)
+  {
+    s.step(false);
+    h.update(s, {0, s.time() - t0, &d});
+  }
+  EXPECT_EQ(s.pair_contact().kc, 5e6);
+  EXPECT_FALSE(h.ramping());
+}
+
+TEST(Healing, BranchFromTheWeakRunsSavedStateEqualsTheUninterruptedHealedRun)
+{
+  // Uninterrupted: weak loading healed at |eps| = 0.003. Branched: the weak run saves its state
+  // at 0.003 and goes on unhealed; a new system restores that state (through an HDF5 file) and
+  // resumes the stage with the healing. Both must end bit-identically.
+  UniaxialConfig weak = study_loading(true, 0.005);
+  weak.save_strains = {0.003};
+  UniaxialConfig healed = weak;
+  healed.healing = {{HealingTrigger::strain, 0.003, 5e6, 0}};
+
+  System a = relaxed_copy();
+  load_uniaxially(a, healed, nullptr);
+
+  System w = relaxed_copy();
+  Rows rows;
+  load_uniaxially(w, weak, &rows);
+  ASSERT_EQ(rows.saved.size(), 1u);
+  const std::string file = ::testing::TempDir() + "branch_state.h5";
+  io::save_state(file, rows.saved[0]);
+  System b = relaxed_copy();
+  b.restore(io::load_state(file));
+  UniaxialConfig resumed = healed;
+  resumed.resume = true;
+  load_uniaxially(b, resumed, nullptr);
+  std::remove(file.c_str());
+
+  ASSERT_EQ(a.step_count(), b.step_count());
+  for (std::size_t i = 0; i < a.particles().size(); ++i)
+    ASSERT_EQ(a.particles().position[i], b.particles().position[i]) << "particle " << i;
+  EXPECT_EQ(a.broken_contacts(), b.broken_contacts());
+}
+
+TEST(Healing, HealedCurveConvergesOntoTheStrongSamplesEnvelope)
+{
+  // Compression: the strong sample (kc = k^_2 from the start of loading) is the envelope; the
+  // weak sample healed to k^_2 early (|eps| = 0.004) lies below it and approaches it.
+  Rows strong_rows, healed_rows, weak_rows;
+  UniaxialConfig strong = study_loading(false, 0.03);
+  strong.pair_kc = 5e6;
+  UniaxialConfig healed = study_loading(false, 0.03);
+  healed.healing = {{HealingTrigger::strain, 0.004, 5e6, 0}};
+  System s = relaxed_copy(), h = relaxed_copy(), w = relaxed_copy();
+  const UniaxialOutcome os = load_uniaxially(s, strong, &strong_rows);
+  const UniaxialOutcome oh = load_uniaxially(h, healed, &healed_rows);
+  const UniaxialOutcome ow = load_uniaxially(w, study_loading(false, 0.03), &weak_rows);
+  // stronger adhesion, stronger sample; the healed one in between
+  EXPECT_GT(os.peak_stress, 1.1 * ow.peak_stress);
+  EXPECT_GT(oh.peak_stress, ow.peak_stress);
+  EXPECT_LT(oh.peak_stress, 1.02 * os.peak_stress);
+  // at the end the healed curve is much closer to the envelope than the weak one
+  const double gap_weak = stress_at(strong_rows, 0.028) - stress_at(weak_rows, 0.028);
+  const double gap_healed = stress_at(strong_rows, 0.028) - stress_at(healed_rows, 0.028);
+  EXPECT_GT(gap_weak, 0);
+  EXPECT_LT(std::abs(gap_healed), 0.5 * gap_weak);
+}
+
+TEST(DamageMonitor, StiffnessLossAndBrokenRateOnAPrescribedCurve)
+{
+  // sigma = 2 eps up to 0.01, then slope 0.5: after the knee the stiffness loss is 1 - 0.5/2
+  DamageMonitor d(1e-3, 2e-3);
+  std::uint64_t broken = 0;
+  for (int k = 0; k <= 200; ++k)
+  {
+    const double e = 1e-4 * k;
+    const double s = e <= 0.01 ? 2 * e : 0.02 + 0.5 * (e - 0.01);
+    broken += e > 0.01 ? 3 : 0;
+    d.update(e, s, broken, 1000);
+    if (k == 90)
+    {
+      EXPECT_NEAR(d.initial_stiffness(), 2.0, 1e-9);
+      EXPECT_NEAR(d.stiffness_loss(), 0.0, 1e-9);
+      EXPECT_NEAR(d.broken_rate(), 0.0, 1e-12);
+    }
+  }
+  EXPECT_NEAR(d.stiffness_loss(), 0.75, 1e-9);
+  // 3 per 1e-4 strain per 1000 contacts = 30 per contact per unit strain
+  EXPECT_NEAR(d.broken_rate(), 30.0, 1e-6);
+}
+
+TEST(DamageMonitor, StiffnessLossTriggersHealingBeforeThePeak)
+{
+  System s = relaxed_copy();
+  UniaxialConfig u = study_loading(true, 0.01);
+  u.healing = {{HealingTrigger::stiffness_loss, 0.5, 5e6, 0}};
+  Rows rows;
+  System ref = relaxed_copy();
+  const UniaxialOutcome weak = load_uniaxially(ref, study_loading(true, 0.01), nullptr);
+  const UniaxialOutcome o = load_uniaxially(s, u, &rows);
+  ASSERT_EQ(o.healing.size(), 1u);
+  // tangent at half of C1 comes before the weak sample's peak (tangent 0)
+  EXPECT_LT(std::abs(o.healing[0].strain), std::abs(weak.peak_strain));
+  EXPECT_GT(-o.peak_stress, -weak.peak_stress);
+}
+
+TEST(LostContacts, ProfileCountsTheContactsThatOpenedByPosition)
+{
+  System s = relaxed_copy();
+  const std::vector<std::uint64_t> before = touching_pairs(s);
+  ASSERT_FALSE(before.empty());
+  EXPECT_EQ(lost_contact_profile(s, before, 2, 10), std::vector<std::size_t>(10, 0));
+  // pull every particle of the upper half up by a radius: the contacts across the middle open
+  double lo = s.walls()[4].position, hi = s.walls()[5].position, mid = 0.5 * (lo + hi);
+  s.walls()[5].position += kStudyRadius;
+  for (Vec3 &x : s.particles().position)
+    if (x[2] > mid)
+      x[2] += kStudyRadius;
+  s.evaluate_forces(true);
+  const std::vector<std::size_t> profile = lost_contact_profile(s, before, 2, 10);
+  std::size_t total = 0;
+  for (std::size_t b = 0; b < 10; ++b)
+  {
+    total += profile[b];
+    if (b < 3 || b > 6)
+      EXPECT_EQ(profile[b], 0u) << "bin " << b;
+  }
+  EXPECT_GT(total, 0u);
+}

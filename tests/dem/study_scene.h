@@ -1,0 +1,163 @@
+#pragma once
+// The self-healing study's scene (paper.md: Luding's law with k^_2 = 5e6 N/m, radii 5 um +- 10 %,
+// frictional particles, nearly frictionless walls) at a size the tests can afford, and a
+// prepared (sintered + relaxed) sample made once per test program and shared by the tests.
+#include "dem/generate.h"
+#include "dem/io/state_file.h"
+#include "dem/observables.h"
+#include "dem/protocols/relaxation.h"
+#include "dem/protocols/sintering.h"
+#include "dem/protocols/uniaxial.h"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <memory>
+
+namespace fe2dem::dem::test
+{
+  inline ContactParameters study_pair_law()
+  {
+    ContactParameters c;
+    c.k1 = 2.5e6;
+    c.k2_max = 5e6;
+    c.phi_f = 0.05;
+    c.gamma = 5e-5;
+    c.sliding = {1e6, 1e-5, 1.0};
+    c.rolling = {5e5, 5e-6, 0.0};
+    c.torsion = {5e5, 5e-6, 0.0};
+    return c;
+  }
+
+  inline ContactParameters study_wall_law()
+  {
+    ContactParameters w = study_pair_law();
+    w.sliding.mu = 0.01;
+    w.rolling = w.torsion = {};
+    return w;
+  }
+
+  inline constexpr double kStudyRadius = 5e-6;
+  inline constexpr double kSigma0 = 5e6 / kStudyRadius; // k^_2 / a = 1e12 Pa
+  inline constexpr double kSinterPressure = 2e-2 * kSigma0;
+  inline constexpr double kRelaxedPressure = 1e-5 * kSigma0;
+  inline constexpr double kWeakKc = 1e6; // k^_2 / 5
+
+  /// n loose spheres (solid fraction 0.3) in six walls; dt = dt_fraction * tc.
+  inline System study_system(std::size_t n, double dt_fraction, std::uint64_t seed = 1,
+                             const ContactParameters &pair = study_pair_law())
+  {
+    PackingSpec spec;
+    spec.count = n;
+    spec.radii = {kStudyRadius, 0.1 * kStudyRadius, 2};
+    spec.density = 2000;
+    spec.seed = seed;
+    spec.solid_fraction = 0.3;
+    Box box;
+    box.upper = Vec3::Constant(1e-4);
+    Particles P = generate_random_packing(spec, box);
+    std::vector<Wall> walls;
+    for (int axis = 0; axis < 3; ++axis)
+      for (int side : {1, -1})
+      {
+        Wall w;
+        w.axis = axis;
+        w.side = side;
+        w.contact = study_wall_law();
+        w.position = w.start_position = side > 0 ? box.lower[axis] : box.upper[axis];
+        walls.push_back(w);
+      }
+    SimulationSettings s;
+    s.background_damping = 5e-5;      // gamma_b / gamma = 1
+    s.background_spin_damping = 2e-4; // gamma_br / gamma = 4
+    s.time_step = dt_fraction * shortest_contact_time(P, pair, walls).tc;
+    s.skin = 0.2 * P.min_radius();
+    return System(std::move(P), box, walls, pair, s);
+  }
+
+  inline protocols::StaticCriterion study_static()
+  {
+    protocols::StaticCriterion c;
+    c.energy_ratio = 1e-5;
+    c.max_steps = 400000;
+    return c;
+  }
+
+  struct PreparedSample
+  {
+    std::unique_ptr<System> system; ///< relaxed; copy its state to reuse it
+    SystemState sintered, relaxed;
+    protocols::StageOutcome sinter, relax;
+  };
+
+  /// 216 spheres at dt = tc/50, sintered at 2e-2 sigma0 and relaxed to 1e-5 sigma0 with
+  /// kc = k^_2/5. Made once and saved (HDF5) in the test temporary folder, from where the other
+  /// test processes load it (gtest_discover_tests runs each test in its own process). The tests
+  /// of the preparation itself ask for a `fresh` one (never a stale file from another build).
+  inline const PreparedSample &prepared_sample(bool fresh = false)
+  {
+    static PreparedSample p = [fresh]
+    {
+      PreparedSample s;
+      s.system = std::make_unique<System>(study_system(216, 0.02));
+      const std::string dir = ::testing::TempDir() + "fe2dem_study_sample_v1/";
+      if (!fresh && std::filesystem::exists(dir + "relaxed.h5"))
+      {
+        s.sintered = io::load_state(dir + "sintered.h5");
+        s.relaxed = io::load_state(dir + "relaxed.h5");
+        for (auto [state, outcome] : {std::pair{&s.sintered, &s.sinter}, {&s.relaxed, &s.relax}})
+        {
+          s.system->restore(*state);
+          s.system->evaluate_forces(true);
+          outcome->converged = true; // saved only when converged
+          outcome->last = observe(*s.system);
+        }
+        s.system->set_pair_adhesion(kWeakKc);
+        return s;
+      }
+      protocols::SinteringConfig sc;
+      sc.pressure = kSinterPressure;
+      sc.until = study_static();
+      s.sinter = protocols::sinter(*s.system, sc);
+      s.sintered = s.system->state();
+      protocols::RelaxationConfig rc;
+      rc.pressure = kRelaxedPressure;
+      rc.pair_kc = kWeakKc;
+      rc.ramp_time = 2e-7;
+      rc.until = study_static();
+      s.relax = protocols::relax(*s.system, rc);
+      s.relaxed = s.system->state();
+      if (s.sinter.converged && s.relax.converged)
+      {
+        std::filesystem::create_directories(dir);
+        io::save_state(dir + "sintered.h5", s.sintered); // atomic: parallel tests may race
+        io::save_state(dir + "relaxed.h5", s.relaxed);
+      }
+      return s;
+    }();
+    return p;
+  }
+
+  /// A system in the prepared relaxed state (kc = k^_2/5).
+  inline System relaxed_copy()
+  {
+    System s = study_system(216, 0.02);
+    s.restore(prepared_sample().relaxed);
+    s.set_pair_adhesion(kWeakKc);
+    return s;
+  }
+
+  /// Uniaxial loading of the prepared sample: to end_strain within a cosine period scaled so
+  /// that the strain rate stays the same (|eps| rate ~ 0.05 per 4e-6 s / 2).
+  inline protocols::UniaxialConfig study_loading(bool tension, double end_strain)
+  {
+    protocols::UniaxialConfig u;
+    u.tension = tension;
+    u.end_strain = end_strain;
+    u.period = 4e-6 * end_strain / 0.05;
+    u.lateral_stress = kRelaxedPressure;
+    u.pair_kc = kWeakKc;
+    u.axial_wall_kc = 20 * 5e6;
+    return u;
+  }
+} // namespace fe2dem::dem::test
