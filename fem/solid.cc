@@ -541,7 +541,8 @@ namespace fe2dem::fem
       commit_step({0.0, 0.0});
       compute_boundary_results();
       record_curve(initial.residuals.size());
-      write_fields(0);
+      if (prm.output.vtu_interval > 0)
+        write_fields(0);
     }
 
     RunSummary summary;
