@@ -2,3 +2,5 @@
 # bench/run_peers.sh, never by ctest.
 add_executable(bench_a bench_a.cc)
 target_link_libraries(bench_a fe2dem_dem)
+add_executable(dt_accuracy dt_accuracy.cc)
+target_link_libraries(dt_accuracy fe2dem_dem)
