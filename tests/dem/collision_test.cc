@@ -71,33 +71,27 @@ class PlasticImpact : public testing::TestWithParam<double>
 {
 };
 
-TEST_P(PlasticImpact, RestitutionMatchesAnalytic)
+// e^2 > 0: the pair separates with the analytic restitution; e^2 < 0: adhesion holds it.
+TEST_P(PlasticImpact, RestitutionOrStickingAsAnalytic)
 {
-  const double chi = GetParam();
-  ASSERT_GT(expected_e_squared(chi), 0);
+  const double chi = GetParam(), e_squared = expected_e_squared(chi);
+  ASSERT_EQ(e_squared < 0, chi == 0.69 || chi == 1.1) << "the parameter set must make these stick";
   System s = impact(chi);
   const std::uint64_t steps = run_until_separated(s, 200000);
-  ASSERT_LT(steps, 200000u) << "the pair should have separated";
-  EXPECT_NEAR(relative_speed(s) / impact_speed(chi), std::sqrt(expected_e_squared(chi)), 5e-4);
+  if (e_squared > 0)
+  {
+    ASSERT_LT(steps, 200000u) << "the pair should have separated";
+    EXPECT_NEAR(relative_speed(s) / impact_speed(chi), std::sqrt(e_squared), 5e-4);
+  }
+  else
+  {
+    EXPECT_EQ(steps, 200000u) << "the pair separated after " << steps << " steps";
+    EXPECT_EQ(s.neighbours().pairs.history.touching.at(0), 1);
+  }
 }
 
-INSTANTIATE_TEST_SUITE_P(Chi, PlasticImpact, testing::Values(0.34, 1.37));
-
-class StickingImpact : public testing::TestWithParam<double>
-{
-};
-
-TEST_P(StickingImpact, PairSticks)
-{
-  const double chi = GetParam();
-  ASSERT_LT(expected_e_squared(chi), 0);
-  System s = impact(chi);
-  const std::uint64_t steps = run_until_separated(s, 200000);
-  EXPECT_EQ(steps, 200000u) << "the pair separated after " << steps << " steps";
-  EXPECT_EQ(s.neighbours().pairs.history.touching.at(0), 1);
-}
-
-INSTANTIATE_TEST_SUITE_P(Chi, StickingImpact, testing::Values(0.69, 1.1));
+// 0.34 and 1.37 bounce, 0.69 and 1.1 stick (contact-model.md)
+INSTANTIATE_TEST_SUITE_P(Chi, PlasticImpact, testing::Values(0.34, 0.69, 1.1, 1.37));
 
 TEST(WallImpact, LinearRestitutionUsesParticleMass)
 {

@@ -142,13 +142,23 @@ TEST_P(StaticStress, EqualsWallForceOverArea)
 
 INSTANTIATE_TEST_SUITE_P(ParticleFriction, StaticStress, testing::Bool());
 
+namespace
+{
+  /// Luding's law with every effect on: plasticity, adhesion, viscosity, three friction modes.
+  ContactParameters every_effect_law()
+  {
+    ContactParameters law = luding_law(k, 0.5, 0.2 * k, 0.05);
+    law.gamma = 1e-3;
+    law.sliding = {0.2 * k, 1e-4, 0.5};
+    law.rolling = {0.1 * k, 1e-4, 0.1};
+    law.torsion = {0.1 * k, 1e-4, 0.1};
+    return law;
+  }
+} // namespace
+
 TEST(Restart, SavedAndLoadedStateContinuesBitIdentically)
 {
-  ContactParameters law = luding_law(k, 0.5, 0.2 * k, 0.05);
-  law.gamma = 1e-3;
-  law.sliding = {0.2 * k, 1e-4, 0.5};
-  law.rolling = {0.1 * k, 1e-4, 0.1};
-  law.torsion = {0.1 * k, 1e-4, 0.1};
+  const ContactParameters law = every_effect_law();
   PackingScene scene = loose_packing(150, law);
   for (Wall &w : scene.walls)
   {
@@ -275,11 +285,7 @@ TEST(EnergyBalance, UndampedElasticPackingConservesEnergy)
 
 TEST(EnergyBalance, ClosesWithAllDissipationOn)
 {
-  ContactParameters law = luding_law(k, 0.5, 0.2 * k, 0.05);
-  law.gamma = 1e-3;
-  law.sliding = {0.2 * k, 1e-4, 0.5};
-  law.rolling = {0.1 * k, 1e-4, 0.1};
-  law.torsion = {0.1 * k, 1e-4, 0.1};
+  const ContactParameters law = every_effect_law();
   const System dense = compressed_packing(200, 2500, linear_law(k));
   SimulationSettings s = settings(pair_tc() / 50, true);
   s.background_damping = 1e-3;
