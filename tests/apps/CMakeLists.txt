@@ -40,3 +40,6 @@ add_test(NAME cli.rve.error.missing_particle_file
          COMMAND ${ERR} "no_such.csv" ${FE2DEM} rve ${EX}/two_particle_collision.prm
                  --set "Particles/File=no_such.csv")
 add_test(NAME cli.unknown_subcommand COMMAND ${ERR} "unknown subcommand" ${FE2DEM} frobnicate)
+add_test(NAME cli.rve.error.runaway_particle_keeps_last_good_state
+         COMMAND ${HERE}/diverged_keeps_last_good.sh ${FE2DEM} ${EX}/two_particle_collision.prm
+                 ${HERE}/runaway.csv ${CMAKE_CURRENT_BINARY_DIR}/runaway)
