@@ -32,6 +32,12 @@ namespace fe2dem::fem
 
   template <int dim>
   Solid<dim>::Solid(const Parameters &parameters, MPI_Comm comm, std::ostream &log)
+    : Solid(parameters, create_material<dim>(parameters.material), comm, log)
+  {}
+
+  template <int dim>
+  Solid<dim>::Solid(const Parameters &parameters, std::unique_ptr<Material<dim>> model,
+                    MPI_Comm comm, std::ostream &log)
     : prm(parameters)
     , comm(comm)
     , pcout(log, Utilities::MPI::this_mpi_process(comm) == 0)
@@ -41,7 +47,7 @@ namespace fe2dem::fem
     , mapping(parameters.degree)
     , quadrature(parameters.degree + 1)
     , face_quadrature(parameters.degree + 1)
-    , material(create_material<dim>(parameters.material))
+    , material(std::move(model))
     , step_size(parameters.stepping.initial_step)
   {
     if (parameters.dimension != dim)

@@ -63,6 +63,10 @@ namespace fe2dem::fem
     /// Builds the mesh, the discretisation and the material points (or reads the checkpoint
     /// named in the parameters). Throws std::runtime_error on bad input.
     Solid(const Parameters &parameters, MPI_Comm comm, std::ostream &log);
+    /// The same with a material built by the caller (e.g. the FE2 coupling's DEM RVE material);
+    /// the "Material" parameters are then ignored.
+    Solid(const Parameters &parameters, std::unique_ptr<Material<dim>> material, MPI_Comm comm,
+          std::ostream &log);
     ~Solid();
 
     /// Steps through the load programme to the end time. When a step cannot converge even at the
