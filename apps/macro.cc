@@ -21,11 +21,11 @@ namespace fe2dem::apps
   namespace
   {
     const char *usage =
-      "usage: fe2dem macro JOB.prm [--set \"Section/Name=value\"]... [--output DIR]\n"
-      "       fe2dem macro [JOB.prm] --print-parameters\n"
-      "Runs the quasi-static solid mechanics job JOB.prm (MPI-parallel under mpirun).\n"
-      "--print-parameters lists every parameter with its default and documentation.\n"
-      "Exit status: 0 finished, 1 error, 3 stopped early (last converged state saved).\n";
+        "usage: fe2dem macro JOB.prm [--set \"Section/Name=value\"]... [--output DIR]\n"
+        "       fe2dem macro [JOB.prm] --print-parameters\n"
+        "Runs the quasi-static solid mechanics job JOB.prm (MPI-parallel under mpirun).\n"
+        "--print-parameters lists every parameter with its default and documentation.\n"
+        "Exit status: 0 finished, 1 error, 3 stopped early (last converged state saved).\n";
 
     /// The message of a deal.II exception without its source location and backtrace.
     std::string message_of(const std::exception &e)
@@ -70,7 +70,7 @@ namespace fe2dem::apps
     template <int dim>
     int run(const fem::Parameters &parameters)
     {
-      fem::Solid<dim>       solid(parameters, MPI_COMM_WORLD, std::cout);
+      fem::Solid<dim> solid(parameters, MPI_COMM_WORLD, std::cout);
       const fem::RunSummary summary = solid.run();
       if (dealii::Utilities::MPI::this_mpi_process(MPI_COMM_WORLD) == 0)
         std::cout << "fe2dem macro: " << summary.message << std::endl;
@@ -80,9 +80,9 @@ namespace fe2dem::apps
 
   int macro_main(int argc, char **argv)
   {
-    std::string              job, output;
+    std::string job, output;
     std::vector<std::string> assignments;
-    bool                     print_parameters = false;
+    bool print_parameters = false;
     for (int i = 1; i < argc; ++i)
     {
       const std::string arg = argv[i];

@@ -23,9 +23,9 @@ namespace fe2dem::fem
   template <int dim>
   void Solid<dim>::save_checkpoint() const
   {
-    const std::string dir       = prm.output.directory + "/checkpoint";
+    const std::string dir = prm.output.directory + "/checkpoint";
     const std::string temporary = dir + ".tmp", old = dir + ".old";
-    const bool        root      = Utilities::MPI::this_mpi_process(comm) == 0;
+    const bool root = Utilities::MPI::this_mpi_process(comm) == 0;
     if (root)
     {
       fs::remove_all(temporary);
@@ -37,21 +37,22 @@ namespace fe2dem::fem
     TrilinosWrappers::MPI::Vector committed(locally_owned_dofs, locally_relevant_dofs, comm);
     committed = committed_solution;
     parallel::distributed::SolutionTransfer<dim, TrilinosWrappers::MPI::Vector> transfer(
-      dof_handler);
+        dof_handler);
     transfer.prepare_for_serialization(committed);
     tria.register_data_attach(
-      [this](const CellIterator &cell, const auto) {
-        std::ostringstream out(std::ios::binary);
-        for (const auto &data : qp_data.get_data(cell))
+        [this](const CellIterator &cell, const auto)
         {
-          out.write(reinterpret_cast<const char *>(&data->committed_strain),
-                    sizeof(data->committed_strain));
-          data->point->save(out);
-        }
-        const std::string bytes = out.str();
-        return std::vector<char>(bytes.begin(), bytes.end());
-      },
-      true);
+          std::ostringstream out(std::ios::binary);
+          for (const auto &data : qp_data.get_data(cell))
+          {
+            out.write(reinterpret_cast<const char *>(&data->committed_strain),
+                      sizeof(data->committed_strain));
+            data->point->save(out);
+          }
+          const std::string bytes = out.str();
+          return std::vector<char>(bytes.begin(), bytes.end());
+        },
+        true);
     tria.save(temporary + "/mesh");
 
     if (root)
@@ -93,32 +94,34 @@ namespace fe2dem::fem
     }
     catch (const std::exception &e)
     {
-      throw std::runtime_error("Output/Restart from: cannot load the mesh of '" + directory +
-                               "' (the Mesh parameters must be those of the run that wrote it): " +
-                               e.what());
+      throw std::runtime_error(
+          "Output/Restart from: cannot load the mesh of '" + directory +
+          "' (the Mesh parameters must be those of the run that wrote it): " + e.what());
     }
     setup_system();
     setup_quadrature_point_data();
 
     parallel::distributed::SolutionTransfer<dim, TrilinosWrappers::MPI::Vector> transfer(
-      dof_handler);
+        dof_handler);
     transfer.deserialize(committed_solution);
-    solution         = committed_solution;
+    solution = committed_solution;
     ghosted_solution = solution;
 
     const unsigned int handle = triangulation.register_data_attach(
-      [](const CellIterator &, const auto) { return std::vector<char>(); }, true);
+        [](const CellIterator &, const auto) { return std::vector<char>(); }, true);
     triangulation.notify_ready_to_unpack(
-      handle, [this](const CellIterator &cell, const auto, const auto &range) {
-        std::istringstream in(std::string(range.begin(), range.end()), std::ios::binary);
-        for (const auto &data : qp_data.get_data(cell))
+        handle,
+        [this](const CellIterator &cell, const auto, const auto &range)
         {
-          in.read(reinterpret_cast<char *>(&data->committed_strain),
-                  sizeof(data->committed_strain));
-          data->point->load(in);
-          data->trial_strain = data->committed_strain;
-        }
-      });
+          std::istringstream in(std::string(range.begin(), range.end()), std::ios::binary);
+          for (const auto &data : qp_data.get_data(cell))
+          {
+            in.read(reinterpret_cast<char *>(&data->committed_strain),
+                    sizeof(data->committed_strain));
+            data->point->load(in);
+            data->trial_strain = data->committed_strain;
+          }
+        });
     pcout << "restarted from '" << directory << "' at t = " << current_time << " (step "
           << step_number << ")" << std::endl;
   }

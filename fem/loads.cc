@@ -20,8 +20,8 @@ namespace fe2dem::fem
     std::vector<std::string> split(const std::string &s, char separator)
     {
       std::vector<std::string> parts;
-      std::stringstream        in(s);
-      std::string              part;
+      std::stringstream in(s);
+      std::string part;
       while (std::getline(in, part, separator))
         parts.push_back(trim(part));
       return parts;
@@ -39,8 +39,8 @@ namespace fe2dem::fem
           continue;
         auto fields = split(entry, ':');
         if (fields.size() != n_fields)
-          throw std::runtime_error(what + ": entry '" + entry + "' should read '" + syntax
-                                   + "' (entries are separated by ';')");
+          throw std::runtime_error(what + ": entry '" + entry + "' should read '" + syntax +
+                                   "' (entries are separated by ';')");
         result.push_back(fields);
       }
       return result;
@@ -49,7 +49,7 @@ namespace fe2dem::fem
     double to_number(const std::string &s, const std::string &what)
     {
       std::size_t end = 0;
-      double      v   = 0;
+      double v = 0;
       try
       {
         v = std::stod(s, &end);
@@ -79,8 +79,8 @@ namespace fe2dem::fem
         if (c == ' ')
           continue;
         if (c < 'x' || c > 'z')
-          throw std::runtime_error(what + ": components '" + s
-                                   + "' must be letters among x, y, z (e.g. 'xy')");
+          throw std::runtime_error(what + ": components '" + s +
+                                   "' must be letters among x, y, z (e.g. 'xy')");
         mask[c - 'x'] = true;
       }
       if (std::none_of(mask.begin(), mask.end(), [](bool b) { return b; }))
@@ -89,7 +89,10 @@ namespace fe2dem::fem
     }
   } // namespace
 
-  LoadProgramme::LoadProgramme(const double constant) : table_values{constant} {}
+  LoadProgramme::LoadProgramme(const double constant)
+      : table_values{constant}
+  {
+  }
 
   LoadProgramme LoadProgramme::parse(const std::string &text, const std::string &what)
   {
@@ -102,11 +105,11 @@ namespace fe2dem::fem
     for (const auto &point : points)
     {
       std::istringstream in(point);
-      std::string        t, v, rest;
+      std::string t, v, rest;
       in >> t >> v >> rest;
       if (v.empty() || !rest.empty())
-        throw std::runtime_error(what + ": programme point '" + point
-                                 + "' should read 'time value' (points separated by ',')");
+        throw std::runtime_error(what + ": programme point '" + point +
+                                 "' should read 'time value' (points separated by ',')");
       p.table_times.push_back(to_number(t, what));
       p.table_values.push_back(to_number(v, what));
       if (p.table_times.size() > 1 && !(p.table_times.back() > p.table_times.rbegin()[1]))
@@ -121,9 +124,9 @@ namespace fe2dem::fem
       return table_values.front();
     if (time >= table_times.back())
       return table_values.back();
-    const auto   upper = std::upper_bound(table_times.begin(), table_times.end(), time);
-    const auto   i     = static_cast<std::size_t>(upper - table_times.begin());
-    const double s     = (time - table_times[i - 1]) / (table_times[i] - table_times[i - 1]);
+    const auto upper = std::upper_bound(table_times.begin(), table_times.end(), time);
+    const auto i = static_cast<std::size_t>(upper - table_times.begin());
+    const double s = (time - table_times[i - 1]) / (table_times[i] - table_times[i - 1]);
     return (1 - s) * table_values[i - 1] + s * table_values[i];
   }
 
@@ -169,8 +172,8 @@ namespace fe2dem::fem
     {
       const auto mask = to_components(f[1], what);
       if (std::count(mask.begin(), mask.end(), true) != 1)
-        throw std::runtime_error(what + ": a symmetry plane has one normal component, not '" + f[1]
-                                 + "'");
+        throw std::runtime_error(what + ": a symmetry plane has one normal component, not '" +
+                                 f[1] + "'");
       result.push_back({to_boundary_id(f[0], what), mask, LoadProgramme(0.0)});
     }
     return result;
@@ -188,8 +191,8 @@ namespace fe2dem::fem
         if (!c.empty())
           direction.push_back(to_number(c, what));
       if (direction.size() != dim)
-        throw std::runtime_error(what + ": direction '" + f[1] + "' needs " + std::to_string(dim)
-                                 + " components");
+        throw std::runtime_error(what + ": direction '" + f[1] + "' needs " + std::to_string(dim) +
+                                 " components");
       result.push_back({to_boundary_id(f[0], what), direction, LoadProgramme::parse(f[2], what)});
     }
     return result;

@@ -32,30 +32,30 @@ namespace fe2dem::fem
   struct DisplacementCondition
   {
     dealii::types::boundary_id boundary_id;
-    std::vector<bool>          components; // size 3; entries beyond dim are ignored
-    LoadProgramme              programme;
+    std::vector<bool> components; // size 3; entries beyond dim are ignored
+    LoadProgramme programme;
   };
 
   /// Traction = direction * programme(t) (force per area, reference configuration).
   struct TractionCondition
   {
     dealii::types::boundary_id boundary_id;
-    std::vector<double>        direction; // dim entries
-    LoadProgramme              programme;
+    std::vector<double> direction; // dim entries
+    LoadProgramme programme;
   };
 
   /// Pressure p(t) on a boundary: traction = -p n (positive pushes into the body).
   struct PressureCondition
   {
     dealii::types::boundary_id boundary_id;
-    LoadProgramme              programme;
+    LoadProgramme programme;
   };
 
   struct BoundaryConditions
   {
     std::vector<DisplacementCondition> displacement; // symmetry planes are stored here too
-    std::vector<TractionCondition>     traction;
-    std::vector<PressureCondition>     pressure;
+    std::vector<TractionCondition> traction;
+    std::vector<PressureCondition> pressure;
 
     /// Every boundary id any condition names.
     std::vector<dealii::types::boundary_id> boundary_ids() const;
@@ -68,8 +68,8 @@ namespace fe2dem::fem
                                                                    const std::string &what);
   std::vector<DisplacementCondition> parse_symmetry_conditions(const std::string &text,
                                                                const std::string &what);
-  std::vector<TractionCondition> parse_traction_conditions(const std::string &text,
-                                                           unsigned int dim, const std::string &what);
+  std::vector<TractionCondition>
+  parse_traction_conditions(const std::string &text, unsigned int dim, const std::string &what);
   std::vector<PressureCondition> parse_pressure_conditions(const std::string &text,
                                                            const std::string &what);
 } // namespace fe2dem::fem

@@ -40,7 +40,7 @@ namespace fe2dem::fem
   /// The pseudo-time of the step being evaluated: the target time and the step length.
   struct EvaluationContext
   {
-    double time      = 0.0;
+    double time = 0.0;
     double time_step = 0.0;
   };
 
@@ -60,10 +60,9 @@ namespace fe2dem::fem
 
     /// Trial state from the committed state and the strain increment since the committed state.
     /// Returns false (and sets @p reason) if the point cannot take this increment.
-    virtual bool evaluate(const EvaluationContext &       context,
+    virtual bool evaluate(const EvaluationContext &context,
                           const SymmetricTensor<2, dim> &strain_increment,
-                          MaterialResponse<dim> &        response,
-                          std::string &                  reason) = 0;
+                          MaterialResponse<dim> &response, std::string &reason) = 0;
 
     /// Accept the trial state of the last evaluation (the step converged at @p context.time).
     virtual void commit(const EvaluationContext &context) = 0;
@@ -71,27 +70,28 @@ namespace fe2dem::fem
     /// Discard the trial state (the step is cut and will be retried).
     virtual void rollback() = 0;
 
-    /// Internal variables of the committed state, in the order of Material::internal_variable_names().
+    /// Internal variables of the committed state, in the order of
+    /// Material::internal_variable_names().
     virtual std::vector<double> internal_variables() const = 0;
 
     /// Binary serialisation of the committed state.
     virtual void save(std::ostream &out) const = 0;
-    virtual void load(std::istream &in)        = 0;
+    virtual void load(std::istream &in) = 0;
   };
 
   /// One entry of a batch: which point, by how much strain, and where its response goes.
   template <int dim>
   struct EvaluationRequest
   {
-    MaterialPoint<dim> *    point;
+    MaterialPoint<dim> *point;
     SymmetricTensor<2, dim> strain_increment;
-    MaterialResponse<dim> * response;
+    MaterialResponse<dim> *response;
   };
 
   /// Result of evaluating a batch: accepted, or refused with the reason of the first refusal.
   struct BatchStatus
   {
-    bool        accepted = true;
+    bool accepted = true;
     std::string reason;
   };
 
@@ -113,18 +113,19 @@ namespace fe2dem::fem
 
     /// Evaluate every point of this rank for one Newton iterate. The default evaluates them one by
     /// one; a material with expensive points overrides this to run them concurrently.
-    virtual BatchStatus evaluate(const EvaluationContext &                   context,
+    virtual BatchStatus evaluate(const EvaluationContext &context,
                                  const std::vector<EvaluationRequest<dim>> &batch) const
     {
       BatchStatus status;
       for (const auto &request : batch)
       {
         std::string reason;
-        if (!request.point->evaluate(context, request.strain_increment, *request.response, reason)
-            && status.accepted)
+        if (!request.point->evaluate(context, request.strain_increment, *request.response,
+                                     reason) &&
+            status.accepted)
         {
           status.accepted = false;
-          status.reason   = reason;
+          status.reason = reason;
         }
       }
       return status;

@@ -20,9 +20,9 @@ namespace fe2dem::fem
     {
       const long n = std::lround(length / h);
       if (n < 1 || std::abs(n * h - length) > 1e-9 * length)
-        throw std::runtime_error("Mesh/" + what + " (" + std::to_string(length)
-                                 + ") must be a positive multiple of Mesh/Coarse cell size ("
-                                 + std::to_string(h) + ")");
+        throw std::runtime_error("Mesh/" + what + " (" + std::to_string(length) +
+                                 ") must be a positive multiple of Mesh/Coarse cell size (" +
+                                 std::to_string(h) + ")");
       return static_cast<unsigned int>(n);
     }
 
@@ -52,7 +52,7 @@ namespace fe2dem::fem
     void number_box_faces(const MeshParameters &p, Triangulation<dim> &tria)
     {
       const Point<dim> corner = box_corner<dim>(p);
-      const double     tol    = 1e-9 * p.length;
+      const double tol = 1e-9 * p.length;
       for (const auto &cell : tria.active_cell_iterators())
         for (const auto &face : cell->face_iterators())
           if (face->at_boundary())
@@ -72,8 +72,8 @@ namespace fe2dem::fem
     template <int dim>
     void notched_bar(const MeshParameters &p, Triangulation<dim> &tria)
     {
-      const double       h     = p.coarse_cell_size;
-      const auto         n     = box_cells<dim>(p);
+      const double h = p.coarse_cell_size;
+      const auto n = box_cells<dim>(p);
       const unsigned int depth = cells_along(p.notch_depth, h, "Notch depth");
       const unsigned int width = cells_along(p.notch_width, h, "Notch width");
       if ((n[0] - width) % 2 != 0 || 2 * depth >= n[1])
@@ -86,8 +86,8 @@ namespace fe2dem::fem
       for (const auto &cell : box.active_cell_iterators())
       {
         const Point<dim> c = cell->center();
-        if (std::abs(c[0] - 0.5 * p.length) < 0.5 * p.notch_width
-            && (c[1] < p.notch_depth || c[1] > p.width - p.notch_depth))
+        if (std::abs(c[0] - 0.5 * p.length) < 0.5 * p.notch_width &&
+            (c[1] < p.notch_depth || c[1] > p.width - p.notch_depth))
           notch.insert(cell);
       }
       GridGenerator::create_triangulation_with_removed_cells(box, notch, tria);
@@ -136,9 +136,9 @@ namespace fe2dem::fem
     {
       std::ifstream in(p.file);
       if (p.file.empty() || !in)
-        throw std::runtime_error("Mesh/File: cannot open mesh file '" + p.file
-                                 + "' (give the path of a Gmsh .msh file, relative to the "
-                                   "directory fe2dem runs in)");
+        throw std::runtime_error("Mesh/File: cannot open mesh file '" + p.file +
+                                 "' (give the path of a Gmsh .msh file, relative to the "
+                                 "directory fe2dem runs in)");
       GridIn<dim> grid_in;
       grid_in.attach_triangulation(tria);
       try

@@ -25,7 +25,8 @@ namespace fe2dem::fem
       std::ofstream out(temporary, std::ios::binary);
       out << content;
       if (!out)
-        throw std::runtime_error("cannot write '" + temporary + "' (is the output directory "
+        throw std::runtime_error("cannot write '" + temporary +
+                                 "' (is the output directory "
                                  "writable and the disk not full?)");
     }
     std::filesystem::rename(temporary, path);
@@ -106,21 +107,21 @@ namespace fe2dem::fem
   void Solid<dim>::write_fields(const unsigned int step)
   {
     // Quadrature-point quantities are written as cell averages.
-    const char   axis[]   = {'x', 'y', 'z'};
-    const auto   names    = material->internal_variable_names();
-    const auto   n_cells  = triangulation.n_active_cells();
-    const auto   n_tensor = SymmetricTensor<2, dim>::n_independent_components;
+    const char axis[] = {'x', 'y', 'z'};
+    const auto names = material->internal_variable_names();
+    const auto n_cells = triangulation.n_active_cells();
+    const auto n_tensor = SymmetricTensor<2, dim>::n_independent_components;
     std::vector<Vector<float>> strain(n_tensor, Vector<float>(n_cells));
     std::vector<Vector<float>> stress(n_tensor, Vector<float>(n_cells));
     std::vector<Vector<float>> internal(names.size(), Vector<float>(n_cells));
-    Vector<float>              von_mises(n_cells), rank(n_cells);
+    Vector<float> von_mises(n_cells), rank(n_cells);
 
     for (const auto &cell : triangulation.active_cell_iterators())
       if (cell->is_locally_owned())
       {
-        const auto         c    = cell->active_cell_index();
-        const auto         data = qp_data.get_data(cell);
-        const double       w    = 1.0 / data.size();
+        const auto c = cell->active_cell_index();
+        const auto data = qp_data.get_data(cell);
+        const double w = 1.0 / data.size();
         for (const auto &d : data)
         {
           for (unsigned int k = 0; k < n_tensor; ++k)
@@ -141,13 +142,13 @@ namespace fe2dem::fem
     DataOut<dim> data_out;
     data_out.attach_dof_handler(dof_handler);
     std::vector<DataComponentInterpretation::DataComponentInterpretation> vector_kind(
-      dim, DataComponentInterpretation::component_is_part_of_vector);
+        dim, DataComponentInterpretation::component_is_part_of_vector);
     data_out.add_data_vector(ghosted_solution, std::vector<std::string>(dim, "displacement"),
                              DataOut<dim>::type_dof_data, vector_kind);
     for (unsigned int k = 0; k < n_tensor; ++k)
     {
-      const auto  index = SymmetricTensor<2, dim>::unrolled_to_component_indices(k);
-      std::string ij    = {axis[index[0]], axis[index[1]]};
+      const auto index = SymmetricTensor<2, dim>::unrolled_to_component_indices(k);
+      std::string ij = {axis[index[0]], axis[index[1]]};
       data_out.add_data_vector(strain[k], "strain_" + ij);
       data_out.add_data_vector(stress[k], "stress_" + ij);
     }
@@ -161,7 +162,8 @@ namespace fe2dem::fem
     if (Utilities::MPI::this_mpi_process(comm) == 0)
       std::filesystem::create_directories(dir);
     MPI_Barrier(comm);
-    const std::string pvtu = data_out.write_vtu_with_pvtu_record(dir + "/", "solution", step, comm, 4);
+    const std::string pvtu =
+        data_out.write_vtu_with_pvtu_record(dir + "/", "solution", step, comm, 4);
     pvd.add(current_time, pvtu);
     if (Utilities::MPI::this_mpi_process(comm) == 0)
       pvd.write(dir + "/solution.pvd");

@@ -35,7 +35,7 @@ namespace fe2dem::fem
     void load(std::istream &in);
 
   private:
-    std::vector<std::string>         header;
+    std::vector<std::string> header;
     std::vector<std::vector<double>> rows;
   };
 } // namespace fe2dem::fem

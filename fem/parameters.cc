@@ -18,7 +18,8 @@ namespace fe2dem::fem
   void MeshParameters::declare(ParameterHandler &prm)
   {
     prm.enter_subsection("Mesh");
-    prm.declare_entry("Type", "bar", Selection("bar|notched bar|plate with hole|quarter annulus|gmsh"),
+    prm.declare_entry("Type", "bar",
+                      Selection("bar|notched bar|plate with hole|quarter annulus|gmsh"),
                       "Geometry. bar: box [0,L]x[0,W]x[0,T]; notched bar: the bar with two "
                       "opposite notches of the given depth and width at x = L/2 (cut from y = 0 "
                       "and y = W); both number their faces x=0: 0, x=L: 1, y=0: 2, y=W: 3, z=0: 4, "
@@ -35,7 +36,8 @@ namespace fe2dem::fem
                       "notch must be multiples of it for the notched bar).");
     prm.declare_entry("Notch depth", "0.05", positive, "Depth of each notch (notched bar).");
     prm.declare_entry("Notch width", "0.1", positive, "Width of the notches in x (notched bar).");
-    prm.declare_entry("Hole radius", "0.05", positive, "Radius of the hole (plate with hole), < W/2.");
+    prm.declare_entry("Hole radius", "0.05", positive,
+                      "Radius of the hole (plate with hole), < W/2.");
     prm.declare_entry("Inner radius", "0.5", positive, "Inner radius (quarter annulus).");
     prm.declare_entry("Outer radius", "1", positive, "Outer radius (quarter annulus).");
     prm.declare_entry("Global refinements", "0", Integer(0, 12),
@@ -49,19 +51,19 @@ namespace fe2dem::fem
   void MeshParameters::parse(ParameterHandler &prm)
   {
     prm.enter_subsection("Mesh");
-    type             = prm.get("Type");
-    file             = prm.get("File");
-    length           = prm.get_double("Length");
-    width            = prm.get_double("Width");
-    thickness        = prm.get_double("Thickness");
+    type = prm.get("Type");
+    file = prm.get("File");
+    length = prm.get_double("Length");
+    width = prm.get_double("Width");
+    thickness = prm.get_double("Thickness");
     coarse_cell_size = prm.get_double("Coarse cell size");
-    notch_depth      = prm.get_double("Notch depth");
-    notch_width      = prm.get_double("Notch width");
-    hole_radius      = prm.get_double("Hole radius");
-    inner_radius     = prm.get_double("Inner radius");
-    outer_radius     = prm.get_double("Outer radius");
-    refinements      = prm.get_integer("Global refinements");
-    distortion       = prm.get_double("Random distortion");
+    notch_depth = prm.get_double("Notch depth");
+    notch_width = prm.get_double("Notch width");
+    hole_radius = prm.get_double("Hole radius");
+    inner_radius = prm.get_double("Inner radius");
+    outer_radius = prm.get_double("Outer radius");
+    refinements = prm.get_integer("Global refinements");
+    distortion = prm.get_double("Random distortion");
     prm.leave_subsection();
   }
 
@@ -89,15 +91,15 @@ namespace fe2dem::fem
     prm.enter_subsection("Boundary conditions");
     const std::string section = "Boundary conditions/";
     conditions.displacement =
-      parse_displacement_conditions(prm.get("Displacement"), section + "Displacement");
+        parse_displacement_conditions(prm.get("Displacement"), section + "Displacement");
     for (auto &c : parse_symmetry_conditions(prm.get("Symmetry"), section + "Symmetry"))
       conditions.displacement.push_back(c);
     conditions.traction = parse_traction_conditions(prm.get("Traction"), dim, section + "Traction");
     conditions.pressure = parse_pressure_conditions(prm.get("Pressure"), section + "Pressure");
     for (const auto &c : conditions.displacement)
       if (dim == 2 && c.components[2])
-        throw std::runtime_error(section + "Displacement/Symmetry: component z on boundary "
-                                 + std::to_string(c.boundary_id) + " does not exist in 2D");
+        throw std::runtime_error(section + "Displacement/Symmetry: component z on boundary " +
+                                 std::to_string(c.boundary_id) + " does not exist in 2D");
     prm.leave_subsection();
   }
 
@@ -112,8 +114,10 @@ namespace fe2dem::fem
     prm.declare_entry("Threshold strain", "1e-4", positive,
                       "k0: equivalent strain where damage starts (end of the linear range).");
     prm.declare_entry("Peak strain", "1e-3", positive,
-                      "kp > k0: strain at the peak of the uniaxial stress-strain curve; also "
-                      "the e-folding strain of the softening branch (larger is more ductile).");
+                      "kp > k0: strain at the peak of the uniaxial stress-strain curve.");
+    prm.declare_entry("Softening strain", "1e-3", positive,
+                      "ks: past the peak the uniaxial stress decays as exp(-(eps - kp)/ks); "
+                      "larger is more ductile.");
     prm.declare_entry("Maximum damage", "0.99", Double(0.0, 0.9999),
                       "Cap on damage (keeps a residual stiffness).");
     prm.declare_entry("Tangent", "consistent", Selection("consistent|secant|elastic"),
@@ -130,6 +134,7 @@ namespace fe2dem::fem
                       "eta: fraction of the damage removed by healing.");
     prm.declare_entry("Healed threshold strain", "1e-4", positive, "k0 after healing.");
     prm.declare_entry("Healed peak strain", "1e-3", positive, "kp after healing.");
+    prm.declare_entry("Healed softening strain", "1e-3", positive, "ks after healing.");
     prm.leave_subsection();
     prm.leave_subsection();
   }
@@ -137,28 +142,30 @@ namespace fe2dem::fem
   void MaterialParameters::parse(ParameterHandler &prm)
   {
     prm.enter_subsection("Material");
-    model                  = prm.get("Model");
+    model = prm.get("Model");
     elastic.youngs_modulus = prm.get_double("Young's modulus");
-    elastic.poisson_ratio  = prm.get_double("Poisson's ratio");
-    damage.youngs_modulus  = elastic.youngs_modulus;
-    damage.poisson_ratio   = elastic.poisson_ratio;
+    elastic.poisson_ratio = prm.get_double("Poisson's ratio");
+    damage.youngs_modulus = elastic.youngs_modulus;
+    damage.poisson_ratio = elastic.poisson_ratio;
     prm.enter_subsection("Damage");
     damage.virgin.threshold_strain = prm.get_double("Threshold strain");
-    damage.virgin.peak_strain      = prm.get_double("Peak strain");
-    damage.max_damage              = prm.get_double("Maximum damage");
-    const std::string tangent      = prm.get("Tangent");
-    damage.tangent                 = tangent == "consistent" ? TangentKind::consistent :
-                                     tangent == "secant"     ? TangentKind::secant :
-                                                               TangentKind::elastic;
-    const std::string trigger      = prm.get("Healing trigger");
-    damage.healing_trigger         = trigger == "none" ? HealingTrigger::none :
-                                     trigger == "time" ? HealingTrigger::time :
-                                                         HealingTrigger::damage_level;
-    damage.healing_time            = prm.get_double("Healing time");
-    damage.healing_level           = prm.get_double("Healing level");
-    damage.healing_fraction        = prm.get_double("Healing fraction");
+    damage.virgin.peak_strain = prm.get_double("Peak strain");
+    damage.virgin.softening_strain = prm.get_double("Softening strain");
+    damage.max_damage = prm.get_double("Maximum damage");
+    const std::string tangent = prm.get("Tangent");
+    damage.tangent = tangent == "consistent" ? TangentKind::consistent
+                     : tangent == "secant"   ? TangentKind::secant
+                                             : TangentKind::elastic;
+    const std::string trigger = prm.get("Healing trigger");
+    damage.healing_trigger = trigger == "none"   ? HealingTrigger::none
+                             : trigger == "time" ? HealingTrigger::time
+                                                 : HealingTrigger::damage_level;
+    damage.healing_time = prm.get_double("Healing time");
+    damage.healing_level = prm.get_double("Healing level");
+    damage.healing_fraction = prm.get_double("Healing fraction");
     damage.healed.threshold_strain = prm.get_double("Healed threshold strain");
-    damage.healed.peak_strain      = prm.get_double("Healed peak strain");
+    damage.healed.peak_strain = prm.get_double("Healed peak strain");
+    damage.healed.softening_strain = prm.get_double("Healed softening strain");
     prm.leave_subsection();
     prm.leave_subsection();
   }
@@ -183,12 +190,12 @@ namespace fe2dem::fem
   void LoadSteppingParameters::parse(ParameterHandler &prm)
   {
     prm.enter_subsection("Load stepping");
-    end_time        = prm.get_double("End time");
-    initial_step    = prm.get_double("Initial step");
-    min_step        = prm.get_double("Minimum step");
-    max_step        = prm.get_double("Maximum step");
-    growth_factor   = prm.get_double("Growth factor");
-    cut_factor      = prm.get_double("Cut factor");
+    end_time = prm.get_double("End time");
+    initial_step = prm.get_double("Initial step");
+    min_step = prm.get_double("Minimum step");
+    max_step = prm.get_double("Maximum step");
+    growth_factor = prm.get_double("Growth factor");
+    cut_factor = prm.get_double("Cut factor");
     easy_iterations = prm.get_integer("Easy iterations");
     prm.leave_subsection();
     if (!(min_step <= initial_step && initial_step <= max_step))
@@ -203,9 +210,10 @@ namespace fe2dem::fem
     prm.declare_entry("Residual tolerance", "1e-8", positive,
                       "Converged when |residual| <= this * |internal force| (free dofs; the force "
                       "scale is the largest seen so far) ...");
-    prm.declare_entry("Increment tolerance", "1e-8", positive,
-                      "... and |Newton correction| <= this * max(|displacement increment of the step|, "
-                      "|displacement|).");
+    prm.declare_entry(
+        "Increment tolerance", "1e-8", positive,
+        "... and |Newton correction| <= this * max(|displacement increment of the step|, "
+        "|displacement|).");
     prm.declare_entry("Line search", "true", Bool(),
                       "Backtracking line search on the residual norm (needed with approximate "
                       "tangents and softening).");
@@ -217,11 +225,11 @@ namespace fe2dem::fem
   void NewtonParameters::parse(ParameterHandler &prm)
   {
     prm.enter_subsection("Newton");
-    max_iterations      = prm.get_integer("Maximum iterations");
-    residual_tolerance  = prm.get_double("Residual tolerance");
+    max_iterations = prm.get_integer("Maximum iterations");
+    residual_tolerance = prm.get_double("Residual tolerance");
     increment_tolerance = prm.get_double("Increment tolerance");
-    line_search         = prm.get_bool("Line search");
-    max_line_search     = prm.get_integer("Maximum line search steps");
+    line_search = prm.get_bool("Line search");
+    max_line_search = prm.get_integer("Maximum line search steps");
     prm.leave_subsection();
   }
 
@@ -239,9 +247,9 @@ namespace fe2dem::fem
   void LinearSolverParameters::parse(ParameterHandler &prm)
   {
     prm.enter_subsection("Linear solver");
-    type               = prm.get("Type");
+    type = prm.get("Type");
     relative_tolerance = prm.get_double("Relative tolerance");
-    max_iterations     = prm.get_integer("Maximum iterations");
+    max_iterations = prm.get_integer("Maximum iterations");
     prm.leave_subsection();
   }
 
@@ -264,10 +272,10 @@ namespace fe2dem::fem
   void OutputParameters::parse(ParameterHandler &prm)
   {
     prm.enter_subsection("Output");
-    directory           = prm.get("Directory");
-    vtu_interval        = prm.get_integer("VTU interval");
+    directory = prm.get("Directory");
+    vtu_interval = prm.get_integer("VTU interval");
     checkpoint_interval = prm.get_integer("Checkpoint interval");
-    restart_from        = prm.get("Restart from");
+    restart_from = prm.get("Restart from");
     prm.leave_subsection();
   }
 
@@ -287,7 +295,7 @@ namespace fe2dem::fem
   void Parameters::parse(ParameterHandler &prm)
   {
     dimension = prm.get_integer("Dimension");
-    degree    = prm.get_integer("Polynomial degree");
+    degree = prm.get_integer("Polynomial degree");
     mesh.parse(prm);
     boundary.parse(prm, dimension);
     material.parse(prm);

@@ -15,18 +15,18 @@ namespace fe2dem::fem
 
   struct MeshParameters
   {
-    std::string  type = "bar"; // bar | notched bar | plate with hole | quarter annulus | gmsh
-    std::string  file;
-    double       length = 1.0, width = 0.2, thickness = 0.1;
-    double       coarse_cell_size = 0.1;
-    double       notch_depth = 0.05, notch_width = 0.1;
-    double       hole_radius = 0.05;
-    double       inner_radius = 0.5, outer_radius = 1.0;
+    std::string type = "bar"; // bar | notched bar | plate with hole | quarter annulus | gmsh
+    std::string file;
+    double length = 1.0, width = 0.2, thickness = 0.1;
+    double coarse_cell_size = 0.1;
+    double notch_depth = 0.05, notch_width = 0.1;
+    double hole_radius = 0.05;
+    double inner_radius = 0.5, outer_radius = 1.0;
     unsigned int refinements = 0;
-    double       distortion  = 0.0;
+    double distortion = 0.0;
 
     static void declare(ParameterHandler &prm);
-    void        parse(ParameterHandler &prm);
+    void parse(ParameterHandler &prm);
   };
 
   struct BoundaryParameters
@@ -34,76 +34,76 @@ namespace fe2dem::fem
     BoundaryConditions conditions;
 
     static void declare(ParameterHandler &prm);
-    void        parse(ParameterHandler &prm, unsigned int dim);
+    void parse(ParameterHandler &prm, unsigned int dim);
   };
 
   struct MaterialParameters
   {
-    std::string       model = "elastic";
+    std::string model = "elastic";
     ElasticParameters elastic;
-    DamageParameters  damage;
+    DamageParameters damage;
 
     static void declare(ParameterHandler &prm);
-    void        parse(ParameterHandler &prm);
+    void parse(ParameterHandler &prm);
   };
 
   struct LoadSteppingParameters
   {
-    double       end_time = 1.0, initial_step = 0.1, min_step = 1e-4, max_step = 0.1;
-    double       growth_factor = 1.5, cut_factor = 0.5;
+    double end_time = 1.0, initial_step = 0.1, min_step = 1e-4, max_step = 0.1;
+    double growth_factor = 1.5, cut_factor = 0.5;
     unsigned int easy_iterations = 4;
 
     static void declare(ParameterHandler &prm);
-    void        parse(ParameterHandler &prm);
+    void parse(ParameterHandler &prm);
   };
 
   struct NewtonParameters
   {
-    unsigned int max_iterations      = 25;
-    double       residual_tolerance  = 1e-8;
-    double       increment_tolerance = 1e-8;
-    bool         line_search         = true;
-    unsigned int max_line_search     = 6;
+    unsigned int max_iterations = 25;
+    double residual_tolerance = 1e-8;
+    double increment_tolerance = 1e-8;
+    bool line_search = true;
+    unsigned int max_line_search = 6;
 
     static void declare(ParameterHandler &prm);
-    void        parse(ParameterHandler &prm);
+    void parse(ParameterHandler &prm);
   };
 
   struct LinearSolverParameters
   {
-    std::string  type = "CG"; // CG | GMRES | direct
-    double       relative_tolerance = 1e-10;
-    unsigned int max_iterations     = 2000;
+    std::string type = "CG"; // CG | GMRES | direct
+    double relative_tolerance = 1e-10;
+    unsigned int max_iterations = 2000;
 
     static void declare(ParameterHandler &prm);
-    void        parse(ParameterHandler &prm);
+    void parse(ParameterHandler &prm);
   };
 
   struct OutputParameters
   {
-    std::string  directory = "output";
-    unsigned int vtu_interval        = 1; // 0: no VTU output
+    std::string directory = "output";
+    unsigned int vtu_interval = 1;        // 0: no VTU output
     unsigned int checkpoint_interval = 0; // 0: only at the end and when the run stops early
-    std::string  restart_from;
+    std::string restart_from;
 
     static void declare(ParameterHandler &prm);
-    void        parse(ParameterHandler &prm);
+    void parse(ParameterHandler &prm);
   };
 
   struct Parameters
   {
-    unsigned int           dimension = 2;
-    unsigned int           degree    = 1;
-    MeshParameters         mesh;
-    BoundaryParameters     boundary;
-    MaterialParameters     material;
+    unsigned int dimension = 2;
+    unsigned int degree = 1;
+    MeshParameters mesh;
+    BoundaryParameters boundary;
+    MaterialParameters material;
     LoadSteppingParameters stepping;
-    NewtonParameters       newton;
+    NewtonParameters newton;
     LinearSolverParameters linear_solver;
-    OutputParameters       output;
+    OutputParameters output;
 
     static void declare(ParameterHandler &prm);
-    void        parse(ParameterHandler &prm);
+    void parse(ParameterHandler &prm);
   };
 
   /// Convenience for tests and tools: declare, read @p prm_text (.prm syntax), parse.

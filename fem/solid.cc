@@ -32,27 +32,28 @@ namespace fe2dem::fem
 
   template <int dim>
   Solid<dim>::Solid(const Parameters &parameters, MPI_Comm comm, std::ostream &log)
-    : Solid(parameters, create_material<dim>(parameters.material), comm, log)
-  {}
+      : Solid(parameters, create_material<dim>(parameters.material), comm, log)
+  {
+  }
 
   template <int dim>
   Solid<dim>::Solid(const Parameters &parameters, std::unique_ptr<Material<dim>> model,
                     MPI_Comm comm, std::ostream &log)
-    : prm(parameters)
-    , comm(comm)
-    , pcout(log, Utilities::MPI::this_mpi_process(comm) == 0)
-    , triangulation(comm)
-    , fe(FE_Q<dim>(parameters.degree), dim)
-    , dof_handler(triangulation)
-    , mapping(parameters.degree)
-    , quadrature(parameters.degree + 1)
-    , face_quadrature(parameters.degree + 1)
-    , material(std::move(model))
-    , step_size(parameters.stepping.initial_step)
+      : prm(parameters)
+      , comm(comm)
+      , pcout(log, Utilities::MPI::this_mpi_process(comm) == 0)
+      , triangulation(comm)
+      , fe(FE_Q<dim>(parameters.degree), dim)
+      , dof_handler(triangulation)
+      , mapping(parameters.degree)
+      , quadrature(parameters.degree + 1)
+      , face_quadrature(parameters.degree + 1)
+      , material(std::move(model))
+      , step_size(parameters.stepping.initial_step)
   {
     if (parameters.dimension != dim)
-      throw std::runtime_error("Solid<" + std::to_string(dim) + "> built for Dimension = "
-                               + std::to_string(parameters.dimension));
+      throw std::runtime_error("Solid<" + std::to_string(dim) +
+                               "> built for Dimension = " + std::to_string(parameters.dimension));
     make_mesh();
     check_boundary_ids();
     if (!prm.output.restart_from.empty())
@@ -62,7 +63,7 @@ namespace fe2dem::fem
       setup_system();
       setup_quadrature_point_data();
       std::vector<std::string> columns = {"step", "time", "iterations"};
-      const char               axis[]  = {'x', 'y', 'z'};
+      const char axis[] = {'x', 'y', 'z'};
       for (const auto id : prm.boundary.conditions.boundary_ids())
       {
         for (unsigned int d = 0; d < dim; ++d)
@@ -94,7 +95,8 @@ namespace fe2dem::fem
     // re-initialise the copies on the distributed one.
     for (const auto id : triangulation.get_manifold_ids())
       if (id != numbers::flat_manifold_id &&
-          dynamic_cast<const TransfiniteInterpolationManifold<dim> *>(&triangulation.get_manifold(id)))
+          dynamic_cast<const TransfiniteInterpolationManifold<dim> *>(
+              &triangulation.get_manifold(id)))
       {
         triangulation.reset_manifold(id);
         TransfiniteInterpolationManifold<dim> manifold;
@@ -123,9 +125,9 @@ namespace fe2dem::fem
         std::string list;
         for (const auto i : all)
           list += (list.empty() ? "" : ", ") + std::to_string(i);
-        throw std::runtime_error("Boundary conditions: boundary id " + std::to_string(id)
-                                 + " does not exist on this mesh (Mesh/Type = '" + prm.mesh.type
-                                 + "' has boundary ids " + list + ")");
+        throw std::runtime_error("Boundary conditions: boundary id " + std::to_string(id) +
+                                 " does not exist on this mesh (Mesh/Type = '" + prm.mesh.type +
+                                 "' has boundary ids " + list + ")");
       }
   }
 
@@ -179,7 +181,7 @@ namespace fe2dem::fem
     std::map<types::global_dof_index, double> values;
     for (const auto &c : prm.boundary.conditions.displacement)
     {
-      std::vector<bool>   mask(c.components.begin(), c.components.begin() + dim);
+      std::vector<bool> mask(c.components.begin(), c.components.begin() + dim);
       std::vector<double> value(dim, c.programme.value(t));
       VectorTools::interpolate_boundary_values(mapping, dof_handler, c.boundary_id,
                                                Functions::ConstantFunction<dim>(value), values,
@@ -208,9 +210,9 @@ namespace fe2dem::fem
   {
     ghosted_solution = solution;
     FEValues<dim> fe_values(mapping, fe, quadrature, update_gradients);
-    const FEValuesExtractors::Vector     displacement(0);
+    const FEValuesExtractors::Vector displacement(0);
     std::vector<SymmetricTensor<2, dim>> strains(quadrature.size());
-    std::vector<EvaluationRequest<dim>>  batch;
+    std::vector<EvaluationRequest<dim>> batch;
     batch.reserve(triangulation.n_locally_owned_active_cells() * quadrature.size());
     for (const auto &cell : dof_handler.active_cell_iterators())
       if (cell->is_locally_owned())
@@ -222,14 +224,14 @@ namespace fe2dem::fem
         {
           data[q]->trial_strain = strains[q];
           batch.push_back(
-            {data[q]->point.get(), strains[q] - data[q]->committed_strain, &data[q]->response});
+              {data[q]->point.get(), strains[q] - data[q]->committed_strain, &data[q]->response});
         }
       }
-    const BatchStatus status   = material->evaluate(context, batch);
-    const bool        accepted = Utilities::MPI::min(status.accepted ? 1 : 0, comm) == 1;
+    const BatchStatus status = material->evaluate(context, batch);
+    const bool accepted = Utilities::MPI::min(status.accepted ? 1 : 0, comm) == 1;
     if (!accepted)
-      reason = status.accepted ? "a material point on another rank refused the increment" :
-                                 "material point refused the increment: " + status.reason;
+      reason = status.accepted ? "a material point on another rank refused the increment"
+                               : "material point refused the increment: " + status.reason;
     return accepted;
   }
 
@@ -237,16 +239,16 @@ namespace fe2dem::fem
   void Solid<dim>::assemble(const double t_new, const AffineConstraints<double> &constraints)
   {
     tangent_matrix = 0;
-    residual       = 0;
+    residual = 0;
     internal_force = 0;
 
-    FEValues<dim>     fe_values(mapping, fe, quadrature, update_gradients | update_JxW_values);
+    FEValues<dim> fe_values(mapping, fe, quadrature, update_gradients | update_JxW_values);
     FEFaceValues<dim> fe_face_values(mapping, fe, face_quadrature,
                                      update_values | update_normal_vectors | update_JxW_values);
     const FEValuesExtractors::Vector displacement(0);
-    const unsigned int               n = fe.n_dofs_per_cell();
-    FullMatrix<double>               cell_matrix(n, n);
-    Vector<double>                   cell_residual(n), cell_internal(n);
+    const unsigned int n = fe.n_dofs_per_cell();
+    FullMatrix<double> cell_matrix(n, n);
+    Vector<double> cell_residual(n), cell_internal(n);
     std::vector<types::global_dof_index> dofs(n);
     std::vector<SymmetricTensor<2, dim>> grad(n), grad_times_tangent(n);
 
@@ -254,17 +256,17 @@ namespace fe2dem::fem
       if (cell->is_locally_owned())
       {
         fe_values.reinit(cell);
-        cell_matrix   = 0;
+        cell_matrix = 0;
         cell_residual = 0;
         cell_internal = 0;
         const auto data = qp_data.get_data(cell);
         for (unsigned int q = 0; q < quadrature.size(); ++q)
         {
-          const auto & response = data[q]->response;
-          const double JxW      = fe_values.JxW(q);
+          const auto &response = data[q]->response;
+          const double JxW = fe_values.JxW(q);
           for (unsigned int i = 0; i < n; ++i)
           {
-            grad[i]               = fe_values[displacement].symmetric_gradient(i, q);
+            grad[i] = fe_values[displacement].symmetric_gradient(i, q);
             grad_times_tangent[i] = grad[i] * response.tangent;
             cell_internal(i) += grad[i] * response.stress * JxW;
           }
@@ -277,7 +279,7 @@ namespace fe2dem::fem
           if (face->at_boundary())
           {
             Tensor<1, dim> traction;
-            bool           loaded = false;
+            bool loaded = false;
             for (const auto &c : prm.boundary.conditions.traction)
               if (c.boundary_id == face->boundary_id())
               {
@@ -300,7 +302,7 @@ namespace fe2dem::fem
               const Tensor<1, dim> t = traction - pressure * fe_face_values.normal_vector(q);
               for (unsigned int i = 0; i < n; ++i)
                 cell_residual(i) +=
-                  fe_face_values[displacement].value(i, q) * t * fe_face_values.JxW(q);
+                    fe_face_values[displacement].value(i, q) * t * fe_face_values.JxW(q);
             }
           }
 
@@ -333,9 +335,9 @@ namespace fe2dem::fem
         return true;
       }
       TrilinosWrappers::PreconditionAMG::AdditionalData amg;
-      amg.elliptic              = true;
+      amg.elliptic = true;
       amg.higher_order_elements = prm.degree > 1;
-      amg.smoother_sweeps       = 2;
+      amg.smoother_sweeps = 2;
       amg.aggregation_threshold = 0.02;
       DoFTools::extract_constant_modes(dof_handler, ComponentMask(dim, true), amg.constant_modes);
       TrilinosWrappers::PreconditionAMG preconditioner;
@@ -345,8 +347,8 @@ namespace fe2dem::fem
                                                                preconditioner);
       else
         SolverGMRES<TrilinosWrappers::MPI::Vector>(
-          control, SolverGMRES<TrilinosWrappers::MPI::Vector>::AdditionalData(100))
-          .solve(tangent_matrix, du, residual, preconditioner);
+            control, SolverGMRES<TrilinosWrappers::MPI::Vector>::AdditionalData(100))
+            .solve(tangent_matrix, du, residual, preconditioner);
     }
     catch (const std::exception &e)
     {
@@ -354,8 +356,8 @@ namespace fe2dem::fem
                std::to_string(control.last_step()) + " iterations (residual " +
                std::to_string(control.last_value()) + ")" +
                (ls.type == "CG" ? "; a softening tangent is not positive definite: try "
-                                  "Linear solver/Type = GMRES" :
-                                  "; try Linear solver/Type = direct or more iterations");
+                                  "Linear solver/Type = GMRES"
+                                : "; try Linear solver/Type = direct or more iterations");
       return false;
     }
     return true;
@@ -364,16 +366,17 @@ namespace fe2dem::fem
   template <int dim>
   StepReport Solid<dim>::solve_step(const double t_new, const double dt)
   {
-    Timer                   timer;
+    Timer timer;
     const EvaluationContext context{t_new, dt};
-    const auto &            newton = prm.newton;
-    StepReport              report;
-    report.step      = step_number + 1;
-    report.time      = t_new;
+    const auto &newton = prm.newton;
+    StepReport report;
+    report.step = step_number + 1;
+    report.time = t_new;
     report.step_size = dt;
 
-    auto fail = [&](const std::string &why) {
-      report.failure      = why;
+    auto fail = [&](const std::string &why)
+    {
+      report.failure = why;
       report.wall_seconds = timer.wall_time();
       return report;
     };
@@ -388,7 +391,7 @@ namespace fe2dem::fem
     assemble(t_new, step_constraints);
 
     TrilinosWrappers::MPI::Vector du, base(locally_owned_dofs, comm), step_increment;
-    double                        residual_norm = 0;
+    double residual_norm = 0;
     for (unsigned int k = 0; k < newton.max_iterations; ++k)
     {
       if (!solve_linear(du, reason))
@@ -397,8 +400,8 @@ namespace fe2dem::fem
 
       // Backtracking line search on the residual norm (not for the predictor, whose starting
       // residual is the previous equilibrium).
-      base                  = solution;
-      double       alpha    = 1.0;
+      base = solution;
+      double alpha = 1.0;
       const double previous = residual_norm;
       for (unsigned int ls = 0;; ++ls)
       {
@@ -431,16 +434,16 @@ namespace fe2dem::fem
       // The correction is measured against the step's increment, or against the displacement
       // itself in steps that hardly move (a hold).
       if (residual_norm <= newton.residual_tolerance * force_scale &&
-          increment <= newton.increment_tolerance *
-                         std::max(step_increment.l2_norm(), solution.l2_norm()))
+          increment <=
+              newton.increment_tolerance * std::max(step_increment.l2_norm(), solution.l2_norm()))
       {
-        report.converged    = true;
+        report.converged = true;
         report.wall_seconds = timer.wall_time();
         return report;
       }
     }
-    return fail("Newton did not converge in " + std::to_string(newton.max_iterations)
-                + " iterations");
+    return fail("Newton did not converge in " + std::to_string(newton.max_iterations) +
+                " iterations");
   }
 
   template <int dim>
@@ -459,7 +462,7 @@ namespace fe2dem::fem
   template <int dim>
   void Solid<dim>::rollback_step()
   {
-    solution         = committed_solution;
+    solution = committed_solution;
     ghosted_solution = solution;
     for (const auto &cell : triangulation.active_cell_iterators())
       if (cell->is_locally_owned())
@@ -478,11 +481,11 @@ namespace fe2dem::fem
     FEFaceValues<dim> fe_face_values(mapping, fe, face_quadrature,
                                      update_values | update_JxW_values);
     const FEValuesExtractors::Vector displacement(0);
-    std::vector<Tensor<1, dim>>      u(face_quadrature.size());
+    std::vector<Tensor<1, dim>> u(face_quadrature.size());
     for (const auto id : prm.boundary.conditions.boundary_ids())
     {
       BoundaryResult<dim> result{id, {}, {}};
-      double              area = 0;
+      double area = 0;
       for (const auto &cell : dof_handler.active_cell_iterators())
         if (cell->is_locally_owned())
           for (const auto &face : cell->face_iterators())
@@ -499,14 +502,15 @@ namespace fe2dem::fem
       for (unsigned int d = 0; d < dim; ++d)
       {
         std::vector<bool> mask(dim, false);
-        mask[d]              = true;
-        const IndexSet dofs = DoFTools::extract_boundary_dofs(dof_handler, ComponentMask(mask), {id});
+        mask[d] = true;
+        const IndexSet dofs =
+            DoFTools::extract_boundary_dofs(dof_handler, ComponentMask(mask), {id});
         for (const auto i : dofs)
           if (locally_owned_dofs.is_element(i))
             result.force[d] += internal_force(i);
       }
       result.mean_displacement = Utilities::MPI::sum(result.mean_displacement, comm);
-      result.force             = Utilities::MPI::sum(result.force, comm);
+      result.force = Utilities::MPI::sum(result.force, comm);
       result.mean_displacement /= Utilities::MPI::sum(area, comm);
       boundary_state.push_back(result);
     }
@@ -534,16 +538,17 @@ namespace fe2dem::fem
   template <int dim>
   RunSummary Solid<dim>::run()
   {
-    const auto & stepping    = prm.stepping;
-    const auto   breakpoints = prm.boundary.conditions.breakpoints();
-    const double eps         = 1e-12 * stepping.end_time;
+    const auto &stepping = prm.stepping;
+    const auto breakpoints = prm.boundary.conditions.breakpoints();
+    const double eps = 1e-12 * stepping.end_time;
     if (step_number == 0)
     {
       // Time 0: the state the programmes prescribe at t = 0 (usually unloaded).
       pcout << "step 0: t = 0 (initial state)" << std::endl;
       const StepReport initial = solve_step(0.0, 0.0);
       if (!initial.converged)
-        throw std::runtime_error("the initial state (time 0) does not converge: " + initial.failure);
+        throw std::runtime_error("the initial state (time 0) does not converge: " +
+                                 initial.failure);
       commit_step({0.0, 0.0});
       compute_boundary_results();
       record_curve(initial.residuals.size());
@@ -590,8 +595,9 @@ namespace fe2dem::fem
       commit_step({t_new, dt});
       compute_boundary_results();
       record_curve(report.residuals.size());
-      pcout << "  converged in " << report.residuals.size() << " iterations, |r| = "
-            << report.residuals.back() << ", " << report.wall_seconds << " s" << std::endl;
+      pcout << "  converged in " << report.residuals.size()
+            << " iterations, |r| = " << report.residuals.back() << ", " << report.wall_seconds
+            << " s" << std::endl;
       if (report.residuals.size() <= stepping.easy_iterations)
         step_size = std::min(stepping.max_step, step_size * stepping.growth_factor);
 
@@ -603,8 +609,8 @@ namespace fe2dem::fem
     }
 
     summary.completed = current_time >= stepping.end_time - eps;
-    summary.time      = current_time;
-    summary.steps     = step_number;
+    summary.time = current_time;
+    summary.steps = step_number;
     if (summary.completed)
       summary.message = "reached the end time " + std::to_string(stepping.end_time) + " in " +
                         std::to_string(step_number) + " steps";
@@ -617,8 +623,8 @@ namespace fe2dem::fem
 
   template <int dim>
   void Solid<dim>::for_each_quadrature_point(
-    const std::function<void(const Point<dim> &, const SymmetricTensor<2, dim> &,
-                             const SymmetricTensor<2, dim> &)> &f) const
+      const std::function<void(const Point<dim> &, const SymmetricTensor<2, dim> &,
+                               const SymmetricTensor<2, dim> &)> &f) const
   {
     FEValues<dim> fe_values(mapping, fe, quadrature, update_quadrature_points);
     for (const auto &cell : triangulation.active_cell_iterators())

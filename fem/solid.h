@@ -29,22 +29,22 @@ namespace fe2dem::fem
   /// What one converged (or failed) load step did.
   struct StepReport
   {
-    unsigned int        step       = 0;
-    double              time       = 0; // end of the step
-    double              step_size  = 0;
-    bool                converged  = false;
+    unsigned int step = 0;
+    double time = 0; // end of the step
+    double step_size = 0;
+    bool converged = false;
     std::vector<double> residuals;  // free-dof residual norm after each Newton iteration
     std::vector<double> increments; // norm of each Newton correction (times line-search length)
-    std::string         failure;    // why it failed (empty when converged)
-    double              wall_seconds = 0;
+    std::string failure;            // why it failed (empty when converged)
+    double wall_seconds = 0;
   };
 
   struct RunSummary
   {
-    bool         completed = false; // reached the end time
-    double       time      = 0;     // last converged time
-    unsigned int steps     = 0;     // converged steps in total (including before a restart)
-    std::string  message;
+    bool completed = false; // reached the end time
+    double time = 0;        // last converged time
+    unsigned int steps = 0; // converged steps in total (including before a restart)
+    std::string message;
   };
 
   /// Reaction (or applied) force and mean displacement of one boundary at the committed state.
@@ -52,8 +52,8 @@ namespace fe2dem::fem
   struct BoundaryResult
   {
     dealii::types::boundary_id boundary_id;
-    dealii::Tensor<1, dim>     mean_displacement;
-    dealii::Tensor<1, dim>     force; // sum of internal nodal forces on the boundary's dofs
+    dealii::Tensor<1, dim> mean_displacement;
+    dealii::Tensor<1, dim> force; // sum of internal nodal forces on the boundary's dofs
   };
 
   template <int dim>
@@ -78,16 +78,16 @@ namespace fe2dem::fem
     void save_checkpoint() const;
 
     // --- results of the committed state, for tests and tools ---
-    double                                time() const { return current_time; }
-    const dealii::DoFHandler<dim> &       get_dof_handler() const { return dof_handler; }
-    const dealii::Mapping<dim> &          get_mapping() const { return mapping; }
+    double time() const { return current_time; }
+    const dealii::DoFHandler<dim> &get_dof_handler() const { return dof_handler; }
+    const dealii::Mapping<dim> &get_mapping() const { return mapping; }
     const dealii::TrilinosWrappers::MPI::Vector &get_solution() const { return ghosted_solution; }
-    const std::vector<StepReport> &       step_reports() const { return reports; }
+    const std::vector<StepReport> &step_reports() const { return reports; }
     const std::vector<BoundaryResult<dim>> &boundary_results() const { return boundary_state; }
     /// Calls @p f at every quadrature point of this rank (position, strain, stress).
     void for_each_quadrature_point(
-      const std::function<void(const dealii::Point<dim> &, const SymmetricTensor<2, dim> &,
-                               const SymmetricTensor<2, dim> &)> &f) const;
+        const std::function<void(const dealii::Point<dim> &, const SymmetricTensor<2, dim> &,
+                                 const SymmetricTensor<2, dim> &)> &f) const;
     /// Global mean over all quadrature points of internal variable @p index (collective).
     double mean_internal_variable(unsigned int index) const;
 
@@ -95,8 +95,8 @@ namespace fe2dem::fem
     struct QuadraturePointData
     {
       std::unique_ptr<MaterialPoint<dim>> point;
-      SymmetricTensor<2, dim>             committed_strain, trial_strain;
-      MaterialResponse<dim>               response;
+      SymmetricTensor<2, dim> committed_strain, trial_strain;
+      MaterialResponse<dim> response;
     };
     using CellIterator = typename dealii::Triangulation<dim>::cell_iterator;
 
@@ -115,43 +115,43 @@ namespace fe2dem::fem
     void rollback_step();
     void compute_boundary_results();
 
-    void write_fields(unsigned int step);      // output.cc
+    void write_fields(unsigned int step); // output.cc
     void record_curve(unsigned int iterations);
     void load_checkpoint(const std::string &directory); // checkpoint.cc
 
-    const Parameters    prm;
-    MPI_Comm            comm;
+    const Parameters prm;
+    MPI_Comm comm;
     dealii::ConditionalOStream pcout;
 
     dealii::parallel::distributed::Triangulation<dim> triangulation;
-    const dealii::FESystem<dim>                       fe;
-    dealii::DoFHandler<dim>                           dof_handler;
-    const dealii::MappingQ<dim>                       mapping;
-    const dealii::QGauss<dim>                         quadrature;
-    const dealii::QGauss<dim - 1>                     face_quadrature;
-    dealii::IndexSet                                  locally_owned_dofs, locally_relevant_dofs;
+    const dealii::FESystem<dim> fe;
+    dealii::DoFHandler<dim> dof_handler;
+    const dealii::MappingQ<dim> mapping;
+    const dealii::QGauss<dim> quadrature;
+    const dealii::QGauss<dim - 1> face_quadrature;
+    dealii::IndexSet locally_owned_dofs, locally_relevant_dofs;
 
     dealii::AffineConstraints<double> homogeneous_constraints; // zero Dirichlet increments
     dealii::AffineConstraints<double> step_constraints;        // increments to the step's target
 
     dealii::TrilinosWrappers::SparseMatrix tangent_matrix;
-    dealii::TrilinosWrappers::MPI::Vector  solution;           // current iterate (owned)
-    dealii::TrilinosWrappers::MPI::Vector  committed_solution; // last converged (owned)
-    dealii::TrilinosWrappers::MPI::Vector  ghosted_solution;   // current iterate (relevant)
-    dealii::TrilinosWrappers::MPI::Vector  residual;           // f_ext - f_int, condensed
-    dealii::TrilinosWrappers::MPI::Vector  internal_force;     // f_int on all dofs (reactions)
+    dealii::TrilinosWrappers::MPI::Vector solution;           // current iterate (owned)
+    dealii::TrilinosWrappers::MPI::Vector committed_solution; // last converged (owned)
+    dealii::TrilinosWrappers::MPI::Vector ghosted_solution;   // current iterate (relevant)
+    dealii::TrilinosWrappers::MPI::Vector residual;           // f_ext - f_int, condensed
+    dealii::TrilinosWrappers::MPI::Vector internal_force;     // f_int on all dofs (reactions)
 
     std::unique_ptr<Material<dim>> material;
     dealii::CellDataStorage<CellIterator, QuadraturePointData> qp_data;
 
-    double       current_time = 0.0;
-    double       step_size    = 0.0;
-    unsigned int step_number  = 0;
-    double       force_scale  = 0.0; // largest |f_int| so far: scale of the residual tolerance
+    double current_time = 0.0;
+    double step_size = 0.0;
+    unsigned int step_number = 0;
+    double force_scale = 0.0; // largest |f_int| so far: scale of the residual tolerance
 
     std::vector<BoundaryResult<dim>> boundary_state;
-    std::vector<StepReport>          reports;
-    PvdLog                           pvd;
-    CurveLog                         curve;
+    std::vector<StepReport> reports;
+    PvdLog pvd;
+    CurveLog curve;
   };
 } // namespace fe2dem::fem

@@ -14,10 +14,10 @@ namespace fe2dem::fem
     struct DamageState
     {
       SymmetricTensor<2, 3> strain; // stored in 3D so one layout serves both dimensions
-      double                kappa            = 0.0;
-      double                residual_damage  = 0.0;
-      double                damage           = 0.0;
-      double                healed           = 0.0; // 0 or 1 (a double keeps the state POD)
+      double kappa = 0.0;
+      double residual_damage = 0.0;
+      double damage = 0.0;
+      double healed = 0.0; // 0 or 1 (a double keeps the state POD)
     };
 
     template <int dim>
@@ -45,10 +45,11 @@ namespace fe2dem::fem
     {
     public:
       DamagePoint(const DamageParameters &parameters, const SymmetricTensor<4, dim> &stiffness)
-        : parameters(parameters), stiffness(stiffness)
+          : parameters(parameters)
+          , stiffness(stiffness)
       {
         committed.kappa = parameters.virgin.threshold_strain;
-        trial           = committed;
+        trial = committed;
       }
 
       bool evaluate(const EvaluationContext &, const SymmetricTensor<2, dim> &strain_increment,
@@ -56,33 +57,33 @@ namespace fe2dem::fem
       {
         const SymmetricTensor<2, dim> strain = from_3d<dim>(committed.strain) + strain_increment;
         const SymmetricTensor<2, dim> elastic_stress = stiffness * strain;
-        const double                  E              = parameters.youngs_modulus;
-        const double eps_eq  = std::sqrt(std::max(0.0, strain * elastic_stress / E));
-        const bool   loading = eps_eq > committed.kappa;
+        const double E = parameters.youngs_modulus;
+        const double eps_eq = std::sqrt(std::max(0.0, strain * elastic_stress / E));
+        const bool loading = eps_eq > committed.kappa;
 
-        trial        = committed;
+        trial = committed;
         trial.strain = to_3d(strain);
-        trial.kappa  = loading ? eps_eq : committed.kappa;
+        trial.kappa = loading ? eps_eq : committed.kappa;
 
-        const auto [w, dw] = DamageMaterial<dim>::softening(current_law(), parameters.max_damage,
-                                                            trial.kappa);
-        trial.damage       = 1.0 - (1.0 - committed.residual_damage) * (1.0 - w);
+        const auto [w, dw] =
+            DamageMaterial<dim>::softening(current_law(), parameters.max_damage, trial.kappa);
+        trial.damage = 1.0 - (1.0 - committed.residual_damage) * (1.0 - w);
 
         response.stress = (1.0 - trial.damage) * elastic_stress;
         switch (parameters.tangent)
         {
-          case TangentKind::consistent:
-            response.tangent = (1.0 - trial.damage) * stiffness;
-            if (loading && dw > 0.0)
-              response.tangent -= (1.0 - committed.residual_damage) * dw / (E * eps_eq)
-                                  * dealii::outer_product(elastic_stress, elastic_stress);
-            break;
-          case TangentKind::secant:
-            response.tangent = (1.0 - trial.damage) * stiffness;
-            break;
-          case TangentKind::elastic:
-            response.tangent = stiffness;
-            break;
+        case TangentKind::consistent:
+          response.tangent = (1.0 - trial.damage) * stiffness;
+          if (loading && dw > 0.0)
+            response.tangent -= (1.0 - committed.residual_damage) * dw / (E * eps_eq) *
+                                dealii::outer_product(elastic_stress, elastic_stress);
+          break;
+        case TangentKind::secant:
+          response.tangent = (1.0 - trial.damage) * stiffness;
+          break;
+        case TangentKind::elastic:
+          response.tangent = stiffness;
+          break;
         }
         return true;
       }
@@ -93,9 +94,9 @@ namespace fe2dem::fem
         if (committed.healed == 0.0 && heals_now(context))
         {
           committed.residual_damage = (1.0 - parameters.healing_fraction) * committed.damage;
-          committed.damage          = committed.residual_damage;
-          committed.kappa           = parameters.healed.threshold_strain;
-          committed.healed          = 1.0;
+          committed.damage = committed.residual_damage;
+          committed.kappa = parameters.healed.threshold_strain;
+          committed.healed = 1.0;
         }
         trial = committed;
       }
@@ -127,26 +128,28 @@ namespace fe2dem::fem
       {
         switch (parameters.healing_trigger)
         {
-          case HealingTrigger::none:
-            return false;
-          case HealingTrigger::time:
-            return context.time >= parameters.healing_time;
-          case HealingTrigger::damage_level:
-            return committed.damage >= parameters.healing_level;
+        case HealingTrigger::none:
+          return false;
+        case HealingTrigger::time:
+          return context.time >= parameters.healing_time;
+        case HealingTrigger::damage_level:
+          return committed.damage >= parameters.healing_level;
         }
         return false;
       }
 
-      const DamageParameters &       parameters;
+      const DamageParameters &parameters;
       const SymmetricTensor<4, dim> &stiffness;
-      DamageState                    committed, trial;
+      DamageState committed, trial;
     };
 
     void check(const SofteningParameters &law, const char *which)
     {
-      if (!(law.threshold_strain > 0.0 && law.peak_strain > law.threshold_strain))
+      if (!(law.threshold_strain > 0.0 && law.peak_strain > law.threshold_strain &&
+            law.softening_strain > 0.0))
         throw std::runtime_error(std::string("Material/Damage: the ") + which +
-                                 " law needs 0 < threshold strain < peak strain");
+                                 " law needs 0 < threshold strain < peak strain and a positive "
+                                 "softening strain");
     }
   } // namespace
 
@@ -155,19 +158,30 @@ namespace fe2dem::fem
                                                            const double max_damage,
                                                            const double kappa)
   {
-    const double k0 = law.threshold_strain, kp = law.peak_strain;
+    const double k0 = law.threshold_strain, kp = law.peak_strain, ks = law.softening_strain;
     if (kappa <= k0)
       return {0.0, 0.0};
-    const double intact = std::exp(-(kappa - k0) / kp); // 1 - w
+    // intact = 1 - w and its derivative; the stress E kappa intact is continuous at kp.
+    double intact, d_intact;
+    if (kappa <= kp)
+    {
+      intact = std::exp(-(kappa - k0) / kp);
+      d_intact = -intact / kp;
+    }
+    else
+    {
+      intact = kp / kappa * std::exp(-(kp - k0) / kp - (kappa - kp) / ks);
+      d_intact = -intact * (1.0 / kappa + 1.0 / ks);
+    }
     if (1.0 - intact >= max_damage)
       return {max_damage, 0.0};
-    return {1.0 - intact, intact / kp};
+    return {1.0 - intact, -d_intact};
   }
 
   template <int dim>
   DamageMaterial<dim>::DamageMaterial(const DamageParameters &parameters)
-    : parameters(parameters)
-    , stiffness(isotropic_stiffness<dim>(parameters.youngs_modulus, parameters.poisson_ratio))
+      : parameters(parameters)
+      , stiffness(isotropic_stiffness<dim>(parameters.youngs_modulus, parameters.poisson_ratio))
   {
     check(parameters.virgin, "virgin");
     if (parameters.healing_trigger != HealingTrigger::none)

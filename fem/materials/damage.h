@@ -1,19 +1,19 @@
 #pragma once
-// Scalar isotropic damage with exponential softening and a healing event.
+// Scalar isotropic damage with a hardening and an exponential softening branch, and healing.
 //
 //   stress = (1 - d) C : strain,   d = 1 - (1 - d_r) (1 - w(kappa)),
 //   kappa  = max over the history of eps_eq = sqrt(strain : C : strain / E),
-//   w(k)   = 1 - exp(-(k - k0) / kp)  for k > k0, else 0  (capped at w_max).
-// In uniaxial stress eps_eq equals the axial strain, so the uniaxial curve is
-//   sigma(eps) = E eps                          for eps <= k0,
-//   sigma(eps) = E eps exp(-(eps - k0) / kp)    above:
-// linear up to k0, hardening to the peak at eps = kp (sigma = E kp exp(k0/kp - 1)), then
-// exponential softening. k0 (end of linearity) and kp (peak strain) are the two numbers to fit
-// to a homogenised DEM stress-strain curve.
+//   1 - w  = 1                                           for k <= k0,
+//            exp(-(k - k0) / kp)                         for k0 < k <= kp,
+//            (kp / k) exp(-(kp - k0) / kp - (k - kp) / ks)  for k > kp     (w capped at w_max).
+// In uniaxial stress eps_eq equals the axial strain, so the uniaxial curve sigma = E eps (1 - w)
+// is linear up to k0, hardens to its peak at eps = kp (sigma_p = E kp exp(k0/kp - 1)), then
+// decays as sigma_p exp(-(eps - kp) / ks). k0 (end of linearity), kp (peak strain) and ks
+// (softening strain: larger is more ductile) are the numbers to fit to a homogenised DEM curve.
 //
 // Healing (e.g. re-sintering) is applied on commit: the current damage becomes a residual damage
 // d_r = (1 - eta) d, the softening history restarts (kappa = k0_healed) and later damage follows
-// w with the healed parameters (k0_healed, kp_healed). Trigger: at a chosen time for every point,
+// w with the healed parameters (k0, kp, ks healed). Trigger: at a chosen time for every point,
 // or for each point once its damage passes a level. Healing is meant for (nearly) unloaded states:
 // the healed material is stress-free only at zero strain.
 #include "../material_point.h"
@@ -30,21 +30,22 @@ namespace fe2dem::fem
   struct SofteningParameters
   {
     double threshold_strain = 1e-4; ///< k0: damage starts when eps_eq exceeds it
-    double peak_strain      = 1e-3; ///< kp (> k0): strain at the peak of the uniaxial curve
+    double peak_strain = 1e-3;      ///< kp (> k0): strain at the peak of the uniaxial curve
+    double softening_strain = 1e-3; ///< ks (> 0): e-folding strain of the post-peak stress
   };
 
   struct DamageParameters
   {
-    double              youngs_modulus = 1.0;
-    double              poisson_ratio  = 0.0;
+    double youngs_modulus = 1.0;
+    double poisson_ratio = 0.0;
     SofteningParameters virgin;
-    double              max_damage = 0.99; ///< cap of w: keeps a residual stiffness
-    TangentKind         tangent    = TangentKind::consistent;
+    double max_damage = 0.99; ///< cap of w: keeps a residual stiffness
+    TangentKind tangent = TangentKind::consistent;
 
-    HealingTrigger      healing_trigger  = HealingTrigger::none;
-    double              healing_time     = 0.0;
-    double              healing_level    = 0.5;
-    double              healing_fraction = 1.0; ///< eta: 1 heals completely, 0 not at all
+    HealingTrigger healing_trigger = HealingTrigger::none;
+    double healing_time = 0.0;
+    double healing_level = 0.5;
+    double healing_fraction = 1.0; ///< eta: 1 heals completely, 0 not at all
     SofteningParameters healed;
   };
 
@@ -64,7 +65,7 @@ namespace fe2dem::fem
                                                double kappa);
 
   private:
-    DamageParameters        parameters;
+    DamageParameters parameters;
     SymmetricTensor<4, dim> stiffness;
   };
 } // namespace fe2dem::fem

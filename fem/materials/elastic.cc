@@ -6,12 +6,13 @@
 namespace fe2dem::fem
 {
   template <int dim>
-  SymmetricTensor<4, dim> isotropic_stiffness(const double youngs_modulus, const double poisson_ratio)
+  SymmetricTensor<4, dim> isotropic_stiffness(const double youngs_modulus,
+                                              const double poisson_ratio)
   {
     const double lambda =
-      youngs_modulus * poisson_ratio / ((1.0 + poisson_ratio) * (1.0 - 2.0 * poisson_ratio));
+        youngs_modulus * poisson_ratio / ((1.0 + poisson_ratio) * (1.0 - 2.0 * poisson_ratio));
     const double mu = youngs_modulus / (2.0 * (1.0 + poisson_ratio));
-    const auto   I  = dealii::unit_symmetric_tensor<dim>();
+    const auto I = dealii::unit_symmetric_tensor<dim>();
     return lambda * dealii::outer_product(I, I) + 2.0 * mu * dealii::identity_tensor<dim>();
   }
 
@@ -23,13 +24,16 @@ namespace fe2dem::fem
     class ElasticPoint : public MaterialPoint<dim>
     {
     public:
-      explicit ElasticPoint(const SymmetricTensor<4, dim> &stiffness) : stiffness(stiffness) {}
+      explicit ElasticPoint(const SymmetricTensor<4, dim> &stiffness)
+          : stiffness(stiffness)
+      {
+      }
 
       bool evaluate(const EvaluationContext &, const SymmetricTensor<2, dim> &strain_increment,
                     MaterialResponse<dim> &response, std::string &) override
       {
-        trial_strain     = committed_strain + strain_increment;
-        response.stress  = stiffness * trial_strain;
+        trial_strain = committed_strain + strain_increment;
+        response.stress = stiffness * trial_strain;
         response.tangent = stiffness;
         return true;
       }
@@ -48,14 +52,15 @@ namespace fe2dem::fem
 
     private:
       const SymmetricTensor<4, dim> &stiffness;
-      SymmetricTensor<2, dim>        committed_strain, trial_strain;
+      SymmetricTensor<2, dim> committed_strain, trial_strain;
     };
   } // namespace
 
   template <int dim>
   ElasticMaterial<dim>::ElasticMaterial(const ElasticParameters &parameters)
-    : stiffness(isotropic_stiffness<dim>(parameters.youngs_modulus, parameters.poisson_ratio))
-  {}
+      : stiffness(isotropic_stiffness<dim>(parameters.youngs_modulus, parameters.poisson_ratio))
+  {
+  }
 
   template <int dim>
   std::unique_ptr<MaterialPoint<dim>> ElasticMaterial<dim>::create_point(const Point<dim> &) const

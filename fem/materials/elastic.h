@@ -11,7 +11,7 @@ namespace fe2dem::fem
   struct ElasticParameters
   {
     double youngs_modulus = 1.0;
-    double poisson_ratio  = 0.0;
+    double poisson_ratio = 0.0;
   };
 
   template <int dim>

@@ -11,8 +11,8 @@ namespace fe2dem::fem
       return std::make_unique<ElasticMaterial<dim>>(parameters.elastic);
     if (parameters.model == "damage")
       return std::make_unique<DamageMaterial<dim>>(parameters.damage);
-    throw std::runtime_error("Material/Model: unknown material '" + parameters.model
-                             + "'; known models are: elastic, damage");
+    throw std::runtime_error("Material/Model: unknown material '" + parameters.model +
+                             "'; known models are: elastic, damage");
   }
 
   template std::unique_ptr<Material<2>> create_material<2>(const MaterialParameters &);

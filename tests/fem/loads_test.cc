@@ -59,7 +59,7 @@ TEST(BoundaryConditionSyntax, ErrorsNameTheParameterAndTheEntry)
   {
     EXPECT_NE(std::string(e.what()).find("Boundary conditions/Displacement: entry '1: x'"),
               std::string::npos)
-      << e.what();
+        << e.what();
   }
   EXPECT_THROW(parse_symmetry_conditions("2: xy", "S"), std::runtime_error);
   EXPECT_THROW(parse_displacement_conditions("1: w: 0", "D"), std::runtime_error);

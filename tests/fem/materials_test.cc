@@ -17,11 +17,12 @@ namespace
   DamageParameters damage_parameters(TangentKind tangent)
   {
     DamageParameters p;
-    p.youngs_modulus           = 2e9;
-    p.poisson_ratio            = 0.2;
-    p.virgin.threshold_strain  = 1e-4;
-    p.virgin.peak_strain       = 8e-4;
-    p.tangent                  = tangent;
+    p.youngs_modulus = 2e9;
+    p.poisson_ratio = 0.2;
+    p.virgin.threshold_strain = 1e-4;
+    p.virgin.peak_strain = 8e-4;
+    p.virgin.softening_strain = 2e-3;
+    p.tangent = tangent;
     return p;
   }
 
@@ -29,7 +30,7 @@ namespace
   MaterialResponse<dim> evaluate(MaterialPoint<dim> &point, const SymmetricTensor<2, dim> &de)
   {
     MaterialResponse<dim> r;
-    std::string           reason;
+    std::string reason;
     EXPECT_TRUE(point.evaluate(at_time_one, de, r, reason));
     return r;
   }
@@ -38,7 +39,7 @@ namespace
 TEST(ElasticMaterial, UniaxialStressGivesYoungsModulusAndPoisson)
 {
   const double E = 3e9, nu = 0.3;
-  const auto   C = isotropic_stiffness<3>(E, nu);
+  const auto C = isotropic_stiffness<3>(E, nu);
   SymmetricTensor<2, 3> strain; // uniaxial stress state: eps_yy = eps_zz = -nu eps_xx
   strain[0][0] = 1e-3;
   strain[1][1] = strain[2][2] = -nu * 1e-3;
@@ -48,31 +49,36 @@ TEST(ElasticMaterial, UniaxialStressGivesYoungsModulusAndPoisson)
   EXPECT_NEAR(stress[0][1], 0.0, 1e-9 * E * 1e-3);
 
   ElasticMaterial<3> material({E, nu});
-  auto               point = material.create_point({});
-  const auto         r     = evaluate(*point, strain);
+  auto point = material.create_point({});
+  const auto r = evaluate(*point, strain);
   EXPECT_NEAR(r.stress[0][0], E * 1e-3, 1e-9 * E * 1e-3);
 }
 
 TEST(DamageMaterial, UniaxialCurveFollowsTheExponentialLawWithItsPeakAtKp)
 {
-  // Uniaxial stress in 3D: eps_eq = axial strain, sigma = E eps exp(-(eps - k0) / kp) past k0.
-  const auto        p = damage_parameters(TangentKind::consistent);
+  // Uniaxial stress in 3D: eps_eq = axial strain; sigma = E eps exp(-(eps - k0) / kp) between
+  // k0 and kp, sigma_p exp(-(eps - kp) / ks) beyond.
+  const auto p = damage_parameters(TangentKind::consistent);
   DamageMaterial<3> material(p);
-  auto uniaxial_stress = [&](double eps) {
-    auto                  point = material.create_point({});
+  auto uniaxial_stress = [&](double eps)
+  {
+    auto point = material.create_point({});
     SymmetricTensor<2, 3> strain;
     strain[0][0] = eps;
     strain[1][1] = strain[2][2] = -p.poisson_ratio * eps;
     return evaluate(*point, strain).stress[0][0];
   };
-  const double k0 = 1e-4, kp = 8e-4;
-  for (const double eps : {0.5e-4, 1e-4, 2e-4, 5e-4, 2e-3, 6e-3})
+  const double k0 = 1e-4, kp = 8e-4, ks = 2e-3, E = p.youngs_modulus;
+  const double peak = E * kp * std::exp(-(kp - k0) / kp);
+  auto expected = [&](double eps)
   {
-    const double w = eps <= k0 ? 0.0 : std::min(p.max_damage, 1.0 - std::exp(-(eps - k0) / kp));
-    EXPECT_NEAR(uniaxial_stress(eps), (1 - w) * p.youngs_modulus * eps,
-                1e-9 * p.youngs_modulus * eps)
-      << "eps = " << eps;
-  }
+    const double law = eps <= k0   ? E * eps
+                       : eps <= kp ? E * eps * std::exp(-(eps - k0) / kp)
+                                   : peak * std::exp(-(eps - kp) / ks);
+    return std::max(law, (1 - p.max_damage) * E * eps);
+  };
+  for (const double eps : {0.5e-4, 1e-4, 2e-4, 5e-4, 8e-4, 2e-3, 6e-3, 2e-2})
+    EXPECT_NEAR(uniaxial_stress(eps), expected(eps), 1e-9 * E * eps) << "eps = " << eps;
   EXPECT_GT(uniaxial_stress(kp), uniaxial_stress(0.99 * kp));
   EXPECT_GT(uniaxial_stress(kp), uniaxial_stress(1.01 * kp));
 }
@@ -80,36 +86,39 @@ TEST(DamageMaterial, UniaxialCurveFollowsTheExponentialLawWithItsPeakAtKp)
 TEST(DamageMaterial, ConsistentTangentMatchesFiniteDifferences)
 {
   DamageMaterial<2> material(damage_parameters(TangentKind::consistent));
-  auto              point = material.create_point({});
-  SymmetricTensor<2, 2> strain;
-  strain[0][0] = 3e-4;
-  strain[1][1] = -0.5e-4;
-  strain[0][1] = 1e-4;
-  const auto   r = evaluate(*point, strain);
-  const double h = 1e-9;
-  for (unsigned int k = 0; k < 3; ++k)
+  auto point = material.create_point({});
+  for (const double scale : {1.0, 4.0}) // hardening and softening branch
   {
-    const auto idx = SymmetricTensor<2, 2>::unrolled_to_component_indices(k);
-    SymmetricTensor<2, 2> e = strain;
-    e[idx] += h;
-    const auto plus = evaluate(*point, e);
-    e[idx] -= 2 * h;
-    const auto minus = evaluate(*point, e);
-    // d sigma / d eps_kl for a symmetric perturbation of an off-diagonal pair counts twice.
-    const double factor = idx[0] == idx[1] ? 1.0 : 2.0;
-    for (unsigned int i = 0; i < 2; ++i)
-      for (unsigned int j = 0; j < 2; ++j)
-        EXPECT_NEAR((plus.stress[i][j] - minus.stress[i][j]) / (2 * h),
-                    factor * r.tangent[i][j][idx[0]][idx[1]], 1e-5 * 2e9)
-          << "component " << i << j << " / " << idx[0] << idx[1];
+    SymmetricTensor<2, 2> strain;
+    strain[0][0] = 3e-4 * scale;
+    strain[1][1] = -0.5e-4 * scale;
+    strain[0][1] = 1e-4 * scale;
+    const auto r = evaluate(*point, strain);
+    const double h = 1e-9;
+    for (unsigned int k = 0; k < 3; ++k)
+    {
+      const auto idx = SymmetricTensor<2, 2>::unrolled_to_component_indices(k);
+      SymmetricTensor<2, 2> e = strain;
+      e[idx] += h;
+      const auto plus = evaluate(*point, e);
+      e[idx] -= 2 * h;
+      const auto minus = evaluate(*point, e);
+      // d sigma / d eps_kl for a symmetric perturbation of an off-diagonal pair counts twice.
+      const double factor = idx[0] == idx[1] ? 1.0 : 2.0;
+      for (unsigned int i = 0; i < 2; ++i)
+        for (unsigned int j = 0; j < 2; ++j)
+          EXPECT_NEAR((plus.stress[i][j] - minus.stress[i][j]) / (2 * h),
+                      factor * r.tangent[i][j][idx[0]][idx[1]], 1e-5 * 2e9)
+              << "component " << i << j << " / " << idx[0] << idx[1] << ", scale " << scale;
+    }
   }
 }
 
 TEST(DamageMaterial, UnloadsSecantAndKeepsHistoryUntilCommitOrRollback)
 {
-  const auto        p = damage_parameters(TangentKind::consistent);
+  const auto p = damage_parameters(TangentKind::consistent);
   DamageMaterial<2> material(p);
-  auto              point = material.create_point({});
+  auto point = material.create_point({});
   SymmetricTensor<2, 2> strain;
   strain[0][0] = 4e-4;
   evaluate(*point, strain);
@@ -127,14 +136,14 @@ TEST(DamageMaterial, UnloadsSecantAndKeepsHistoryUntilCommitOrRollback)
 
 TEST(DamageMaterial, HealingAtATimeRestoresStiffnessAndUsesHealedLaw)
 {
-  auto p                    = damage_parameters(TangentKind::secant);
-  p.healing_trigger         = HealingTrigger::time;
-  p.healing_time            = 2.0;
-  p.healing_fraction        = 0.75;
+  auto p = damage_parameters(TangentKind::secant);
+  p.healing_trigger = HealingTrigger::time;
+  p.healing_time = 2.0;
+  p.healing_fraction = 0.75;
   p.healed.threshold_strain = 2e-4;
-  p.healed.peak_strain      = 1e-3;
+  p.healed.peak_strain = 1e-3;
   DamageMaterial<2> material(p);
-  auto              point = material.create_point({});
+  auto point = material.create_point({});
   SymmetricTensor<2, 2> strain;
   strain[0][0] = 4e-4;
   evaluate(*point, strain);
@@ -143,9 +152,9 @@ TEST(DamageMaterial, HealingAtATimeRestoresStiffnessAndUsesHealedLaw)
   evaluate(*point, SymmetricTensor<2, 2>(-strain));
   point->commit({2.0, 1.0}); // unloaded, heals now
   const auto v = point->internal_variables();
-  EXPECT_NEAR(v[0], 0.25 * d, 1e-14);  // damage
-  EXPECT_DOUBLE_EQ(v[1], 2e-4);         // history restarts at the healed threshold
-  EXPECT_DOUBLE_EQ(v[3], 1.0);          // healed
+  EXPECT_NEAR(v[0], 0.25 * d, 1e-14); // damage
+  EXPECT_DOUBLE_EQ(v[1], 2e-4);       // history restarts at the healed threshold
+  EXPECT_DOUBLE_EQ(v[3], 1.0);        // healed
   // Reloading below the healed threshold does not damage further.
   SymmetricTensor<2, 2> small;
   small[0][0] = 1.5e-4; // eps_eq = 1.5e-4 sqrt((lambda + 2 mu)/E) < 2e-4
@@ -156,13 +165,13 @@ TEST(DamageMaterial, HealingAtATimeRestoresStiffnessAndUsesHealedLaw)
 
 TEST(DamageMaterial, HealingByDamageLevelOnlyWherePassed)
 {
-  auto p            = damage_parameters(TangentKind::secant);
+  auto p = damage_parameters(TangentKind::secant);
   p.healing_trigger = HealingTrigger::damage_level;
-  p.healing_level   = 0.3;
+  p.healing_level = 0.3;
   DamageMaterial<2> material(p);
-  auto              weak = material.create_point({}), strong = material.create_point({});
+  auto weak = material.create_point({}), strong = material.create_point({});
   SymmetricTensor<2, 2> large, moderate;
-  large[0][0]    = 8e-4;
+  large[0][0] = 8e-4;
   moderate[0][0] = 1.2e-4;
   evaluate(*weak, large);
   evaluate(*strong, moderate);
@@ -177,7 +186,7 @@ TEST(DamageMaterial, HealingByDamageLevelOnlyWherePassed)
 TEST(DamageMaterial, SaveAndLoadRestoreTheCommittedState)
 {
   DamageMaterial<3> material(damage_parameters(TangentKind::consistent));
-  auto              a = material.create_point({}), b = material.create_point({});
+  auto a = material.create_point({}), b = material.create_point({});
   SymmetricTensor<2, 3> strain;
   strain[0][0] = 5e-4;
   strain[1][2] = 1e-4;
@@ -193,7 +202,7 @@ TEST(DamageMaterial, SaveAndLoadRestoreTheCommittedState)
 
 TEST(DamageMaterial, RejectsInconsistentSofteningLaw)
 {
-  auto p                   = damage_parameters(TangentKind::consistent);
+  auto p = damage_parameters(TangentKind::consistent);
   p.virgin.peak_strain = 0.5e-4;
   EXPECT_THROW(DamageMaterial<2>{p}, std::runtime_error);
 }

@@ -18,7 +18,9 @@ namespace
            " set Width = 1\n set Hole radius = 0.2\n set Global refinements = 2\nend\n"
            "subsection Boundary conditions\n set Symmetry = 0: x; 2: y\n"
            " set Displacement = 1: x: 0 0, 1 2e-4\nend\n"
-           "subsection Material\n set Model = " + material + "\n set Young's modulus = 1e9\n"
+           "subsection Material\n set Model = " +
+           material +
+           "\n set Young's modulus = 1e9\n"
            " set Poisson's ratio = 0.2\n subsection Damage\n  set Threshold strain = 1e-4\n"
            "  set Peak strain = 2e-3\n end\nend\n"
            "subsection Load stepping\n set Initial step = 0.5\n set Maximum step = 0.5\n"
@@ -30,8 +32,8 @@ namespace
 
   std::string with_tangent(const std::string &tangent)
   {
-    return plate_job("damage") + "subsection Material\n subsection Damage\n  set Tangent = " +
-           tangent + "\n end\nend\n";
+    return plate_job("damage") +
+           "subsection Material\n subsection Damage\n  set Tangent = " + tangent + "\n end\nend\n";
   }
 
   unsigned int total_iterations(const std::vector<StepReport> &reports)
@@ -85,8 +87,8 @@ TEST(Newton, ConsistentDamageTangentConvergesQuadratically)
 
 TEST(Newton, SecantAndElasticTangentsConvergeToTheSameState)
 {
-  Solid<2> consistent(fe2dem::fem::testing::job(with_tangent("consistent"), ".c"),
-                      MPI_COMM_WORLD, fe2dem::fem::testing::quiet());
+  Solid<2> consistent(fe2dem::fem::testing::job(with_tangent("consistent"), ".c"), MPI_COMM_WORLD,
+                      fe2dem::fem::testing::quiet());
   Solid<2> secant(fe2dem::fem::testing::job(with_tangent("secant"), ".s"), MPI_COMM_WORLD,
                   fe2dem::fem::testing::quiet());
   Solid<2> elastic(fe2dem::fem::testing::job(with_tangent("elastic"), ".e"), MPI_COMM_WORLD,

@@ -12,15 +12,15 @@ using namespace fe2dem::fem;
 namespace
 {
   const std::string notched_bar_job =
-    "set Dimension = 2\nsubsection Mesh\n set Type = notched bar\n set Length = 1\n"
-    " set Width = 0.4\n set Coarse cell size = 0.1\n set Notch depth = 0.1\n"
-    " set Notch width = 0.2\n set Global refinements = 2\nend\n"
-    "subsection Boundary conditions\n set Displacement = 0: xy: 0; 1: x: 0 0, 1 2.5e-4\nend\n"
-    "subsection Material\n set Model = damage\n set Young's modulus = 1e9\n"
-    " subsection Damage\n  set Threshold strain = 1e-4\n  set Peak strain = 2e-3\n end\nend\n"
-    "subsection Load stepping\n set Initial step = 0.25\n set Maximum step = 0.25\nend\n"
-    "subsection Newton\n set Residual tolerance = 1e-11\n set Increment tolerance = 1e-11\nend\n"
-    "subsection Linear solver\n set Type = GMRES\n set Relative tolerance = 1e-12\nend\n";
+      "set Dimension = 2\nsubsection Mesh\n set Type = notched bar\n set Length = 1\n"
+      " set Width = 0.4\n set Coarse cell size = 0.1\n set Notch depth = 0.1\n"
+      " set Notch width = 0.2\n set Global refinements = 2\nend\n"
+      "subsection Boundary conditions\n set Displacement = 0: xy: 0; 1: x: 0 0, 1 2.5e-4\nend\n"
+      "subsection Material\n set Model = damage\n set Young's modulus = 1e9\n"
+      " subsection Damage\n  set Threshold strain = 1e-4\n  set Peak strain = 2e-3\n end\nend\n"
+      "subsection Load stepping\n set Initial step = 0.25\n set Maximum step = 0.25\nend\n"
+      "subsection Newton\n set Residual tolerance = 1e-11\n set Increment tolerance = 1e-11\nend\n"
+      "subsection Linear solver\n set Type = GMRES\n set Relative tolerance = 1e-12\nend\n";
 
   struct Summary
   {
@@ -49,7 +49,7 @@ TEST(Parallel, TwoRanksEqualOneRank)
   if (dealii::Utilities::MPI::n_mpi_processes(MPI_COMM_WORLD) < 2)
     GTEST_SKIP() << "run with mpirun -np 2 (ctest fem.Parallel)";
   const Summary distributed = solve(MPI_COMM_WORLD, ".world");
-  const Summary serial      = solve(MPI_COMM_SELF, ".rank" + std::to_string(rank));
+  const Summary serial = solve(MPI_COMM_SELF, ".rank" + std::to_string(rank));
   EXPECT_GT(serial.mean_damage, 1e-3) << "the test needs active damage";
   EXPECT_NEAR(distributed.force, serial.force, 1e-10 * std::abs(serial.force));
   EXPECT_NEAR(distributed.mean_damage, serial.mean_damage, 1e-10 * serial.mean_damage);
@@ -64,17 +64,17 @@ TEST(Parallel, RestartOnAnotherRankCount)
   if (dealii::Utilities::MPI::n_mpi_processes(MPI_COMM_WORLD) < 2)
     GTEST_SKIP() << "run with mpirun -np 2 (ctest fem.Parallel)";
   const std::string job = fe2dem::fem::testing::notched_bar_with_healing();
-  auto              first = fe2dem::fem::testing::job(job, ".first");
+  auto first = fe2dem::fem::testing::job(job, ".first");
   first.stepping.end_time = 0.4;
   {
     Solid<2> solid(first, MPI_COMM_WORLD, fe2dem::fem::testing::quiet());
     ASSERT_TRUE(solid.run().completed);
   }
   const std::string suffix = ".rank" + std::to_string(rank);
-  Solid<2>          reference(fe2dem::fem::testing::job(job, suffix + ".whole"), MPI_COMM_SELF,
+  Solid<2> reference(fe2dem::fem::testing::job(job, suffix + ".whole"), MPI_COMM_SELF,
                      fe2dem::fem::testing::quiet());
   ASSERT_TRUE(reference.run().completed);
-  auto second                = fe2dem::fem::testing::job(job, suffix + ".second");
+  auto second = fe2dem::fem::testing::job(job, suffix + ".second");
   second.output.restart_from = first.output.directory + "/checkpoint";
   Solid<2> continued(second, MPI_COMM_SELF, fe2dem::fem::testing::quiet());
   EXPECT_EQ(continued.time(), 0.4);

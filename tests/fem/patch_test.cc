@@ -19,11 +19,14 @@ namespace
   class UniaxialField : public dealii::Function<dim>
   {
   public:
-    UniaxialField() : dealii::Function<dim>(dim) {}
+    UniaxialField()
+        : dealii::Function<dim>(dim)
+    {
+    }
     double value(const dealii::Point<dim> &p, const unsigned int c) const override
     {
       // Plane strain (eps_zz = 0) in 2D, free lateral contraction in 3D.
-      const double axial   = dim == 2 ? (1 - nu * nu) * sigma / E : sigma / E;
+      const double axial = dim == 2 ? (1 - nu * nu) * sigma / E : sigma / E;
       const double lateral = dim == 2 ? -nu * (1 + nu) * sigma / E : -nu * sigma / E;
       return p[c] * (c == 0 ? axial : lateral);
     }
@@ -31,8 +34,8 @@ namespace
 
   std::string bar_job(unsigned int dim, unsigned int degree, const std::string &load)
   {
-    return "set Dimension = " + std::to_string(dim) + "\nset Polynomial degree = " +
-           std::to_string(degree) +
+    return "set Dimension = " + std::to_string(dim) +
+           "\nset Polynomial degree = " + std::to_string(degree) +
            "\nsubsection Mesh\n set Type = bar\n set Length = 0.4\n set Width = 0.2\n"
            " set Thickness = 0.2\n set Coarse cell size = 0.1\n set Random distortion = 0.3\n"
            "end\nsubsection Boundary conditions\n set Symmetry = 0: x; 2: y" +
@@ -48,22 +51,24 @@ namespace
     Solid<dim> solid(parameters, MPI_COMM_WORLD, fe2dem::fem::testing::quiet());
     ASSERT_TRUE(solid.run().completed);
 
-    UniaxialField<dim>     exact;
-    dealii::Vector<double> cell_errors(solid.get_dof_handler().get_triangulation().n_active_cells());
-    dealii::VectorTools::integrate_difference(solid.get_mapping(), solid.get_dof_handler(),
-                                              solid.get_solution(), exact, cell_errors,
-                                              dealii::QGauss<dim>(parameters.degree + 2),
-                                              dealii::VectorTools::L2_norm);
+    UniaxialField<dim> exact;
+    dealii::Vector<double> cell_errors(
+        solid.get_dof_handler().get_triangulation().n_active_cells());
+    dealii::VectorTools::integrate_difference(
+        solid.get_mapping(), solid.get_dof_handler(), solid.get_solution(), exact, cell_errors,
+        dealii::QGauss<dim>(parameters.degree + 2), dealii::VectorTools::L2_norm);
     const double error = dealii::VectorTools::compute_global_error(
-      solid.get_dof_handler().get_triangulation(), cell_errors, dealii::VectorTools::L2_norm);
+        solid.get_dof_handler().get_triangulation(), cell_errors, dealii::VectorTools::L2_norm);
     EXPECT_LT(error, 1e-12 * sigma / E) << "L2 displacement error";
 
     double worst = 0;
-    solid.for_each_quadrature_point([&](const auto &, const auto &, const auto &stress) {
-      for (unsigned int i = 0; i < dim; ++i)
-        for (unsigned int j = 0; j < dim; ++j)
-          worst = std::max(worst, std::abs(stress[i][j] - (i == 0 && j == 0 ? sigma : 0.0)));
-    });
+    solid.for_each_quadrature_point(
+        [&](const auto &, const auto &, const auto &stress)
+        {
+          for (unsigned int i = 0; i < dim; ++i)
+            for (unsigned int j = 0; j < dim; ++j)
+              worst = std::max(worst, std::abs(stress[i][j] - (i == 0 && j == 0 ? sigma : 0.0)));
+        });
     EXPECT_LT(worst, 1e-9 * sigma) << "stress error at the quadrature points";
 
     // The reaction on the symmetry plane x = 0 balances the applied force.
@@ -80,10 +85,22 @@ namespace
   }
 } // namespace
 
-TEST(PatchTest, TractionQ1In2D) { expect_exact<2>(fe2dem::fem::testing::job(bar_job(2, 1, traction))); }
-TEST(PatchTest, TractionQ2In2D) { expect_exact<2>(fe2dem::fem::testing::job(bar_job(2, 2, traction))); }
-TEST(PatchTest, TractionQ1In3D) { expect_exact<3>(fe2dem::fem::testing::job(bar_job(3, 1, traction_3d))); }
-TEST(PatchTest, TractionQ2In3D) { expect_exact<3>(fe2dem::fem::testing::job(bar_job(3, 2, traction_3d))); }
+TEST(PatchTest, TractionQ1In2D)
+{
+  expect_exact<2>(fe2dem::fem::testing::job(bar_job(2, 1, traction)));
+}
+TEST(PatchTest, TractionQ2In2D)
+{
+  expect_exact<2>(fe2dem::fem::testing::job(bar_job(2, 2, traction)));
+}
+TEST(PatchTest, TractionQ1In3D)
+{
+  expect_exact<3>(fe2dem::fem::testing::job(bar_job(3, 1, traction_3d)));
+}
+TEST(PatchTest, TractionQ2In3D)
+{
+  expect_exact<3>(fe2dem::fem::testing::job(bar_job(3, 2, traction_3d)));
+}
 TEST(PatchTest, DisplacementQ1In2D)
 {
   expect_exact<2>(fe2dem::fem::testing::job(bar_job(2, 1, displacement(2))));
@@ -97,12 +114,12 @@ TEST(PatchTest, GmshMeshQ1In2D)
 {
   // [0,2]x[0,1] in two skewed quads; physical tags: x=0: 10, x=2: 11, y=0: 12.
   auto parameters = fe2dem::fem::testing::job(
-    "set Dimension = 2\nsubsection Mesh\n set Type = gmsh\n set File = " FE2DEM_FEM_TEST_DATA
-    "/two_quads.msh\n set Global refinements = 2\nend\n"
-    "subsection Boundary conditions\n set Symmetry = 10: x; 12: y\n"
-    " set Traction = 11: 1 0: 0 0, 1 1e6\nend\n"
-    "subsection Material\n set Young's modulus = 2e9\n set Poisson's ratio = 0.3\nend\n"
-    "subsection Load stepping\n set Initial step = 1\n set Maximum step = 1\nend\n"
-    "subsection Linear solver\n set Relative tolerance = 1e-13\nend\n");
+      "set Dimension = 2\nsubsection Mesh\n set Type = gmsh\n set File = " FE2DEM_FEM_TEST_DATA
+      "/two_quads.msh\n set Global refinements = 2\nend\n"
+      "subsection Boundary conditions\n set Symmetry = 10: x; 12: y\n"
+      " set Traction = 11: 1 0: 0 0, 1 1e6\nend\n"
+      "subsection Material\n set Young's modulus = 2e9\n set Poisson's ratio = 0.3\nend\n"
+      "subsection Load stepping\n set Initial step = 1\n set Maximum step = 1\nend\n"
+      "subsection Linear solver\n set Relative tolerance = 1e-13\nend\n");
   expect_exact<2>(parameters, 1.0);
 }

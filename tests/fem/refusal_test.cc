@@ -19,7 +19,10 @@ namespace
   class CautiousPoint : public MaterialPoint<2>
   {
   public:
-    explicit CautiousPoint(std::unique_ptr<MaterialPoint<2>> inner) : inner(std::move(inner)) {}
+    explicit CautiousPoint(std::unique_ptr<MaterialPoint<2>> inner)
+        : inner(std::move(inner))
+    {
+    }
     bool evaluate(const EvaluationContext &c, const SymmetricTensor<2, 2> &de,
                   MaterialResponse<2> &r, std::string &reason) override
     {
@@ -55,21 +58,23 @@ TEST(Refusal, RefusedIncrementsAreCutUntilAccepted)
 {
   // Uniaxial bar pulled to strain 1e-3 in one requested step.
   const auto parameters = fe2dem::fem::testing::job(
-    "set Dimension = 2\nsubsection Mesh\n set Type = bar\n set Length = 1\n set Width = 0.2\nend\n"
-    "subsection Boundary conditions\n set Symmetry = 0: x; 2: y\n"
-    " set Displacement = 1: x: 0 0, 1 1e-3\nend\n"
-    "subsection Load stepping\n set Initial step = 1\n set Maximum step = 1\n"
-    " set Minimum step = 1e-3\nend\n");
+      "set Dimension = 2\nsubsection Mesh\n set Type = bar\n set Length = 1\n set Width = "
+      "0.2\nend\n"
+      "subsection Boundary conditions\n set Symmetry = 0: x; 2: y\n"
+      " set Displacement = 1: x: 0 0, 1 1e-3\nend\n"
+      "subsection Load stepping\n set Initial step = 1\n set Maximum step = 1\n"
+      " set Minimum step = 1e-3\nend\n");
   const double E = 2e9, nu = 0.25;
-  Solid<2>     solid(parameters, std::make_unique<CautiousMaterial>(ElasticParameters{E, nu}),
+  Solid<2> solid(parameters, std::make_unique<CautiousMaterial>(ElasticParameters{E, nu}),
                  MPI_COMM_WORLD, fe2dem::fem::testing::quiet());
-  const auto   summary = solid.run();
+  const auto summary = solid.run();
   ASSERT_TRUE(summary.completed) << summary.message;
 
   const auto &reports = solid.step_reports();
-  const auto  refused = std::count_if(reports.begin(), reports.end(), [](const auto &r) {
-    return r.failure.find("strain increment too large") != std::string::npos;
-  });
+  const auto refused =
+      std::count_if(reports.begin(), reports.end(),
+                    [](const auto &r)
+                    { return r.failure.find("strain increment too large") != std::string::npos; });
   EXPECT_GE(refused, 4) << "1 -> 0.5 -> 0.25 -> 0.125 -> 0.0625 needs four cuts at least";
   for (const auto &r : reports)
     if (r.converged)

@@ -11,7 +11,6 @@
 using namespace fe2dem::fem;
 using fe2dem::fem::testing::notched_bar_with_healing;
 
-
 TEST(Restart, ContinuesExactly)
 {
   auto whole = fe2dem::fem::testing::job(notched_bar_with_healing(), ".whole");
@@ -38,11 +37,13 @@ TEST(Restart, ContinuesExactly)
   EXPECT_EQ(continued.mean_internal_variable(0), reference.mean_internal_variable(0));
   EXPECT_EQ(continued.mean_internal_variable(3), 1.0) << "healing happened after the restart";
   // The curve continues the first part's rows: identical to the uninterrupted one.
-  auto read = [](const std::string &path) {
-    std::ifstream      in(path);
+  auto read = [](const std::string &path)
+  {
+    std::ifstream in(path);
     std::ostringstream text;
     text << in.rdbuf();
     return text.str();
   };
-  EXPECT_EQ(read(second.output.directory + "/curve.csv"), read(whole.output.directory + "/curve.csv"));
+  EXPECT_EQ(read(second.output.directory + "/curve.csv"),
+            read(whole.output.directory + "/curve.csv"));
 }
