@@ -74,13 +74,18 @@ namespace fe2dem::dem
       const double vn = -g.dv.dot(n); // approach speed (spin adds nothing along n)
 
       double f_hys;
-      [[maybe_unused]] double slope;
+      [[maybe_unused]] double f_prev = 0; // the hysteretic force at the step's start
       if constexpr (plastic)
       {
         const double d_star = luding_delta_max_star(p.k1, p.k2_max, p.phi_f, g.R);
-        const LudingForce lf = luding_force(p.k1, p.k2_max, p.kc, d_star, g.delta, *h.delta_max);
-        f_hys = lf.f;
-        slope = lf.slope;
+        if constexpr (measure)
+        {
+          // the law at the start's overlap with the start's history reproduces that force
+          double delta_max_before = *h.delta_max;
+          if (!g.fresh)
+            f_prev = luding_force(p.k1, p.k2_max, p.kc, d_star, g.delta_prev, delta_max_before).f;
+        }
+        f_hys = luding_force(p.k1, p.k2_max, p.kc, d_star, g.delta, *h.delta_max).f;
         if constexpr (measure)
           tally.stored_normal +=
               luding_stored_energy(p.k1, p.k2_max, d_star, g.delta, *h.delta_max);
@@ -88,21 +93,20 @@ namespace fe2dem::dem
       else
       {
         f_hys = p.k2_max * g.delta;
-        slope = p.k2_max;
         if constexpr (measure)
+        {
+          f_prev = g.fresh ? 0.0 : p.k2_max * g.delta_prev;
           tally.stored_normal += 0.5 * p.k2_max * g.delta * g.delta;
+        }
       }
       double f_n = f_hys;
       if constexpr (viscous)
         f_n += p.gamma * vn;
       // Work over the step with the trapezoidal rule that velocity Verlet applies to the
-      // particles: the mid-step force on a linear branch; half the end force for a contact that
-      // was open at the step's start.
+      // particles (no force at the start of a contact that was open then).
       [[maybe_unused]] const double weight = g.fresh ? 0.5 : 1.0;
       if constexpr (measure)
       {
-        // the force at the step's start, on the branch of its end
-        const double f_prev = g.fresh ? 0.0 : f_hys - slope * (g.delta - g.delta_prev);
         tally.work_normal -= 0.5 * (f_prev * g.n_prev.dot(g.step) + f_hys * n.dot(g.step));
         if constexpr (viscous)
           tally.viscous += weight * p.gamma * vn * vn * dt;

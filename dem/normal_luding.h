@@ -27,8 +27,9 @@ namespace fe2dem::dem
 
   struct LudingForce
   {
-    double f;     ///< hysteretic force
-    double slope; ///< df/d(delta) of the branch it lies on: k1, k2 or -kc
+    double f; ///< hysteretic force
+    /// on the adhesive branch -kc delta (delta_max was re-set)
+    bool adhesive;
   };
 
   /// Hysteretic force for overlap delta > 0; updates the history delta_max (plastic loading and
@@ -42,7 +43,6 @@ namespace fe2dem::dem
   inline LudingForce luding_force(double k1, double k2_max, double kc, double delta_max_star,
                                   double delta, double &delta_max)
   {
-    const bool virgin = delta > delta_max && delta < delta_max_star;
     if (delta > delta_max)
       delta_max = std::min(delta, delta_max_star);
     const LudingLine line = luding_line(k1, k2_max, delta_max, delta_max_star);
@@ -51,9 +51,9 @@ namespace fe2dem::dem
     {
       const double c = (k2_max - k1) / delta_max_star;
       delta_max = 0.5 * delta + std::sqrt(0.25 * delta * delta + (k1 + kc) * delta / c);
-      return {-kc * delta, -kc};
+      return {-kc * delta, true};
     }
-    return {f, virgin ? k1 : line.k2};
+    return {f, false};
   }
 
   /// Elastic energy recoverable along the current k2 line.

@@ -37,7 +37,7 @@ TEST(LudingNormal, VirginLoadingIsPlasticBranch)
   {
     const LudingForce f = luding_force(k1, k2, kc, d_star, d, dmax);
     EXPECT_DOUBLE_EQ(f.f, k1 * d);
-    EXPECT_DOUBLE_EQ(f.slope, k1);
+    EXPECT_FALSE(f.adhesive);
     EXPECT_DOUBLE_EQ(dmax, d);
   }
 }
@@ -75,7 +75,7 @@ TEST(LudingNormal, BeyondDeltaMaxStarLoadingIsElastic)
   const LudingForce f = luding_force(k1, k2, kc, d_star, 1.3, dmax);
   EXPECT_DOUBLE_EQ(dmax, d_star);
   EXPECT_DOUBLE_EQ(f.f, k2 * (1.3 - 0.5));
-  EXPECT_DOUBLE_EQ(f.slope, k2);
+  EXPECT_FALSE(f.adhesive);
 }
 
 TEST(LudingNormal, AdhesiveBranchResetsHistoryIrreversibly)
@@ -85,7 +85,7 @@ TEST(LudingNormal, AdhesiveBranchResetsHistoryIrreversibly)
   // below delta_min the force follows -kc delta and delta_max shrinks
   const LudingForce f = luding_force(k1, k2, kc, d_star, 0.05, dmax);
   EXPECT_DOUBLE_EQ(f.f, -kc * 0.05);
-  EXPECT_DOUBLE_EQ(f.slope, -kc);
+  EXPECT_TRUE(f.adhesive);
   EXPECT_LT(dmax, 0.5);
   // the new, softer k2 line passes through (0.05, -kc 0.05): unloading further stays on the
   // branch, reloading leaves it along that line
@@ -95,5 +95,5 @@ TEST(LudingNormal, AdhesiveBranchResetsHistoryIrreversibly)
   const double k2_soft = luding_line(k1, k2, dmax, d_star).k2;
   const LudingForce reload = luding_force(k1, k2, kc, d_star, 0.06, dmax);
   EXPECT_NEAR(reload.f, -kc * 0.04 + k2_soft * 0.02, 1e-12);
-  EXPECT_DOUBLE_EQ(reload.slope, k2_soft);
+  EXPECT_FALSE(reload.adhesive);
 }

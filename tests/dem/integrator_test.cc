@@ -1,4 +1,6 @@
 // Velocity Verlet: second-order convergence, the time-step checks, divergence handling.
+#include "dem/normal_luding.h"
+#include "dem/observables.h"
 #include "dem/stability.h"
 #include "scenes.h"
 
@@ -98,4 +100,32 @@ TEST(Divergence, RunawayParticleStopsWithDiagnosticAndKeepsLastGoodState)
   EXPECT_EQ(s.step_count(), good_step);
   EXPECT_TRUE(s.particles().position[0].allFinite());
   EXPECT_NE(s.particles().position[0], good_position); // reset to step 20, not 25
+}
+
+TEST(HardCases, VeryStrongAdhesionIsResolvedAtTheAutomaticTimeStep)
+{
+  // kc = 20 k^_2 (the study's strongest healing): the adhesive branch is 20 times stiffer than
+  // the elastic one. The automatic time step (2 % of tc) must take tc from kc and give the
+  // analytic restitution of an impact at chi = 1.37, with the energy ledger closed.
+  const double k2 = 1e3, k1 = 0.5 * k2, kc = 20 * k2, phi_f = 0.05, chi = 1.37;
+  const ContactParameters p = luding_law(k2, 0.5, kc, phi_f);
+  const double m_ij = 0.5 * sphere_mass();
+  const double v = chi * std::sqrt(k1 / m_ij) * luding_delta_max_star(k1, k2, phi_f, 0.5 * kRadius);
+  Particles P;
+  P.add(Vec3(-kRadius, 0, 0), kRadius, kDensity, Vec3(0.5 * v, 0, 0));
+  P.add(Vec3(kRadius, 0, 0), kRadius, kDensity, Vec3(-0.5 * v, 0, 0));
+  const ContactTime tc = shortest_contact_time(P, p, {});
+  EXPECT_NEAR(tc.tc, M_PI / std::sqrt(kc / m_ij), 1e-12 * tc.tc) << "tc must come from kc";
+  Box box;
+  box.lower = Vec3::Constant(-10 * kRadius);
+  box.upper = Vec3::Constant(10 * kRadius);
+  System s(std::move(P), box, {}, p, settings(0.02 * tc.tc, true));
+  ASSERT_LT(run_until_separated(s, 1000000), 1000000u);
+  const double e_squared =
+    1 - (1 - k1 / k2) / (chi * chi) - kc * (k2 - k1) * (k2 - k1) / (k1 * k2 * (k2 + kc)) / (chi * chi);
+  const double e = (s.particles().velocity[1][0] - s.particles().velocity[0][0]) / v;
+  EXPECT_NEAR(e, std::sqrt(e_squared), 1e-3);
+  s.step(true);
+  const Observables o = observe(s);
+  EXPECT_LT(std::abs(o.energy_residual), 1e-9 * 0.5 * m_ij * v * v);
 }
