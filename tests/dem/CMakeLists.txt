@@ -3,8 +3,10 @@ add_executable(dem_tests
   contact_law_test.cc
   friction_test.cc
   integrator_test.cc
+  io_test.cc
   packing_test.cc
   protocol_test.cc
 )
 target_link_libraries(dem_tests fe2dem_dem GTest::gtest_main)
+target_compile_definitions(dem_tests PRIVATE FE2DEM_TEST_DATA="${PROJECT_SOURCE_DIR}/tests/data")
 gtest_discover_tests(dem_tests DISCOVERY_TIMEOUT 60)
