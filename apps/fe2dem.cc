@@ -17,8 +17,8 @@ namespace
   };
 
   const Subcommand subcommands[] = {
-    {"rve", fe2dem::apps::rve_main, "run a DEM scene (standalone RVE) from a .prm file"},
-    {"macro", fe2dem::apps::macro_main, "run a deal.II macro-scale solid mechanics job"},
+      {"rve", fe2dem::apps::rve_main, "run a DEM scene (standalone RVE) from a .prm file"},
+      {"macro", fe2dem::apps::macro_main, "run a deal.II macro-scale solid mechanics job"},
   };
 
   void print_usage(std::ostream &out)

@@ -45,16 +45,16 @@ namespace fe2dem::dem
     {
       const WallProgramme &p = w.programme;
       const double k = std::max({w.contact.k2_max, w.contact.kc});
-      const double damping =
-        p.servo_damping > 0 ? p.servo_damping
-                            : 4.0 * k * dt * area / (4.0 * mean_radius * mean_radius);
+      const double damping = p.servo_damping > 0
+                                 ? p.servo_damping
+                                 : 4.0 * k * dt * area / (4.0 * mean_radius * mean_radius);
       const double cap = p.max_speed > 0 ? p.max_speed : 0.01 * mean_radius / contact_time;
       return std::clamp((p.target_stress * area - w.normal_force) / damping, -cap, cap);
     }
   } // namespace
 
-  void move_walls(std::vector<Wall> &walls, const Box &box, double t, double dt,
-                  double mean_radius, double contact_time)
+  void move_walls(std::vector<Wall> &walls, const Box &box, double t, double dt, double mean_radius,
+                  double contact_time)
   {
     for (Wall &w : walls)
     {
@@ -62,20 +62,20 @@ namespace fe2dem::dem
       double inward_speed = 0;
       switch (p.control)
       {
-        case WallControl::fixed:
-          break;
-        case WallControl::velocity:
-          inward_speed = p.velocity;
-          break;
-        case WallControl::cosine:
-          {
-          const double tp = t - w.start_time;
-          inward_speed = (cosine_displacement(p, tp + dt) - cosine_displacement(p, tp)) / dt;
-          break;
-        }
-        case WallControl::stress:
-          inward_speed = servo_speed(w, box.wall_area(walls, w), dt, mean_radius, contact_time);
-          break;
+      case WallControl::fixed:
+        break;
+      case WallControl::velocity:
+        inward_speed = p.velocity;
+        break;
+      case WallControl::cosine:
+      {
+        const double tp = t - w.start_time;
+        inward_speed = (cosine_displacement(p, tp + dt) - cosine_displacement(p, tp)) / dt;
+        break;
+      }
+      case WallControl::stress:
+        inward_speed = servo_speed(w, box.wall_area(walls, w), dt, mean_radius, contact_time);
+        break;
       }
       w.velocity = w.side * inward_speed;
     }

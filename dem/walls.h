@@ -71,7 +71,7 @@ namespace fe2dem::dem
   };
 
   /// Advances every wall over one time step dt starting at time t (before the step), from the
-  /// forces of the last evaluation. min_radius and contact_time set the automatic servo settings.
-  void move_walls(std::vector<Wall> &walls, const Box &box, double t, double dt,
-                  double mean_radius, double contact_time);
+  /// forces of the last evaluation. mean_radius and contact_time set the automatic servo settings.
+  void move_walls(std::vector<Wall> &walls, const Box &box, double t, double dt, double mean_radius,
+                  double contact_time);
 } // namespace fe2dem::dem
