@@ -37,6 +37,15 @@ namespace fe2dem::fem
     SymmetricTensor<4, dim> tangent;
   };
 
+  /// Where a point sits: its position (reference configuration) and the size of its cell,
+  /// measure^(1/dim) (the length a crack-band regularisation scales with).
+  template <int dim>
+  struct PointSite
+  {
+    Point<dim> location;
+    double cell_size = 1.0;
+  };
+
   /// The pseudo-time of the step being evaluated: the target time and the step length.
   struct EvaluationContext
   {
@@ -103,8 +112,8 @@ namespace fe2dem::fem
 
     virtual std::string name() const = 0;
 
-    /// A new point in its initial state at position @p location (reference configuration).
-    virtual std::unique_ptr<MaterialPoint<dim>> create_point(const Point<dim> &location) const = 0;
+    /// A new point in its initial state at @p site.
+    virtual std::unique_ptr<MaterialPoint<dim>> create_point(const PointSite<dim> &site) const = 0;
 
     virtual TangentKind tangent_kind() const = 0;
 

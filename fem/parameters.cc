@@ -120,6 +120,10 @@ namespace fe2dem::fem
                       "larger is more ductile.");
     prm.declare_entry("Maximum damage", "0.99", Double(0.0, 0.9999),
                       "Cap on damage (keeps a residual stiffness).");
+    prm.declare_entry("Crack band length", "0", non_negative,
+                      "l > 0: crack-band regularisation, the softening strain becomes ks l / h "
+                      "in a cell of size h (mesh-independent dissipation, as if the damage band "
+                      "were l wide); 0: none (softening is mesh dependent).");
     prm.declare_entry("Tangent", "consistent", Selection("consistent|secant|elastic"),
                       "Tangent returned to Newton: consistent (quadratic convergence), secant "
                       "(1-d)C or elastic C (both linear convergence; stand-ins for an RVE whose "
@@ -152,6 +156,7 @@ namespace fe2dem::fem
     damage.virgin.peak_strain = prm.get_double("Peak strain");
     damage.virgin.softening_strain = prm.get_double("Softening strain");
     damage.max_damage = prm.get_double("Maximum damage");
+    damage.crack_band_length = prm.get_double("Crack band length");
     const std::string tangent = prm.get("Tangent");
     damage.tangent = tangent == "consistent" ? TangentKind::consistent
                      : tangent == "secant"   ? TangentKind::secant

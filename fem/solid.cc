@@ -171,7 +171,8 @@ namespace fe2dem::fem
         fe_values.reinit(cell);
         auto data = qp_data.get_data(cell);
         for (unsigned int q = 0; q < quadrature.size(); ++q)
-          data[q]->point = material->create_point(fe_values.quadrature_point(q));
+          data[q]->point = material->create_point(
+              {fe_values.quadrature_point(q), std::pow(cell->measure(), 1.0 / dim)});
       }
   }
 

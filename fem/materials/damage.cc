@@ -44,9 +44,11 @@ namespace fe2dem::fem
     class DamagePoint : public MaterialPoint<dim>
     {
     public:
-      DamagePoint(const DamageParameters &parameters, const SymmetricTensor<4, dim> &stiffness)
+      DamagePoint(const DamageParameters &parameters, const SymmetricTensor<4, dim> &stiffness,
+                  const double softening_scale)
           : parameters(parameters)
           , stiffness(stiffness)
+          , softening_scale(softening_scale)
       {
         committed.kappa = parameters.virgin.threshold_strain;
         trial = committed;
@@ -65,8 +67,8 @@ namespace fe2dem::fem
         trial.strain = to_3d(strain);
         trial.kappa = loading ? eps_eq : committed.kappa;
 
-        const auto [w, dw] =
-            DamageMaterial<dim>::softening(current_law(), parameters.max_damage, trial.kappa);
+        const auto [w, dw] = DamageMaterial<dim>::softening(current_law(), parameters.max_damage,
+                                                            trial.kappa, softening_scale);
         trial.damage = 1.0 - (1.0 - committed.residual_damage) * (1.0 - w);
 
         response.stress = (1.0 - trial.damage) * elastic_stress;
@@ -140,6 +142,7 @@ namespace fe2dem::fem
 
       const DamageParameters &parameters;
       const SymmetricTensor<4, dim> &stiffness;
+      const double softening_scale; // crack band: l / h, or 1
       DamageState committed, trial;
     };
 
@@ -154,11 +157,12 @@ namespace fe2dem::fem
   } // namespace
 
   template <int dim>
-  std::pair<double, double> DamageMaterial<dim>::softening(const SofteningParameters &law,
-                                                           const double max_damage,
-                                                           const double kappa)
+  std::pair<double, double>
+  DamageMaterial<dim>::softening(const SofteningParameters &law, const double max_damage,
+                                 const double kappa, const double softening_scale)
   {
-    const double k0 = law.threshold_strain, kp = law.peak_strain, ks = law.softening_strain;
+    const double k0 = law.threshold_strain, kp = law.peak_strain;
+    const double ks = law.softening_strain * softening_scale;
     if (kappa <= k0)
       return {0.0, 0.0};
     // intact = 1 - w and its derivative; the stress E kappa intact is continuous at kp.
@@ -189,9 +193,12 @@ namespace fe2dem::fem
   }
 
   template <int dim>
-  std::unique_ptr<MaterialPoint<dim>> DamageMaterial<dim>::create_point(const Point<dim> &) const
+  std::unique_ptr<MaterialPoint<dim>>
+  DamageMaterial<dim>::create_point(const PointSite<dim> &site) const
   {
-    return std::make_unique<DamagePoint<dim>>(parameters, stiffness);
+    const double scale =
+        parameters.crack_band_length > 0.0 ? parameters.crack_band_length / site.cell_size : 1.0;
+    return std::make_unique<DamagePoint<dim>>(parameters, stiffness, scale);
   }
 
   template <int dim>

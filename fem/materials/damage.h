@@ -11,6 +11,10 @@
 // decays as sigma_p exp(-(eps - kp) / ks). k0 (end of linearity), kp (peak strain) and ks
 // (softening strain: larger is more ductile) are the numbers to fit to a homogenised DEM curve.
 //
+// Crack band (optional, crack band length l > 0): past the peak the damage localises in one row
+// of cells of size h; using ks * l / h there makes the energy dissipated per unit crack area
+// (about sigma_p ks l) independent of the mesh, as if the band were l wide.
+//
 // Healing (e.g. re-sintering) is applied on commit: the current damage becomes a residual damage
 // d_r = (1 - eta) d, the softening history restarts (kappa = k0_healed) and later damage follows
 // w with the healed parameters (k0, kp, ks healed). Trigger: at a chosen time for every point,
@@ -39,7 +43,8 @@ namespace fe2dem::fem
     double youngs_modulus = 1.0;
     double poisson_ratio = 0.0;
     SofteningParameters virgin;
-    double max_damage = 0.99; ///< cap of w: keeps a residual stiffness
+    double max_damage = 0.99;       ///< cap of w: keeps a residual stiffness
+    double crack_band_length = 0.0; ///< l: 0 leaves ks unscaled (no regularisation)
     TangentKind tangent = TangentKind::consistent;
 
     HealingTrigger healing_trigger = HealingTrigger::none;
@@ -56,13 +61,13 @@ namespace fe2dem::fem
     explicit DamageMaterial(const DamageParameters &parameters);
 
     std::string name() const override { return "damage"; }
-    std::unique_ptr<MaterialPoint<dim>> create_point(const Point<dim> &location) const override;
+    std::unique_ptr<MaterialPoint<dim>> create_point(const PointSite<dim> &site) const override;
     TangentKind tangent_kind() const override { return parameters.tangent; }
     std::vector<std::string> internal_variable_names() const override;
 
-    /// w(kappa) and dw/dkappa of the exponential law (exposed for tests and curve fitting).
+    /// w(kappa) and dw/dkappa of the law with softening strain ks * @p softening_scale.
     static std::pair<double, double> softening(const SofteningParameters &law, double max_damage,
-                                               double kappa);
+                                               double kappa, double softening_scale = 1.0);
 
   private:
     DamageParameters parameters;

@@ -63,7 +63,8 @@ namespace fe2dem::fem
   }
 
   template <int dim>
-  std::unique_ptr<MaterialPoint<dim>> ElasticMaterial<dim>::create_point(const Point<dim> &) const
+  std::unique_ptr<MaterialPoint<dim>>
+  ElasticMaterial<dim>::create_point(const PointSite<dim> &) const
   {
     return std::make_unique<ElasticPoint<dim>>(stiffness);
   }

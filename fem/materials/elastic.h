@@ -21,7 +21,7 @@ namespace fe2dem::fem
     explicit ElasticMaterial(const ElasticParameters &parameters);
 
     std::string name() const override { return "elastic"; }
-    std::unique_ptr<MaterialPoint<dim>> create_point(const Point<dim> &location) const override;
+    std::unique_ptr<MaterialPoint<dim>> create_point(const PointSite<dim> &site) const override;
     TangentKind tangent_kind() const override { return TangentKind::consistent; }
     std::vector<std::string> internal_variable_names() const override { return {}; }
 

@@ -83,6 +83,29 @@ TEST(DamageMaterial, UniaxialCurveFollowsTheExponentialLawWithItsPeakAtKp)
   EXPECT_GT(uniaxial_stress(kp), uniaxial_stress(1.01 * kp));
 }
 
+TEST(DamageMaterial, CrackBandScalesOnlyThePostPeakBranch)
+{
+  // ks becomes ks l / h: a cell twice as large as l softens twice as fast.
+  auto p = damage_parameters(TangentKind::consistent);
+  p.crack_band_length = 0.02;
+  DamageMaterial<3> material(p);
+  auto uniaxial_stress = [&](double eps, double cell_size)
+  {
+    auto point = material.create_point({Point<3>(), cell_size});
+    SymmetricTensor<2, 3> strain;
+    strain[0][0] = eps;
+    strain[1][1] = strain[2][2] = -p.poisson_ratio * eps;
+    return evaluate(*point, strain).stress[0][0];
+  };
+  const double k0 = 1e-4, kp = 8e-4, ks = 2e-3, E = p.youngs_modulus;
+  const double peak = E * kp * std::exp(-(kp - k0) / kp);
+  EXPECT_NEAR(uniaxial_stress(5e-4, 0.01), uniaxial_stress(5e-4, 0.04), 1e-9 * E * 5e-4);
+  for (const double h : {0.01, 0.04})
+    EXPECT_NEAR(uniaxial_stress(2e-3, h), peak * std::exp(-(2e-3 - kp) / (ks * 0.02 / h)),
+                1e-9 * E * 2e-3)
+        << "h = " << h;
+}
+
 TEST(DamageMaterial, ConsistentTangentMatchesFiniteDifferences)
 {
   DamageMaterial<2> material(damage_parameters(TangentKind::consistent));

@@ -47,9 +47,9 @@ namespace
   {
   public:
     using ElasticMaterial<2>::ElasticMaterial;
-    std::unique_ptr<MaterialPoint<2>> create_point(const Point<2> &x) const override
+    std::unique_ptr<MaterialPoint<2>> create_point(const PointSite<2> &site) const override
     {
-      return std::make_unique<CautiousPoint>(ElasticMaterial<2>::create_point(x));
+      return std::make_unique<CautiousPoint>(ElasticMaterial<2>::create_point(site));
     }
   };
 } // namespace
