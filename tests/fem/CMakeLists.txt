@@ -11,6 +11,7 @@ add_executable(fem_tests
   load_stepping_test.cc
   refusal_test.cc
   output_test.cc
+  batch_test.cc
   bad_input_test.cc)
 target_link_libraries(fem_tests fe2dem_fem GTest::gtest)
 target_compile_definitions(fem_tests PRIVATE FE2DEM_FEM_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
