@@ -14,6 +14,7 @@
 #include "dem/system.h"
 
 #include <sys/resource.h>
+#include <time.h>
 
 #include <algorithm>
 #include <chrono>
@@ -138,10 +139,19 @@ namespace
     return system.state();
   }
 
+  /// Wall-clock and CPU seconds of a window: on a loaded machine the CPU time of the process
+  /// is the fairer measure (the wall clock also counts the time other processes ran).
   struct Timing
   {
-    double seconds, contacts, wall_contacts, pairs_listed;
+    double seconds, cpu_seconds, contacts, wall_contacts, pairs_listed;
   };
+
+  double cpu_time()
+  {
+    timespec t;
+    clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
+    return double(t.tv_sec) + 1e-9 * double(t.tv_nsec);
+  }
 
   std::size_t touching(const ContactHistory &h)
   {
@@ -171,12 +181,15 @@ namespace
     };
     sample();
     const auto start = std::chrono::steady_clock::now();
+    const double cpu_start = cpu_time();
     for (std::uint64_t n = 0; n < steps; ++n)
       system.step(false);
+    const double cpu_seconds = cpu_time() - cpu_start;
     const double seconds =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     sample();
-    return {seconds, contacts / 2, wall_contacts / 2, double(system.neighbours().pairs.size())};
+    return {seconds, cpu_seconds, contacts / 2, wall_contacts / 2,
+            double(system.neighbours().pairs.size())};
   }
 } // namespace
 
@@ -225,8 +238,8 @@ int main(int argc, char **argv)
       "bench-A: %zu particles, %llu steps per window, %d repeats (median), skin %.2f a_min, "
       "peak RSS %.0f MB\n",
       dense.particles.size(), (unsigned long long)steps, repeats, skin, usage.ru_maxrss / 1024.0);
-  std::printf("%-8s %10s %14s %12s %10s %10s %12s\n", "variant", "steps/s", "particle-st/s",
-              "ns/contact", "contacts", "wall-c", "listed pairs");
+  std::printf("%-8s %10s %14s %12s %10s %10s %12s %12s\n", "variant", "steps/s", "particle-st/s",
+              "ns/contact", "contacts", "wall-c", "listed pairs", "cpu steps/s");
   for (const std::string &v : names)
   {
     auto t = timings[v];
@@ -234,9 +247,12 @@ int main(int argc, char **argv)
               [](const Timing &a, const Timing &b) { return a.seconds < b.seconds; });
     const Timing &m = t[t.size() / 2];
     const double rate = double(steps) / m.seconds;
-    std::printf("%-8s %10.0f %14.3e %12.1f %10.0f %10.0f %12.0f\n", v.c_str(), rate,
+    std::sort(t.begin(), t.end(),
+              [](const Timing &a, const Timing &b) { return a.cpu_seconds < b.cpu_seconds; });
+    const double cpu_rate = double(steps) / t[t.size() / 2].cpu_seconds;
+    std::printf("%-8s %10.0f %14.3e %12.1f %10.0f %10.0f %12.0f %12.0f\n", v.c_str(), rate,
                 rate * double(dense.particles.size()), 1e9 / rate / (m.contacts + m.wall_contacts),
-                m.contacts, m.wall_contacts, m.pairs_listed);
+                m.contacts, m.wall_contacts, m.pairs_listed, cpu_rate);
   }
   return 0;
 }
