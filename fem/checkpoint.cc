@@ -47,6 +47,7 @@ namespace fe2dem::fem
           {
             out.write(reinterpret_cast<const char *>(&data->committed_strain),
                       sizeof(data->committed_strain));
+            out.write(reinterpret_cast<const char *>(&data->response), sizeof(data->response));
             data->point->save(out);
           }
           const std::string bytes = out.str();
@@ -59,7 +60,7 @@ namespace fe2dem::fem
     {
       std::ofstream state(temporary + "/state.txt");
       state << std::setprecision(17) << current_time << ' ' << step_size << ' ' << step_number
-            << ' ' << force_scale << '\n';
+            << ' ' << force_scale << ' ' << responses_are_committed << '\n';
       pvd.save(state);
       curve.save(state);
       state.close();
@@ -82,7 +83,7 @@ namespace fe2dem::fem
       throw std::runtime_error("Output/Restart from: no checkpoint in '" + directory +
                                "' (expected the directory OUTPUT/checkpoint written by an "
                                "earlier run, containing state.txt)");
-    state >> current_time >> step_size >> step_number >> force_scale;
+    state >> current_time >> step_size >> step_number >> force_scale >> responses_are_committed;
     pvd.load(state);
     curve.load(state);
     if (!state)
@@ -118,6 +119,7 @@ namespace fe2dem::fem
           {
             in.read(reinterpret_cast<char *>(&data->committed_strain),
                     sizeof(data->committed_strain));
+            in.read(reinterpret_cast<char *>(&data->response), sizeof(data->response));
             data->point->load(in);
             data->trial_strain = data->committed_strain;
           }

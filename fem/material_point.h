@@ -7,7 +7,8 @@
 //    state. Evaluation always starts from the committed state: during the Newton iterations of a
 //    step the solver may evaluate the same point many times with different strain increments
 //    (each measured from the committed strain), and only the last evaluation matters.
-//  * commit() makes the last trial state the committed one (called once per converged step);
+//  * commit() makes the last trial state the committed one (called once per converged step) and
+//    says whether it changed the state beyond that (healing does);
 //    rollback() discards the trial state (called when a step is cut).
 //  * save()/load() serialise the committed state (checkpoint/restart, possibly on another rank).
 //  * All points of one rank are evaluated in one call to Material::evaluate(), so an expensive
@@ -74,7 +75,10 @@ namespace fe2dem::fem
                           MaterialResponse<dim> &response, std::string &reason) = 0;
 
     /// Accept the trial state of the last evaluation (the step converged at @p context.time).
-    virtual void commit(const EvaluationContext &context) = 0;
+    /// Returns true if the committed state then differs from that trial state (e.g. it healed),
+    /// so that the last response no longer describes it; false lets the solver reuse the last
+    /// response for the next step's predictor instead of evaluating the point again.
+    virtual bool commit(const EvaluationContext &context) = 0;
 
     /// Discard the trial state (the step is cut and will be retried).
     virtual void rollback() = 0;

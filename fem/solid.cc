@@ -387,7 +387,7 @@ namespace fe2dem::fem
     // tangent; later iterations correct with zero increments on the constrained dofs.
     make_step_constraints(t_new);
     std::string reason;
-    if (!evaluate_material(context, reason))
+    if (!responses_are_committed && !evaluate_material(context, reason))
       return fail(reason);
     assemble(t_new, step_constraints);
 
@@ -451,13 +451,15 @@ namespace fe2dem::fem
   void Solid<dim>::commit_step(const EvaluationContext &context)
   {
     committed_solution = solution;
+    bool changed = false;
     for (const auto &cell : triangulation.active_cell_iterators())
       if (cell->is_locally_owned())
         for (const auto &data : qp_data.get_data(cell))
         {
           data->committed_strain = data->trial_strain;
-          data->point->commit(context);
+          changed = data->point->commit(context) || changed;
         }
+    responses_are_committed = Utilities::MPI::max(changed ? 1 : 0, comm) == 0;
   }
 
   template <int dim>
@@ -465,6 +467,7 @@ namespace fe2dem::fem
   {
     solution = committed_solution;
     ghosted_solution = solution;
+    responses_are_committed = false;
     for (const auto &cell : triangulation.active_cell_iterators())
       if (cell->is_locally_owned())
         for (const auto &data : qp_data.get_data(cell))

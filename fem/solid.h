@@ -148,6 +148,9 @@ namespace fe2dem::fem
     double step_size = 0.0;
     unsigned int step_number = 0;
     double force_scale = 0.0; // largest |f_int| so far: scale of the residual tolerance
+    // The responses in the quadrature-point data describe the committed state (the last step
+    // converged and its commit changed nothing): the next predictor needs no evaluation.
+    bool responses_are_committed = false;
 
     std::vector<BoundaryResult<dim>> boundary_state;
     std::vector<StepReport> reports;

@@ -90,10 +90,11 @@ namespace fe2dem::fem
         return true;
       }
 
-      void commit(const EvaluationContext &context) override
+      bool commit(const EvaluationContext &context) override
       {
         committed = trial;
-        if (committed.healed == 0.0 && heals_now(context))
+        const bool heals = committed.healed == 0.0 && heals_now(context);
+        if (heals)
         {
           committed.residual_damage = (1.0 - parameters.healing_fraction) * committed.damage;
           committed.damage = committed.residual_damage;
@@ -101,6 +102,7 @@ namespace fe2dem::fem
           committed.healed = 1.0;
         }
         trial = committed;
+        return heals;
       }
 
       void rollback() override { trial = committed; }

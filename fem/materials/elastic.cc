@@ -37,7 +37,11 @@ namespace fe2dem::fem
         response.tangent = stiffness;
         return true;
       }
-      void commit(const EvaluationContext &) override { committed_strain = trial_strain; }
+      bool commit(const EvaluationContext &) override
+      {
+        committed_strain = trial_strain;
+        return false;
+      }
       void rollback() override { trial_strain = committed_strain; }
       std::vector<double> internal_variables() const override { return {}; }
       void save(std::ostream &out) const override

@@ -1,5 +1,6 @@
 // The batch contract of Material::evaluate: one call per Newton trial and rank, with every
-// quadrature point of the rank exactly once, increments measured from the committed strain.
+// quadrature point of the rank exactly once; no evaluation for the predictor after a commit
+// that changed nothing.
 #include "fem/materials/elastic.h"
 #include "fem/solid.h"
 #include "helpers.h"
@@ -51,12 +52,11 @@ TEST(Batch, EveryPointOnceInOneCallPerNewtonTrial)
     EXPECT_EQ(counter->batch_sizes[i], n_points);
     EXPECT_EQ(counter->distinct_points[i], n_points);
   }
-  // Calls: the predictor's evaluation at the committed state plus one per Newton trial, for the
-  // initial state (t = 0) and each of the two steps.
-  std::size_t expected = 0;
-  expected += 1 + 1; // t = 0: predictor evaluation + one trial (nothing to correct)
+  // Calls: at t = 0 the evaluation of the initial state for the predictor and one trial; then
+  // one per Newton trial (the predictor reuses the last converged responses).
+  std::size_t expected = 1 + 1;
   for (const auto &r : solid.step_reports())
-    expected += 1 + r.residuals.size(); // no line search cuts in a linear problem
+    expected += r.residuals.size(); // no line search cuts in a linear problem
   EXPECT_EQ(counter->batch_sizes.size(), expected);
   EXPECT_EQ(counter->times.back(), 1.0);
 }

@@ -33,7 +33,7 @@ namespace
       }
       return inner->evaluate(c, de, r, reason);
     }
-    void commit(const EvaluationContext &c) override { inner->commit(c); }
+    bool commit(const EvaluationContext &c) override { return inner->commit(c); }
     void rollback() override { inner->rollback(); }
     std::vector<double> internal_variables() const override { return {}; }
     void save(std::ostream &out) const override { inner->save(out); }
