@@ -3,9 +3,11 @@
 #include "dem/io/state_file.h"
 #include "dem/io/vtu_writer.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <iomanip>
 #include <iostream>
@@ -74,6 +76,8 @@ namespace fe2dem::apps
         : dir_(dir), sigma0_(sigma0), axis_(axis), k2_(system.pair_contact().k2_max),
           pvd_(dir + "/particles.pvd"), start_(std::chrono::steady_clock::now())
       {
+        // a resumed stage appends to the curve it continues, if that is in the same folder
+        append = append && std::filesystem::exists(dir + "/curve.csv");
         out_.open(dir + "/curve.csv", append ? std::ios::app : std::ios::trunc);
         if (!out_)
           throw std::runtime_error("cannot write '" + dir + "/curve.csv'");
@@ -238,6 +242,16 @@ namespace fe2dem::apps
     prm.leave_subsection();
     prm.leave_subsection();
     prm.leave_subsection();
+    // bad values are refused before any stage runs (not after a long preparation)
+    auto has = [&](const char *st) { return std::find(s.stages.begin(), s.stages.end(), st) != s.stages.end(); };
+    if (has("sinter") && !(s.sinter.pressure > 0))
+      throw std::invalid_argument("Protocol/Sintering/Pressure must be > 0");
+    if (has("relax") && !(s.relax.pressure > 0))
+      throw std::invalid_argument("Protocol/Relaxation/Pressure must be > 0 (a small value such as "
+                                  "1e-5 sigma0 stands for \"virtually zero\")");
+    if (has("uniaxial") && !(u.end_strain > 0 && u.period > 0 && u.lateral_stress > 0))
+      throw std::invalid_argument("uniaxial loading needs Protocol/Uniaxial/End strain > 0, "
+                                  "Period > 0 and Lateral stress > 0");
     if (u.resume && (s.stages.size() != 1 || s.stages[0] != "uniaxial"))
       throw std::invalid_argument(
         "Protocol/Uniaxial/Resume = true continues a saved uniaxial stage: set Stages = uniaxial");

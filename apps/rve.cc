@@ -119,6 +119,12 @@ namespace fe2dem::apps
     if (!protocol.stages.empty() && !scene.restart_file.empty())
       saved = std::make_unique<dem::SystemState>(dem::io::load_state(scene.restart_file));
     dem::Particles particles = saved ? saved->particles : make_particles(scene);
+    // ... and its box: the walls start where the saved ones are (restore moves them there anyway;
+    // the check that every particle lies inside the walls must see the saved box)
+    if (saved && saved->wall_position.size() == scene.walls.size())
+      for (std::size_t w = 0; w < scene.walls.size(); ++w)
+        (scene.walls[w].side > 0 ? scene.box.lower : scene.box.upper)[scene.walls[w].axis] =
+          saved->wall_position[w];
     place_walls(scene);
     scene.settings.time_step = time_step(scene, particles);
     scene.settings.skin = scene.skin_in_radii * particles.min_radius();

@@ -43,3 +43,17 @@ add_test(NAME cli.unknown_subcommand COMMAND ${ERR} "unknown subcommand" ${FE2DE
 add_test(NAME cli.rve.error.runaway_particle_keeps_last_good_state
          COMMAND ${HERE}/diverged_keeps_last_good.sh ${FE2DEM} ${EX}/two_particle_collision.prm
                  ${HERE}/runaway.csv ${CMAKE_CURRENT_BINARY_DIR}/runaway)
+
+# The self-healing study's protocol through the CLI (examples/paper): chain, branch, bad input.
+set(PAPER ${PROJECT_SOURCE_DIR}/examples/paper)
+add_test(NAME cli.rve.protocol.prepare_load_heal
+         COMMAND ${HERE}/protocol_runs.sh ${FE2DEM} ${PAPER} ${CMAKE_CURRENT_BINARY_DIR}/protocol)
+add_test(NAME cli.rve.protocol.error.resume_needs_uniaxial_only
+         COMMAND ${ERR} "Resume = true continues a saved uniaxial stage: set Stages = uniaxial"
+                 ${FE2DEM} rve ${PAPER}/prepare.prm --set "Protocol/Uniaxial/Resume=true")
+add_test(NAME cli.rve.protocol.error.lateral_stress
+         COMMAND ${ERR} "Lateral stress > 0" ${FE2DEM} rve ${PAPER}/chain.prm
+                 --set "Protocol/Uniaxial/Lateral stress=0")
+add_test(NAME cli.rve.protocol.error.missing_prepared_sample
+         COMMAND ${ERR} "no_such_sample.h5" ${FE2DEM} rve ${PAPER}/uniaxial.prm
+                 --set "Simulation/Restart file=no_such_sample.h5")

@@ -8,6 +8,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 
 using namespace fe2dem::dem;
 using namespace fe2dem::dem::protocols;
@@ -322,4 +323,77 @@ TEST(LostContacts, ProfileCountsTheContactsThatOpenedByPosition)
       EXPECT_EQ(profile[b], 0u) << "bin " << b;
   }
   EXPECT_GT(total, 0u);
+}
+
+namespace
+{
+  /// Reference curves: tests/data/study216_<name>.csv (strain, axial stress / sigma0), made by
+  /// this test with FE2DEM_WRITE_REFERENCE=<folder> (see tests/data/README.md).
+  void compare_with_reference(const Rows &r, const std::string &name)
+  {
+    const std::string file = std::string(FE2DEM_TEST_DATA) + "/study216_" + name + ".csv";
+    if (const char *dir = std::getenv("FE2DEM_WRITE_REFERENCE"))
+    {
+      FILE *f = std::fopen((std::string(dir) + "/study216_" + name + ".csv").c_str(), "w");
+      ASSERT_TRUE(f);
+      std::fprintf(f, "strain,axial_stress_over_sigma0\n");
+      for (std::size_t k = 0; k < r.strain.size(); ++k)
+        std::fprintf(f, "%.8g,%.8g\n", r.strain[k], r.stress[k] / kSigma0);
+      std::fclose(f);
+      return;
+    }
+    Rows ref;
+    FILE *f = std::fopen(file.c_str(), "r");
+    ASSERT_TRUE(f) << "missing reference " << file;
+    char header[128];
+    ASSERT_TRUE(std::fgets(header, sizeof header, f));
+    double e, s;
+    while (std::fscanf(f, "%lf,%lf", &e, &s) == 2)
+    {
+      ref.strain.push_back(e);
+      ref.stress.push_back(s * kSigma0);
+    }
+    std::fclose(f);
+    ASSERT_GT(ref.strain.size(), 10u);
+    double peak_ref = 0, peak = 0, sq = 0;
+    for (double v : ref.stress)
+      peak_ref = std::max(peak_ref, std::abs(v));
+    for (double v : r.stress)
+      peak = std::max(peak, std::abs(v));
+    const int n = 100;
+    const double end = std::abs(ref.strain.back());
+    for (int k = 0; k <= n; ++k)
+    {
+      const double d = stress_at(r, end * k / n) - stress_at(ref, end * k / n);
+      sq += d * d;
+    }
+    const double rms = std::sqrt(sq / (n + 1)) / peak_ref;
+    std::printf("%s: peak %g (reference %g), RMS deviation %g of the reference peak\n",
+                name.c_str(), peak / kSigma0, peak_ref / kSigma0, rms);
+    // Tolerances, measured with FE2DEM_PERTURB_DT (dt changed by 1e-9, 1e-6, 1e-3 relative:
+    // RMS deviations 3e-7, 1e-5, 8e-5 of the peak, peaks within 2e-5): round-off (other
+    // compilers, -march=native) stays far below 2e-3; a real change does not (a time step 2x to
+    // 8x smaller moves the compression curve to 5 % by 3-8 % RMS, docs/accuracy-cost.md).
+    EXPECT_NEAR(peak / peak_ref, 1.0, 2e-3) << name;
+    EXPECT_LT(rms, 2e-3) << name;
+  }
+} // namespace
+
+TEST(Regression, Weak216SampleMatchesTheStoredCompressionAndTensionCurves)
+{
+  // FE2DEM_PERTURB_DT=x runs with dt (1 + x): how far a tiny change carries (the tolerances)
+  const char *perturbation = std::getenv("FE2DEM_PERTURB_DT");
+  const double perturb = 1.0 + (perturbation ? std::atof(perturbation) : 0.0);
+  for (bool tension : {false, true})
+  {
+    System s = relaxed_copy();
+    s.restore(prepared_sample().relaxed); // (same state; the time step below may be perturbed)
+    SimulationSettings st = s.settings();
+    st.time_step *= perturb;
+    System p(s.particles(), s.box(), s.walls(), s.pair_contact(), st);
+    p.restore(prepared_sample().relaxed);
+    Rows rows;
+    load_uniaxially(p, study_loading(tension, 0.03), &rows);
+    compare_with_reference(rows, tension ? "tension" : "compression");
+  }
 }

@@ -1,0 +1,34 @@
+#!/usr/bin/env bash
+# protocol_runs.sh FE2DEM EXAMPLES_PAPER WORKDIR: the study's chain through the CLI on a small
+# sample: prepare (sinter, relax) -> compression from the saved sample, saving its state at
+# eps = 0.004 -> a healing branch resumed from that state. Checks the outputs and that the branch
+# continues from the saved strain with the new adhesion.
+set -euo pipefail
+fe2dem=$1 ex=$2 work=$3
+rm -rf "$work"; mkdir -p "$work"
+small=(--set "Particles/Generate/Count=125" --set "Simulation/Time step fraction=0.02")
+"$fe2dem" rve "$ex/prepare.prm" "${small[@]}" --output "$work/prepared"
+grep -q '^relax,[0-9]*,1,' "$work/prepared/stages.csv"
+load=("${small[@]}" --set "Simulation/Restart file=$work/prepared/state_after_relax.h5"
+      --set "Protocol/Uniaxial/End strain=0.008" --set "Protocol/Uniaxial/Period=6.4e-7")
+"$fe2dem" rve "$ex/uniaxial.prm" "${load[@]}" --set "Protocol/Uniaxial/Save strains=0.004" \
+  --set "Protocol/Uniaxial/Snapshot strains=0.008" --output "$work/weak"
+for f in curve.csv stages.csv state_strain_0.0040.h5 particles_strain_0.0080.vtu lost_contacts.csv; do
+  [ -s "$work/weak/$f" ] || { echo "missing $work/weak/$f"; exit 1; }
+done
+"$fe2dem" rve "$ex/uniaxial.prm" "${load[@]}" \
+  --set "Simulation/Restart file=$work/weak/state_strain_0.0040.h5" --set "Protocol/Uniaxial/Resume=true" \
+  --set "Protocol/Uniaxial/Healing/Trigger=strain" --set "Protocol/Uniaxial/Healing/At=0.004" \
+  --set "Protocol/Uniaxial/Healing/Adhesion=5e6" --output "$work/healed"
+# the branch starts at the saved strain, healed (kc/k2 = 1), and ends at the end strain
+/usr/bin/python3 - "$work/healed/curve.csv" <<'PY'
+import csv, sys
+rows = list(csv.DictReader(open(sys.argv[1])))
+first, last = rows[0], rows[-1]
+assert abs(float(first["strain"]) - 0.004) < 5e-4, first["strain"]
+assert float(first["kc_over_k2"]) == 1.0, first["kc_over_k2"]
+assert abs(float(last["strain"]) - 0.008) < 1e-6, last["strain"]
+print("healing branch: from eps", first["strain"], "to", last["strain"], "at kc/k2", first["kc_over_k2"])
+PY
+grep -q '^uniaxial,[0-9]*,1,.*,0.004' "$work/healed/stages.csv"
+echo "protocol chain ran"
