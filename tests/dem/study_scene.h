@@ -11,6 +11,8 @@
 
 #include <gtest/gtest.h>
 
+#include <unistd.h>
+
 #include <filesystem>
 #include <memory>
 
@@ -128,11 +130,19 @@ namespace fe2dem::dem::test
       s.relax = protocols::relax(*s.system, rc);
       s.relaxed = s.system->state();
       if (s.sinter.converged && s.relax.converged)
-      {
-        std::filesystem::create_directories(dir);
-        io::save_state(dir + "sintered.h5", s.sintered); // atomic: parallel tests may race
-        io::save_state(dir + "relaxed.h5", s.relaxed);
-      }
+        try // a cache only: parallel test processes may write it at once, each under its own
+        {   // temporary name renamed into place (atomic), relaxed.h5 last
+          std::filesystem::create_directories(dir);
+          const std::string tag = "." + std::to_string(::getpid());
+          for (auto [name, state] : {std::pair{"sintered.h5", &s.sintered}, {"relaxed.h5", &s.relaxed}})
+          {
+            io::save_state(dir + name + tag, *state);
+            std::filesystem::rename(dir + name + tag, dir + name);
+          }
+        }
+        catch (const std::exception &)
+        {
+        }
       return s;
     }();
     return p;
