@@ -1,9 +1,9 @@
 #pragma once
 // Stage 3 of the study: stress relaxation. The particle adhesion is set to kc (paper: k^_2/5) and
 // the wall pressure lowered to p_r ("virtually zero"); the adhesion keeps the sample standing.
-// The pressure is lowered linearly over ramp_time (a sudden drop releases the stored elastic
-// energy at once: the sample bursts open dynamically and loses contacts that a slow unloading
-// keeps), then the stage runs until static again.
+// The pressure is lowered linearly over ramp_time (a quasi-static unloading; a sudden drop
+// releases the stored elastic energy at once and keeps slightly fewer contacts: C 4.07 against
+// 4.21 for 1728 spheres, docs/validation.md), then the stage runs until static again.
 #include "stage.h"
 
 namespace fe2dem::dem::protocols
