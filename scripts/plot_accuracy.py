@@ -89,6 +89,23 @@ def main():
                 r[0], r[1], r[2], r[3], r[4], r[5], r[6], "ref." if r[1] in (series["dt"][-1:] + series["dtload"][-1:] + series["period"][-1:]) else
                 ("%.3f" % r[7] if not math.isnan(r[7]) else "-"), r[8], r[9], r[10]))
         # seeds: mean and spread of the peak per count
+        # radius spread (512 spheres, seeds 1-3; std 0.1 is the n_512 series)
+        spreads = {"0.1": [k for k in series["n"] if k.startswith("n_512_")]}
+        for k in sorted(runs):
+            if k.startswith("spread_"):
+                spreads.setdefault(k.split("_")[1], []).append(k)
+        if len(spreads) > 1:
+            f.write("\n| radius std / mean (N = 512) | seeds | peak σ/σ0 mean | std/mean | σ(0.02)/σ0 mean | std/mean | relaxed ν mean | relaxed C mean |\n|---|---|---|---|---|---|---|---|\n")
+            for sd in sorted(spreads, key=float):
+                ks = spreads[sd]
+                p = [float(runs[k]["stages"]["uniaxial"]["peak_stress_over_sigma0"]) for k in ks]
+                q = [at(runs[k], 0.02) for k in ks]
+                nu = [float(runs[k]["stages"]["relax"]["solid_fraction"]) for k in ks]
+                cc = [float(runs[k]["stages"]["relax"]["coordination"]) for k in ks]
+                f.write("| %s | %d | %.3e | %.2f | %.3e | %.2f | %.3f | %.2f |\n" % (
+                    sd, len(ks), statistics.mean(p), statistics.stdev(p) / statistics.mean(p) if len(p) > 1 else math.nan,
+                    statistics.mean(q), statistics.stdev(q) / statistics.mean(q) if len(q) > 1 else math.nan,
+                    statistics.mean(nu), statistics.mean(cc)))
         f.write("\n| N | seeds | peak σ/σ0 mean | std | std/mean | σ(0.02)/σ0 mean | std/mean | CPU s per run |\n|---|---|---|---|---|---|---|---|\n")
         counts = sorted({int(k.split("_")[1]) for k in series["n"]})
         for n in counts:
