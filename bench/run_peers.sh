@@ -25,8 +25,9 @@ state=$(pwd)/build/bench_a_dense.h5
 [ -f "$state" ] || "$bench" --steps 10 --repeats 1 --state "$state" --variants full >/dev/null
 : > "$work/fe2dem.txt"
 : > "$work/cpu.txt"
-# Each peer command also runs with 0 steps: its CPU time (user + sys, /usr/bin/time) minus the
-# 0-step run's is the window's CPU time, fair on a loaded machine where wall clocks are not.
+# Each peer command also runs with 1 step (YADE takes 0 as "run forever"): its CPU time (user +
+# sys, /usr/bin/time) minus the 1-step run's is the window's CPU time, fair on a loaded machine
+# where wall clocks are not.
 peer_cmd() { # peer nsteps tag
   case $1 in
     lammps)        (cd "$work/lammps"   && lmp -in bench.in -var NSTEPS "$2" -var TAG "$3" -log "bench_$3.log" -screen none) ;;
@@ -36,13 +37,14 @@ peer_cmd() { # peer nsteps tag
   esac
 }
 cpu_of() { # peer nsteps tag -> CPU seconds
-  /usr/bin/time -f "%U %S" -o "$work/time.tmp" bash -c "$(declare -f peer_cmd); work=$work; peer_cmd $1 $2 $3" || true
+  /usr/bin/time -f "%U %S" -o "$work/time.tmp" \
+    bash -c "$(declare -f peer_cmd); work=$work; peer_cmd $1 $2 $3" > /dev/null 2>&1 || true
   awk '{print $1 + $2}' "$work/time.tmp"
 }
 for r in $(seq 1 "$repeats"); do
   for peer in lammps liggghts yade-luding yade-hooke; do
     full=$(cpu_of $peer "$steps" "n${steps}_r$r")
-    setup=$(cpu_of $peer 0 "n0_r$r")
+    setup=$(cpu_of $peer 1 "n1_r$r")
     echo "$peer $full $setup" >> "$work/cpu.txt"
     [ "$peer" = lammps ] && "$bench" --steps "$steps" --repeats 1 --state "$state" \
       --variants full,normal,rt,linear | tee -a "$work/fe2dem.txt"
@@ -75,7 +77,7 @@ for line in open(f"{work}/fe2dem.txt"):
 peer_cpu = {}
 for line in open(f"{work}/cpu.txt"):
     p, full, setup = line.split()
-    peer_cpu.setdefault(p, []).append(steps / (float(full) - float(setup)))
+    peer_cpu.setdefault(p, []).append((steps - 1) / (float(full) - float(setup)))
 print("\nCPU time: steps/s per CPU second (median over reps) and fe2dem's ratio to each peer:")
 for p, rates in peer_cpu.items():
     print(f"  {p:12s} {statistics.median(rates):9.0f} steps/s  {statistics.median(rates) * 1728:.3g} particle-steps/s")
