@@ -116,7 +116,10 @@ namespace fe2dem::apps
                       "generate: a random loose packing; file: the CSV below.");
     prm.declare_entry("File", "", Anything(),
                       "CSV with header x,y,z,radius[,vx,vy,vz,wx,wy,wz] (SI units).");
-    prm.declare_entry("Density", "2000", Double(0), "Particle density [kg/m^3].");
+    prm.declare_entry("Density", "2000", List(Double(0), 1, 255),
+                      "Density [kg/m^3] of each particle material, material 0 first. A particle "
+                      "file names a particle's material in an optional 'material' column; "
+                      "generated particles draw theirs with Generate/Material fractions.");
     prm.enter_subsection("Generate");
     prm.declare_entry("Count", "200", Integer(1), "Number of spheres.");
     prm.declare_entry("Mean radius", "5e-6", Double(0), "Mean of the Gaussian radii [m].");
@@ -130,6 +133,9 @@ namespace fe2dem::apps
                       "(0: use the box as given). Random placement jams near 0.35.");
     prm.declare_entry("Initial speed", "0", Double(0),
                       "Velocity components uniform in [-s, s] [m/s].");
+    prm.declare_entry("Material fractions", "1", List(Double(0), 1, 255),
+                      "Relative share of each material among the generated particles, one per "
+                      "Particles/Density entry.");
     prm.leave_subsection();
     prm.leave_subsection();
 
@@ -201,7 +207,8 @@ namespace fe2dem::apps
     prm.enter_subsection("Particles");
     s.generate = prm.get("Source") == "generate";
     s.particle_file = prm.get("File");
-    s.density = prm.get_double("Density");
+    for (const std::string &d : dealii::Utilities::split_string_list(prm.get("Density")))
+      s.densities.push_back(std::stod(d));
     if (!s.generate && s.particle_file.empty())
       throw std::invalid_argument("Particles/Source = file needs Particles/File");
     prm.enter_subsection("Generate");
@@ -212,7 +219,14 @@ namespace fe2dem::apps
     s.packing.seed = prm.get_integer("Seed");
     s.packing.solid_fraction = prm.get_double("Solid fraction");
     s.packing.initial_speed = prm.get_double("Initial speed");
-    s.packing.density = s.density;
+    for (const std::string &f : dealii::Utilities::split_string_list(prm.get("Material fractions")))
+      s.material_fractions.push_back(std::stod(f));
+    if (s.material_fractions.size() != s.densities.size())
+      throw std::invalid_argument("Particles/Generate/Material fractions has " +
+                                  std::to_string(s.material_fractions.size()) +
+                                  " entries and Particles/Density " +
+                                  std::to_string(s.densities.size()) + ": give one per material");
+    s.packing.density = s.densities[0];
     prm.leave_subsection();
     prm.leave_subsection();
 

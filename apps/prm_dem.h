@@ -17,9 +17,10 @@ namespace fe2dem::apps
   struct RveScene
   {
     bool generate = true;
-    dem::PackingSpec packing;  ///< when generating
-    std::string particle_file; ///< when reading
-    double density = 0;
+    dem::PackingSpec packing;               ///< when generating
+    std::string particle_file;              ///< when reading
+    std::vector<double> densities;          ///< per material
+    std::vector<double> material_fractions; ///< per material, when generating
     dem::Box box;
     std::vector<dem::Wall> walls;
     dem::ContactParameters contact;

@@ -29,8 +29,11 @@ namespace fe2dem::apps
     dem::Particles make_particles(RveScene &scene)
     {
       if (!scene.generate)
-        return dem::io::read_particles_csv(scene.particle_file, scene.density);
-      return dem::generate_random_packing(scene.packing, scene.box);
+        return dem::io::read_particles_csv(scene.particle_file, scene.densities);
+      dem::Particles P = dem::generate_random_packing(scene.packing, scene.box);
+      if (scene.densities.size() > 1)
+        dem::assign_materials(P, scene.densities, scene.material_fractions, scene.packing.seed);
+      return P;
     }
 
     /// Places every wall on its face of the (possibly resized) box.
@@ -124,7 +127,7 @@ namespace fe2dem::apps
     if (saved && saved->wall_position.size() == scene.walls.size())
       for (std::size_t w = 0; w < scene.walls.size(); ++w)
         (scene.walls[w].side > 0 ? scene.box.lower : scene.box.upper)[scene.walls[w].axis] =
-          saved->wall_position[w];
+            saved->wall_position[w];
     place_walls(scene);
     scene.settings.time_step = time_step(scene, particles);
     scene.settings.skin = scene.skin_in_radii * particles.min_radius();

@@ -9,6 +9,28 @@
 
 namespace fe2dem::dem
 {
+  void assign_materials(Particles &P, const std::vector<double> &densities,
+                        const std::vector<double> &fractions, std::uint64_t seed)
+  {
+    if (densities.empty() || densities.size() != fractions.size() || densities.size() > 255)
+      throw std::invalid_argument("materials: give one fraction per density (at most 255)");
+    double total = 0;
+    for (double f : fractions)
+      total += f;
+    if (!(total > 0))
+      throw std::invalid_argument("materials: the fractions must not all be zero");
+    Random rng(seed ^ 0x5eed);
+    for (std::size_t i = 0; i < P.size(); ++i)
+    {
+      double u = rng.uniform() * total;
+      std::size_t m = 0;
+      while (m + 1 < fractions.size() && u >= fractions[m])
+        u -= fractions[m++];
+      P.material[i] = std::uint8_t(m);
+      P.set_density(i, densities[m]);
+    }
+  }
+
   std::uint64_t Random::next()
   {
     // splitmix64

@@ -28,6 +28,11 @@ namespace fe2dem::dem
   /// fit after many attempts, naming the fraction reached.
   Particles generate_random_packing(const PackingSpec &spec, Box &box);
 
+  /// Gives each particle a material drawn at random with the given fractions (relative weights,
+  /// one per density) and that material's density.
+  void assign_materials(Particles &particles, const std::vector<double> &densities,
+                        const std::vector<double> &fractions, std::uint64_t seed);
+
   /// A small portable generator (xoshiro-style quality is not needed; reproducibility across
   /// platforms is: std::normal_distribution differs between standard libraries).
   class Random

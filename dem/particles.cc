@@ -6,18 +6,29 @@
 
 namespace fe2dem::dem
 {
-  void Particles::add(const Vec3 &x, double a, double density, const Vec3 &v, const Vec3 &w)
+  void Particles::add(const Vec3 &x, double a, double density, const Vec3 &v, const Vec3 &w,
+                      std::uint8_t material_id)
   {
-    const double m = density * 4.0 / 3.0 * M_PI * a * a * a;
     position.push_back(x);
     velocity.push_back(v);
     spin.push_back(w);
     force.push_back(Vec3::Zero());
     torque.push_back(Vec3::Zero());
     radius.push_back(a);
-    mass.push_back(m);
-    inv_mass.push_back(1.0 / m);
-    inv_inertia.push_back(1.0 / (0.4 * m * a * a));
+    mass.push_back(0);
+    inv_mass.push_back(0);
+    inv_inertia.push_back(0);
+    material.push_back(material_id);
+    set_density(size() - 1, density);
+  }
+
+  void Particles::set_density(std::size_t i, double density)
+  {
+    const double a = radius[i];
+    const double m = density * 4.0 / 3.0 * M_PI * a * a * a;
+    mass[i] = m;
+    inv_mass[i] = 1.0 / m;
+    inv_inertia[i] = 1.0 / (0.4 * m * a * a);
   }
 
   double Particles::min_radius() const

@@ -29,7 +29,7 @@ namespace fe2dem::dem::io
     }
   } // namespace
 
-  Particles read_particles_csv(const std::string &path, double density)
+  Particles read_particles_csv(const std::string &path, const std::vector<double> &densities)
   {
     std::ifstream in(path);
     if (!in)
@@ -49,6 +49,7 @@ namespace fe2dem::dem::io
                                  "wx, wy, wz)");
     const bool has_v = column.count("vx") && column.count("vy") && column.count("vz");
     const bool has_w = column.count("wx") && column.count("wy") && column.count("wz");
+    const bool has_material = column.count("material") != 0;
 
     Particles P;
     std::size_t line_no = 1;
@@ -85,7 +86,13 @@ namespace fe2dem::dem::io
                                  ": radius must be > 0");
       const Vec3 v = has_v ? Vec3(value("vx"), value("vy"), value("vz")) : Vec3::Zero();
       const Vec3 w = has_w ? Vec3(value("wx"), value("wy"), value("wz")) : Vec3::Zero();
-      P.add(x, a, density, v, w);
+      const double m = has_material ? value("material") : 0.0;
+      if (m < 0 || m >= double(densities.size()) || m != std::floor(m))
+        throw std::runtime_error("particle file '" + path + "', line " + std::to_string(line_no) +
+                                 ": material " + std::to_string(m) + " is not one of the " +
+                                 std::to_string(densities.size()) +
+                                 " materials of the scene (0-based; see Particles/Density)");
+      P.add(x, a, densities[std::size_t(m)], v, w, std::uint8_t(m));
     }
     if (P.size() == 0)
       throw std::runtime_error("particle file '" + path + "' has no particles");
@@ -100,13 +107,14 @@ namespace fe2dem::dem::io
                        std::ofstream out(tmp);
                        if (!out)
                          throw std::runtime_error("cannot write '" + tmp + "'");
-                       out << "id,x,y,z,vx,vy,vz,wx,wy,wz,radius\n" << std::setprecision(17);
+                       out << "id,x,y,z,vx,vy,vz,wx,wy,wz,radius,material\n"
+                           << std::setprecision(17);
                        for (std::size_t i = 0; i < P.size(); ++i)
                        {
                          out << i;
                          for (const Vec3 *v : {&P.position[i], &P.velocity[i], &P.spin[i]})
                            out << ',' << (*v)[0] << ',' << (*v)[1] << ',' << (*v)[2];
-                         out << ',' << P.radius[i] << '\n';
+                         out << ',' << P.radius[i] << ',' << int(P.material[i]) << '\n';
                        }
                      });
   }

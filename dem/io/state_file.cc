@@ -144,6 +144,8 @@ namespace fe2dem::dem::io
                        f.write("particles/mass", P.mass);
                        f.write("particles/inv_mass", P.inv_mass);
                        f.write("particles/inv_inertia", P.inv_inertia);
+                       f.write("particles/material",
+                               std::vector<std::uint64_t>(P.material.begin(), P.material.end()));
 
                        f.create_group("walls");
                        f.write("walls/position", s.wall_position);
@@ -192,6 +194,12 @@ namespace fe2dem::dem::io
     P.inv_mass = checked(f.read_doubles("particles/inv_mass"), n, "particles/inv_mass", path);
     P.inv_inertia =
         checked(f.read_doubles("particles/inv_inertia"), n, "particles/inv_inertia", path);
+    const auto material = f.read_uints("particles/material");
+    if (material.size() != n)
+      throw std::runtime_error("state file '" + path +
+                               "': 'particles/material' does not match "
+                               "the particles (corrupt file?)");
+    P.material.assign(material.begin(), material.end());
     P.position = unflatten(f.read_doubles("particles/position"), n, "particles/position", path);
     P.velocity = unflatten(f.read_doubles("particles/velocity"), n, "particles/velocity", path);
     P.spin = unflatten(f.read_doubles("particles/spin"), n, "particles/spin", path);

@@ -41,6 +41,9 @@ namespace fe2dem::dem::io
           out << "</DataArray>\n<DataArray type=\"UInt32\" Name=\"contacts\" format=\"ascii\">\n";
           for (std::size_t i = 0; i < n; ++i)
             out << (i < contacts.size() ? contacts[i] : 0) << '\n';
+          out << "</DataArray>\n<DataArray type=\"UInt8\" Name=\"material\" format=\"ascii\">\n";
+          for (std::uint8_t m : P.material)
+            out << int(m) << '\n';
           out << "</DataArray>\n";
           write_vectors(out, "velocity", P.velocity);
           write_vectors(out, "spin", P.spin);

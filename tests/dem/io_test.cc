@@ -24,7 +24,7 @@ namespace
   {
     try
     {
-      io::read_particles_csv(path, 2000);
+      io::read_particles_csv(path, {2000});
     }
     catch (const std::exception &e)
     {
@@ -41,7 +41,7 @@ TEST(ParticleCsv, WrittenTableIsReadBackExactly)
   P.add(Vec3(-1e-5, 0, 1.0 / 3.0), 4.9e-6, 2000);
   const std::string path = testing::TempDir() + "/particles_roundtrip.csv";
   io::write_particles_csv(path, P);
-  const Particles Q = io::read_particles_csv(path, 2000);
+  const Particles Q = io::read_particles_csv(path, {2000});
   ASSERT_EQ(Q.size(), 2u);
   for (std::size_t i = 0; i < 2; ++i)
   {
@@ -57,7 +57,7 @@ TEST(ParticleCsv, WrittenTableIsReadBackExactly)
 TEST(ParticleCsv, ColumnsAreFoundByNameAndVelocitiesAreOptional)
 {
   const std::string path = write_file("reordered.csv", "radius, z, y, x\n1e-6, 3, 2, 1\n");
-  const Particles P = io::read_particles_csv(path, 1000);
+  const Particles P = io::read_particles_csv(path, {1000});
   ASSERT_EQ(P.size(), 1u);
   EXPECT_EQ(P.position[0], Vec3(1, 2, 3));
   EXPECT_EQ(P.velocity[0], Vec3::Zero());
@@ -103,4 +103,18 @@ TEST(Vtu, SnapshotListsEveryParticleWithItsFields)
   pvd_text << pvd_in.rdbuf();
   EXPECT_NE(pvd_text.str().find("timestep=\"0.5\" part=\"0\" file=\"snapshot.vtu\""),
             std::string::npos);
+}
+
+TEST(ParticleCsv, MaterialColumnPicksEachParticlesDensity)
+{
+  const std::string path =
+      write_file("materials.csv", "x,y,z,radius,material\n0,0,0,1e-6,1\n1,0,0,1e-6,0\n");
+  const Particles P = io::read_particles_csv(path, {1000, 3000});
+  ASSERT_EQ(P.size(), 2u);
+  EXPECT_EQ(P.material[0], 1);
+  EXPECT_DOUBLE_EQ(P.mass[0], 3 * P.mass[1]);
+  const std::string bad = error_of(
+      write_file("material_range.csv", "x,y,z,radius,material\n0,0,0,1e-6,0\n1,0,0,1e-6,2\n"));
+  EXPECT_NE(bad.find("line 3"), std::string::npos) << bad;
+  EXPECT_NE(bad.find("material"), std::string::npos) << bad;
 }

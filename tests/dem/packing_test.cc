@@ -320,3 +320,20 @@ TEST(EnergyBalance, ClosesWithAllDissipationOn)
   RecordProperty("residual_dt", std::to_string(r1));
   RecordProperty("residual_dt_half", std::to_string(r2));
 }
+
+TEST(Materials, GeneratedParticlesGetDensitiesInTheGivenShares)
+{
+  PackingScene scene = loose_packing(2000, linear_law(k));
+  Particles &P = scene.particles;
+  assign_materials(P, {1000, 4000}, {3, 1}, 5);
+  std::size_t heavy = 0;
+  for (std::size_t i = 0; i < P.size(); ++i)
+  {
+    const double volume = 4.0 / 3.0 * M_PI * std::pow(P.radius[i], 3);
+    EXPECT_NEAR(P.mass[i] / volume, P.material[i] == 1 ? 4000 : 1000, 1e-9);
+    heavy += P.material[i];
+  }
+  // a quarter heavy: binomial standard deviation sqrt(2000 * 3/16) = 19
+  EXPECT_NEAR(double(heavy), 500, 4 * 19.4);
+  EXPECT_THROW(assign_materials(P, {1000, 4000}, {1}, 5), std::invalid_argument);
+}

@@ -102,7 +102,11 @@ namespace fe2dem::dem::test
     {
       PreparedSample s;
       s.system = std::make_unique<System>(study_system(216, 0.02));
-      const std::string dir = ::testing::TempDir() + "fe2dem_study_sample_v1/";
+      // The cache belongs to this build of the test binary: a file left by another build (other
+      // code, other format) is never read.
+      const auto built = std::filesystem::last_write_time("/proc/self/exe").time_since_epoch();
+      const std::string dir = ::testing::TempDir() + "fe2dem_study_sample_" +
+                              std::to_string(built.count()) + "/";
       if (!fresh && std::filesystem::exists(dir + "relaxed.h5"))
       {
         s.sintered = io::load_state(dir + "sintered.h5");
