@@ -219,8 +219,17 @@ int main(int argc, char **argv)
       return 2;
     }
   }
-  const SystemState dense =
-      std::filesystem::exists(state_path) ? io::load_state(state_path) : prepare(state_path);
+  // The cached dense state is reused unless it is missing or unreadable (e.g. an older format).
+  SystemState dense;
+  try
+  {
+    dense = std::filesystem::exists(state_path) ? io::load_state(state_path) : prepare(state_path);
+  }
+  catch (const std::runtime_error &e)
+  {
+    std::fprintf(stderr, "bench-A: %s; preparing it again\n", e.what());
+    dense = prepare(state_path);
+  }
 
   std::vector<std::string> names;
   std::stringstream list(variants);
