@@ -34,8 +34,8 @@ add_test(NAME cli.rve.error.overlapping_particles
          COMMAND ${ERR} "particles 0 and 1 overlap.*Allow initial overlaps" ${FE2DEM} rve
                  ${EX}/two_particle_collision.prm --set "Particles/File=${HERE}/overlapping.csv")
 add_test(NAME cli.rve.error.corrupt_restart
-         COMMAND ${ERR} "not_a_state.h5" ${FE2DEM} rve ${EX}/random_packing.prm
-                 --set "Simulation/Restart file=${HERE}/not_a_state.h5")
+         COMMAND ${ERR} "not_a_state.bin" ${FE2DEM} rve ${EX}/random_packing.prm
+                 --set "Simulation/Restart file=${HERE}/not_a_state.bin")
 add_test(NAME cli.rve.error.missing_particle_file
          COMMAND ${ERR} "no_such.csv" ${FE2DEM} rve ${EX}/two_particle_collision.prm
                  --set "Particles/File=no_such.csv")
