@@ -58,22 +58,6 @@ namespace
     return p; // "full" and "rt0" (rolling/torsion springs present, mu = 0)
   }
 
-  std::vector<Wall> walls(const ContactParameters &p, const Box &box)
-  {
-    std::vector<Wall> w;
-    for (int axis = 0; axis < 3; ++axis)
-      for (int side : {1, -1})
-      {
-        Wall wall;
-        wall.axis = axis;
-        wall.side = side;
-        wall.contact = p;
-        wall.position = wall.start_position = side > 0 ? box.lower[axis] : box.upper[axis];
-        w.push_back(wall);
-      }
-    return w;
-  }
-
   Box loose_box()
   {
     Box box;
@@ -100,7 +84,7 @@ namespace
     Box box = loose_box();
     Particles P = loose_particles(box);
     const ContactParameters p = law("full");
-    std::vector<Wall> w = walls(p, box);
+    std::vector<Wall> w = box_walls(p, box);
     const double travel = 0.5 * ((box.upper - box.lower)[0] - kDenseSide);
     const double compression_time = 5e-5;
     for (Wall &wall : w)
@@ -168,7 +152,7 @@ namespace
     s.time_step = kDt;
     s.skin = skin * P.min_radius();
     s.track_energy = variant == "energy";
-    System system(std::move(P), box, walls(p, box), p, s);
+    System system(std::move(P), box, box_walls(p, box), p, s);
     system.restore(dense, /*adapt_effects=*/true);
     for (Wall &w : system.walls())
       w.programme.control = WallControl::fixed;

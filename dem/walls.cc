@@ -29,6 +29,22 @@ namespace fe2dem::dem
     return e[(w.axis + 1) % 3] * e[(w.axis + 2) % 3];
   }
 
+  std::vector<Wall> box_walls(const ContactParameters &p, const Box &box)
+  {
+    std::vector<Wall> walls;
+    for (int axis = 0; axis < 3; ++axis)
+      for (int side : {1, -1})
+      {
+        Wall w;
+        w.axis = axis;
+        w.side = side;
+        w.contact = p;
+        w.position = w.start_position = side > 0 ? box.lower[axis] : box.upper[axis];
+        walls.push_back(w);
+      }
+    return walls;
+  }
+
   namespace
   {
     /// Inward displacement of a cosine programme at time t.

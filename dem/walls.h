@@ -70,6 +70,9 @@ namespace fe2dem::dem
     double wall_area(const std::vector<Wall> &walls, const Wall &w) const;
   };
 
+  /// Six fixed walls on the faces of the box, all with contact law p.
+  std::vector<Wall> box_walls(const ContactParameters &p, const Box &box);
+
   /// Advances every wall over one time step dt starting at time t (before the step), from the
   /// forces of the last evaluation. mean_radius and contact_time set the automatic servo settings.
   void move_walls(std::vector<Wall> &walls, const Box &box, double t, double dt, double mean_radius,

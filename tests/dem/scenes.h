@@ -64,23 +64,6 @@ namespace fe2dem::dem::test
     return w;
   }
 
-  /// A cubic box [0, L]^3 with six fixed walls of law p.
-  inline std::vector<Wall> box_walls(const ContactParameters &p, double L)
-  {
-    std::vector<Wall> walls;
-    for (int axis = 0; axis < 3; ++axis)
-      for (int side : {1, -1})
-      {
-        Wall w;
-        w.axis = axis;
-        w.side = side;
-        w.contact = p;
-        w.position = w.start_position = side > 0 ? 0 : L;
-        walls.push_back(w);
-      }
-    return walls;
-  }
-
   /// Runs until the pair has separated (after touching) or max_steps; returns the steps taken.
   inline std::uint64_t run_until_separated(System &s, std::uint64_t max_steps)
   {
@@ -122,10 +105,7 @@ namespace fe2dem::dem::test
     PackingScene scene;
     scene.box.upper = Vec3::Ones();
     scene.particles = generate_random_packing(spec, scene.box);
-    const Vec3 lo = scene.box.lower;
-    scene.walls = box_walls(wall_law, 1.0);
-    for (Wall &w : scene.walls)
-      w.position = w.start_position = w.side > 0 ? lo[w.axis] : scene.box.upper[w.axis];
+    scene.walls = box_walls(wall_law, scene.box);
     return scene;
   }
 

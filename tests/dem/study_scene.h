@@ -58,17 +58,7 @@ namespace fe2dem::dem::test
     Box box;
     box.upper = Vec3::Constant(1e-4);
     Particles P = generate_random_packing(spec, box);
-    std::vector<Wall> walls;
-    for (int axis = 0; axis < 3; ++axis)
-      for (int side : {1, -1})
-      {
-        Wall w;
-        w.axis = axis;
-        w.side = side;
-        w.contact = study_wall_law();
-        w.position = w.start_position = side > 0 ? box.lower[axis] : box.upper[axis];
-        walls.push_back(w);
-      }
+    std::vector<Wall> walls = box_walls(study_wall_law(), box);
     SimulationSettings s;
     s.background_damping = 5e-5;      // gamma_b / gamma = 1
     s.background_spin_damping = 2e-4; // gamma_br / gamma = 4
