@@ -6,6 +6,7 @@ add_library(fe2dem_dem
   observables.cc
   pair_kernels.cc
   particles.cc
+  periodic_cell.cc
   progress.cc
   runner.cc
   stability.cc

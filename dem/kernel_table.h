@@ -13,11 +13,12 @@ namespace fe2dem::dem
     return {&Kernel<unsigned(Bits)>::run...};
   }
 
-  template <class Fn, template <unsigned> class Kernel>
-  Fn select_kernel(const Effects &effects, bool measure)
+  /// The kernel compiled for `bits`, one of `Variants` (all bit combinations).
+  template <class Fn, template <unsigned> class Kernel, std::size_t Variants>
+  Fn select_kernel(unsigned bits)
   {
     static constexpr auto table =
-        make_kernel_table<Fn, Kernel>(std::make_index_sequence<kAllEffectBits>{});
-    return table[effect_bits(effects, measure)];
+        make_kernel_table<Fn, Kernel>(std::make_index_sequence<Variants>{});
+    return table.at(bits);
   }
 } // namespace fe2dem::dem

@@ -98,6 +98,57 @@ namespace fe2dem::dem
     }
   } // namespace
 
+  namespace
+  {
+    /// A listed pair: particles i < j and the image of j (zero outside periodic cells).
+    struct PairKey
+    {
+      std::uint64_t ij;
+      std::uint32_t image;
+
+      static PairKey of(std::uint32_t i, std::uint32_t j, const Image &s)
+      {
+        return {std::uint64_t(i) << 32 | j, std::uint32_t(std::uint8_t(s[0])) |
+                                                std::uint32_t(std::uint8_t(s[1])) << 8 |
+                                                std::uint32_t(std::uint8_t(s[2])) << 16};
+      }
+      std::uint32_t i() const { return std::uint32_t(ij >> 32); }
+      std::uint32_t j() const { return std::uint32_t(ij & 0xffffffffu); }
+      Image unpacked_image() const
+      {
+        return {std::int8_t(image & 0xff), std::int8_t(image >> 8 & 0xff),
+                std::int8_t(image >> 16 & 0xff)};
+      }
+      bool operator<(const PairKey &o) const
+      {
+        return ij < o.ij || (ij == o.ij && image < o.image);
+      }
+      bool operator==(const PairKey &o) const { return ij == o.ij && image == o.image; }
+    };
+
+    /// Replaces the pair list by `keys` (sorted), carrying the history of pairs listed before.
+    void set_pairs(PairList &pairs, const std::vector<PairKey> &keys, bool periodic)
+    {
+      std::vector<PairKey> old_keys(pairs.size());
+      for (std::size_t c = 0; c < pairs.size(); ++c)
+        old_keys[c] = PairKey::of(pairs.i[c], pairs.j[c],
+                                  pairs.image.empty() ? Image{0, 0, 0} : pairs.image[c]);
+      ContactHistory history{pairs.history.effects, {}, {}, {}, {}, {}};
+      carry_history(old_keys, pairs.history, keys, history);
+      pairs.history = std::move(history);
+      pairs.i.resize(keys.size());
+      pairs.j.resize(keys.size());
+      pairs.image.resize(periodic ? keys.size() : 0);
+      for (std::size_t c = 0; c < keys.size(); ++c)
+      {
+        pairs.i[c] = keys[c].i();
+        pairs.j[c] = keys[c].j();
+        if (periodic)
+          pairs.image[c] = keys[c].unpacked_image();
+      }
+    }
+  } // namespace
+
   void NeighbourList::build(const Particles &particles, const std::vector<Wall> &wall_list)
   {
     const auto &x = particles.position;
@@ -106,7 +157,7 @@ namespace fe2dem::dem
     ++builds;
 
     // particle pairs
-    std::vector<std::uint64_t> new_keys;
+    std::vector<PairKey> new_keys;
     if (n > 1)
     {
       const CellGrid grid(x, 2 * particles.max_radius() + skin_);
@@ -136,22 +187,10 @@ namespace fe2dem::dem
             }
         std::sort(found.begin(), found.end());
         for (std::uint32_t j : found)
-          new_keys.push_back(std::uint64_t(i) << 32 | j);
+          new_keys.push_back(PairKey::of(i, j, {0, 0, 0}));
       }
     }
-    std::vector<std::uint64_t> old_keys(pairs.size());
-    for (std::size_t c = 0; c < pairs.size(); ++c)
-      old_keys[c] = std::uint64_t(pairs.i[c]) << 32 | pairs.j[c];
-    ContactHistory history{pairs.history.effects, {}, {}, {}, {}, {}};
-    carry_history(old_keys, pairs.history, new_keys, history);
-    pairs.history = std::move(history);
-    pairs.i.resize(new_keys.size());
-    pairs.j.resize(new_keys.size());
-    for (std::size_t c = 0; c < new_keys.size(); ++c)
-    {
-      pairs.i[c] = std::uint32_t(new_keys[c] >> 32);
-      pairs.j[c] = std::uint32_t(new_keys[c] & 0xffffffffu);
-    }
+    set_pairs(pairs, new_keys, false);
 
     // walls
     for (std::size_t w = 0; w < wall_list.size(); ++w)
@@ -174,17 +213,154 @@ namespace fe2dem::dem
       reference_wall_position[w] = wall_list[w].position;
   }
 
+  namespace
+  {
+    /// Uniform grid over the cell in scaled coordinates: n_d = floor(w_d / cutoff) bins across
+    /// face pair d (w_d: its width). A sphere of radius `cutoff` spans at most cutoff / w_d in
+    /// scaled coordinate d, so the 27 neighbouring bins (wrapped) hold every partner, whatever the
+    /// cell's shear. With fewer than 3 bins along d, wrapped neighbours repeat a bin with another
+    /// image, which is still a distinct candidate.
+    struct ScaledGrid
+    {
+      std::array<int, 3> dims;
+      std::vector<std::uint32_t> start, members;
+      std::vector<std::array<int, 3>> bin_of, base_image;
+
+      ScaledGrid(const std::vector<Vec3> &x, const PeriodicCell &cell, double cutoff)
+      {
+        const Vec3 w = cell.widths();
+        for (int d = 0; d < 3; ++d)
+          dims[d] = std::max(1, int(std::floor(w[d] / cutoff)));
+        // At most about 8 bins per particle (the same cap as the walled grid).
+        while (double(dims[0]) * dims[1] * dims[2] > 8.0 * double(x.size()) + 27)
+          for (int d = 0; d < 3; ++d)
+            dims[d] = std::max(1, int(dims[d] / 1.5));
+        const Mat3 H_inv = cell.H.inverse();
+        const std::size_t n_bins = std::size_t(dims[0]) * dims[1] * dims[2];
+        start.assign(n_bins + 1, 0);
+        bin_of.resize(x.size());
+        base_image.resize(x.size());
+        std::vector<std::uint32_t> index_of(x.size());
+        for (std::size_t p = 0; p < x.size(); ++p)
+        {
+          const Vec3 s = H_inv * x[p];
+          for (int d = 0; d < 3; ++d)
+          {
+            const double whole = std::floor(s[d]);
+            base_image[p][d] = int(whole);
+            bin_of[p][d] = std::min(int((s[d] - whole) * dims[d]), dims[d] - 1);
+          }
+          index_of[p] = std::uint32_t(index(bin_of[p]));
+          ++start[index_of[p] + 1];
+        }
+        for (std::size_t b = 0; b < n_bins; ++b)
+          start[b + 1] += start[b];
+        members.resize(x.size());
+        std::vector<std::uint32_t> fill(start.begin(), start.end() - 1);
+        for (std::size_t p = 0; p < x.size(); ++p)
+          members[fill[index_of[p]]++] = std::uint32_t(p);
+      }
+
+      std::size_t index(const std::array<int, 3> &b) const
+      {
+        return (std::size_t(b[2]) * dims[1] + b[1]) * dims[0] + b[0];
+      }
+    };
+  } // namespace
+
+  void NeighbourList::build(const Particles &particles, const PeriodicCell &cell)
+  {
+    const auto &x = particles.position;
+    const auto &a = particles.radius;
+    const std::size_t n = particles.size();
+    const double cutoff = 2 * particles.max_radius() + skin_;
+    cell.check(cutoff);
+    ++builds;
+
+    const ScaledGrid grid(x, cell, cutoff);
+    std::vector<PairKey> new_keys, found;
+    for (std::uint32_t i = 0; i < n; ++i)
+    {
+      found.clear();
+      const auto &c = grid.bin_of[i];
+      for (int oz = -1; oz <= 1; ++oz)
+        for (int oy = -1; oy <= 1; ++oy)
+          for (int ox = -1; ox <= 1; ++ox)
+          {
+            // the neighbouring bin, wrapped, and the wrap as an image offset k
+            std::array<int, 3> b = {c[0] + ox, c[1] + oy, c[2] + oz}, k;
+            for (int d = 0; d < 3; ++d)
+            {
+              k[d] = b[d] < 0 ? -1 : (b[d] >= grid.dims[d] ? 1 : 0);
+              b[d] -= k[d] * grid.dims[d];
+            }
+            const std::size_t bin = grid.index(b);
+            for (std::uint32_t m = grid.start[bin]; m < grid.start[bin + 1]; ++m)
+            {
+              const std::uint32_t j = grid.members[m];
+              if (j <= i)
+                continue;
+              // j's copy in that bin sits at x_j + H (k - n_j) + H n_i relative to i's binning
+              Image s;
+              for (int d = 0; d < 3; ++d)
+              {
+                const int v = grid.base_image[j][d] - grid.base_image[i][d] - k[d];
+                if (v < -127 || v > 127)
+                  throw std::runtime_error("periodic neighbour search: particles " +
+                                           std::to_string(i) + " and " + std::to_string(j) +
+                                           " are more than 127 cells apart (unwrapped positions)");
+                s[d] = std::int8_t(v);
+              }
+              const double cut = a[i] + a[j] + skin_;
+              if ((x[i] - x[j] + cell.shift(s)).squaredNorm() < cut * cut)
+                found.push_back(PairKey::of(i, j, s));
+            }
+          }
+      std::sort(found.begin(), found.end());
+      new_keys.insert(new_keys.end(), found.begin(), found.end());
+    }
+    set_pairs(pairs, new_keys, true);
+    walls.clear();
+    reference_position = x;
+    reference_wall_position.clear();
+    reference_cell = cell.H;
+  }
+
+  namespace
+  {
+    /// max_p |x_p - reference(x_ref_p)|, NaN if any position is not finite.
+    template <class Reference>
+    double max_deviation(const Particles &particles, const std::vector<Vec3> &ref,
+                         const Reference &reference)
+    {
+      double max_sq = 0;
+      bool finite = true;
+      for (std::size_t p = 0; p < particles.size(); ++p)
+      {
+        const double d_sq = (particles.position[p] - reference(ref[p])).squaredNorm();
+        finite &= std::isfinite(d_sq);
+        max_sq = std::max(max_sq, d_sq);
+      }
+      return finite ? std::sqrt(max_sq) : std::numeric_limits<double>::quiet_NaN();
+    }
+  } // namespace
+
   double NeighbourList::max_displacement(const Particles &particles) const
   {
-    double max_sq = 0;
-    bool finite = true;
-    for (std::size_t p = 0; p < particles.size(); ++p)
-    {
-      const double d_sq = (particles.position[p] - reference_position[p]).squaredNorm();
-      finite &= std::isfinite(d_sq);
-      max_sq = std::max(max_sq, d_sq);
-    }
-    return finite ? std::sqrt(max_sq) : std::numeric_limits<double>::quiet_NaN();
+    return max_deviation(particles, reference_position, [](const Vec3 &r) { return r; });
+  }
+
+  double NeighbourList::max_displacement(const Particles &particles, const PeriodicCell &cell) const
+  {
+    const Mat3 F = cell.H * reference_cell.inverse();
+    return max_deviation(particles, reference_position,
+                         [&F](const Vec3 &r) -> Vec3 { return F * r; });
+  }
+
+  double NeighbourList::max_cell_stretch(const Particles &particles, const PeriodicCell &cell) const
+  {
+    const Mat3 F = cell.H * reference_cell.inverse();
+    return (F - Mat3::Identity()).norm() * (2 * particles.max_radius() + skin_);
   }
 
   double NeighbourList::max_wall_displacement(const std::vector<Wall> &wall_list) const

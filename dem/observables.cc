@@ -35,17 +35,15 @@ namespace fe2dem::dem
     const ContactTally &t = system.last_tally();
     Observables o;
     o.time = system.time();
-    o.volume = system.box().volume(system.walls());
+    o.volume = system.volume();
     o.solid_fraction = P.total_volume() / o.volume;
 
-    Mat3 kinetic_moment = Mat3::Zero();
+    o.stress = system.stress();
     for (std::size_t i = 0; i < P.size(); ++i)
     {
-      kinetic_moment += P.mass[i] * P.velocity[i] * P.velocity[i].transpose();
       o.kinetic += 0.5 * P.mass[i] * P.velocity[i].squaredNorm();
       o.rotational += 0.5 / P.inv_inertia[i] * P.spin[i].squaredNorm();
     }
-    o.stress = (kinetic_moment + t.moment) / o.volume;
 
     o.contacts = t.touching;
     o.wall_contacts = t.wall_touching;

@@ -10,10 +10,23 @@ namespace fe2dem::dem
     template <unsigned Bits>
     struct PairForces
     {
-      using Law = ContactLaw<Bits>;
+      /// v_i - v_j; in a periodic cell the velocities are fluctuations and the affine field adds
+      /// L d (also across the boundary, where the image moves with dH/dt = L H).
+      static Vec3 relative_velocity(const Vec3 &v_i, const Vec3 &v_j, const Vec3 &d,
+                                    [[maybe_unused]] const PeriodicCell &cell)
+      {
+        if constexpr (periodic)
+          return v_i - v_j + cell.L * d;
+        else
+          return v_i - v_j;
+      }
 
-      static void run(const ContactParameters &p, PairList &list, Particles &P, double dt,
-                      ContactTally &tally, std::uint64_t &broken)
+      using Law = ContactLaw<Bits &(kAllEffectBits - 1)>;
+      static constexpr bool periodic = Bits & kPeriodic;
+
+      static void run(const ContactParameters &p, PairList &list, Particles &P,
+                      [[maybe_unused]] const PeriodicCell &cell, double dt, ContactTally &tally,
+                      std::uint64_t &broken)
       {
         const Law law{p};
         ContactHistory &history = list.history;
@@ -27,7 +40,9 @@ namespace fe2dem::dem
         for (std::size_t c = 0; c < n_pairs; ++c)
         {
           const std::uint32_t i = list.i[c], j = list.j[c];
-          const Vec3 d = x[i] - x[j];
+          Vec3 d = x[i] - x[j];
+          if constexpr (periodic)
+            d += cell.shift(list.image[c]);
           const double touch = a[i] + a[j];
           const double r_sq = d.squaredNorm();
           if (r_sq >= touch * touch)
@@ -36,7 +51,7 @@ namespace fe2dem::dem
             {
               if constexpr (Law::measure)
               {
-                const Vec3 step = dt * (v[i] - v[j]);
+                const Vec3 step = dt * relative_velocity(v[i], v[j], d, cell);
                 const Vec3 d_prev = d - step;
                 const double r_prev = d_prev.norm();
                 const double vn = -step.dot(d) / (dt * std::sqrt(r_sq));
@@ -63,7 +78,7 @@ namespace fe2dem::dem
             if constexpr (Law::rolling)
               g.R_roll = g.arm_i * g.arm_j / (g.arm_i + g.arm_j);
           }
-          g.dv = v[i] - v[j];
+          g.dv = relative_velocity(v[i], v[j], d, cell);
           if constexpr (Law::measure)
           {
             g.step = dt * g.dv;
@@ -100,8 +115,9 @@ namespace fe2dem::dem
     };
   } // namespace
 
-  PairKernel select_pair_kernel(const Effects &effects, bool measure)
+  PairKernel select_pair_kernel(const Effects &effects, bool measure, bool periodic)
   {
-    return select_kernel<PairKernel, PairForces>(effects, measure);
+    return select_kernel<PairKernel, PairForces, kAllPairKernelBits>(effect_bits(effects, measure) |
+                                                                     (periodic ? kPeriodic : 0));
   }
 } // namespace fe2dem::dem

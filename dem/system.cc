@@ -41,6 +41,25 @@ namespace fe2dem::dem
       , pair_contact_(pair_contact)
       , settings_(settings)
   {
+    check_inside_walls(particles_, walls_);
+    start();
+  }
+
+  System::System(Particles particles, const PeriodicCell &cell,
+                 const ContactParameters &pair_contact, const SimulationSettings &settings)
+      : particles_(std::move(particles))
+      , pair_contact_(pair_contact)
+      , settings_(settings)
+      , periodic_(true)
+      , cell_(cell)
+  {
+    cell_.control.check();
+    start();
+  }
+
+  /// What both kinds of scene check and set up once the geometry is known.
+  void System::start()
+  {
     if (particles_.size() == 0)
       throw std::invalid_argument("the scene has no particles");
     pair_contact_.check("particle contact");
@@ -50,13 +69,15 @@ namespace fe2dem::dem
       throw std::invalid_argument("the time step must be > 0");
     contact_time_ = shortest_contact_time(particles_, pair_contact_, walls_);
     dt_warning_ = check_time_step(settings_.time_step, contact_time_);
-    check_inside_walls(particles_, walls_);
     mean_radius_ = particles_.mean_radius();
     if (settings_.skin <= 0)
       settings_.skin = 0.1 * particles_.min_radius();
 
     neighbours_.init(settings_.skin, Effects::of(pair_contact_), wall_effects(walls_));
-    neighbours_.build(particles_, walls_);
+    if (periodic_)
+      neighbours_.build(particles_, cell_);
+    else
+      neighbours_.build(particles_, walls_);
     select_kernels();
     contacts_of_.assign(particles_.size(), 0);
     evaluate_forces(true);
@@ -65,11 +86,25 @@ namespace fe2dem::dem
     last_good_ = state();
   }
 
+  double System::volume() const
+  {
+    return periodic_ ? cell_.volume() : box_.volume(walls_);
+  }
+
+  Mat3 System::stress() const
+  {
+    const Particles &P = particles_;
+    Mat3 m = tally_.moment;
+    for (std::size_t i = 0; i < P.size(); ++i)
+      m += P.mass[i] * P.velocity[i] * P.velocity[i].transpose();
+    return m / volume();
+  }
+
   void System::select_kernels()
   {
     const Effects pair_effects = neighbours_.pairs.history.effects;
-    pair_kernel_ = select_pair_kernel(pair_effects, false);
-    pair_kernel_measure_ = select_pair_kernel(pair_effects, true);
+    pair_kernel_ = select_pair_kernel(pair_effects, false, periodic_);
+    pair_kernel_measure_ = select_pair_kernel(pair_effects, true, periodic_);
     wall_kernels_.clear();
     wall_kernels_measure_.clear();
     for (const WallList &list : neighbours_.walls)
@@ -131,8 +166,8 @@ namespace fe2dem::dem
       std::fill(contacts_of_.begin(), contacts_of_.end(), 0);
       tally_.reset();
     }
-    (measure ? pair_kernel_measure_ : pair_kernel_)(pair_contact_, neighbours_.pairs, P, dt, tally_,
-                                                    broken_);
+    (measure ? pair_kernel_measure_ : pair_kernel_)(pair_contact_, neighbours_.pairs, P, cell_, dt,
+                                                    tally_, broken_);
     for (std::size_t w = 0; w < walls_.size(); ++w)
       (measure ? wall_kernels_measure_ : wall_kernels_)[w](walls_[w].contact, neighbours_.walls[w],
                                                            walls_[w], P, dt, tally_, broken_);
@@ -143,22 +178,41 @@ namespace fe2dem::dem
     Particles &P = particles_;
     const std::size_t n = P.size();
     const double dt = settings_.time_step, half = 0.5 * dt;
-    measure = measure || settings_.track_energy;
+    // a stress-controlled cell reads the stress of every step
+    measure =
+        measure || settings_.track_energy || (periodic_ && cell_.control.any_stress_control());
+    if (periodic_)
+      cell_.update_velocity_gradient(stress(), dt, mean_radius_,
+                                     std::max(pair_contact_.k2_max, pair_contact_.kc),
+                                     contact_time_.tc);
 
     double max_speed_sq = 0;
     for (std::size_t i = 0; i < n; ++i)
     {
       P.velocity[i] += half * P.inv_mass[i] * P.force[i];
       P.spin[i] += half * P.inv_inertia[i] * P.torque[i];
-      P.position[i] += dt * P.velocity[i];
       max_speed_sq = std::max(max_speed_sq, P.velocity[i].squaredNorm());
     }
-    move_walls(walls_, box_, time_, dt, mean_radius_, contact_time_.tc);
+    const Mat3 moment_before = tally_.moment;
+    if (periodic_)
+      deform_cell(dt);
+    else
+    {
+      for (std::size_t i = 0; i < n; ++i)
+        P.position[i] += dt * P.velocity[i];
+      move_walls(walls_, box_, time_, dt, mean_radius_, contact_time_.tc);
+    }
 
-    const double moved = neighbours_.max_displacement(P);
+    const double moved =
+        periodic_ ? neighbours_.max_displacement(P, cell_) : neighbours_.max_displacement(P);
     if (!std::isfinite(moved) || std::sqrt(max_speed_sq) * dt > 0.05 * P.min_radius())
       check_divergence(moved);
-    if (neighbours_.rebuild_due(moved, neighbours_.max_wall_displacement(walls_)))
+    if (periodic_)
+    {
+      if (neighbours_.rebuild_due(moved, 0, neighbours_.max_cell_stretch(P, cell_)))
+        neighbours_.build(P, cell_);
+    }
+    else if (neighbours_.rebuild_due(moved, neighbours_.max_wall_displacement(walls_)))
       neighbours_.build(P, walls_);
 
     std::vector<double> &wall_force_before = wall_force_before_;
@@ -180,6 +234,10 @@ namespace fe2dem::dem
       for (std::size_t w = 0; w < walls_.size(); ++w)
         ledger_.wall_work += 0.5 * (wall_force_before[w] + walls_[w].normal_force) *
                              walls_[w].side * walls_[w].velocity * dt;
+      // The cell's boundary work, V sigma : L dt with compression positive (contact stress;
+      // the fluctuation velocities' kinetic stress does no boundary work).
+      if (periodic_)
+        ledger_.wall_work -= 0.5 * (moment_before + tally_.moment).cwiseProduct(cell_.L).sum() * dt;
       for (std::size_t i = 0; i < n; ++i)
       {
         const Vec3 v_mid = P.velocity[i] - half * P.inv_mass[i] * P.force[i];
@@ -195,6 +253,17 @@ namespace fe2dem::dem
     ++step_;
     if (step_ % good_state_interval == 0)
       last_good_ = state();
+  }
+
+  /// The cell deforms by F = I + L dt over the step and carries the particles with it:
+  /// x <- F x + dt v, v being the fluctuation velocity.
+  void System::deform_cell(double dt)
+  {
+    Particles &P = particles_;
+    const Mat3 F = Mat3::Identity() + dt * cell_.L;
+    cell_.H = F * cell_.H;
+    for (std::size_t i = 0; i < P.size(); ++i)
+      P.position[i] = F * P.position[i] + dt * P.velocity[i];
   }
 
   void System::check_divergence(double moved)
@@ -231,9 +300,13 @@ namespace fe2dem::dem
       if (pairs.i[c] == worst || pairs.j[c] == worst)
       {
         const std::uint32_t o = pairs.i[c] == worst ? pairs.j[c] : pairs.i[c];
+        Vec3 shift = Vec3::Zero();
+        if (!pairs.image.empty())
+          shift = (pairs.i[c] == worst ? 1.0 : -1.0) * cell_.shift(pairs.image[c]);
         const double delta =
             P.radius[worst] + P.radius[o] -
-            (last_good_.particles.position[worst] - last_good_.particles.position[o]).norm();
+            (last_good_.particles.position[worst] - last_good_.particles.position[o] + shift)
+                .norm();
         if (delta > deepest)
         {
           deepest = delta;
@@ -262,6 +335,10 @@ namespace fe2dem::dem
       s.wall_velocity.push_back(w.velocity);
       s.wall_normal_force.push_back(w.normal_force);
     }
+    s.periodic = periodic_;
+    s.cell = cell_.H;
+    s.velocity_gradient = cell_.L;
+    s.contact_moment = tally_.moment;
     s.neighbours = neighbours_;
     s.ledger = ledger_;
     s.time = time_;
@@ -272,6 +349,10 @@ namespace fe2dem::dem
 
   void System::restore(const SystemState &saved, bool adapt_effects)
   {
+    if (saved.periodic != periodic_)
+      throw std::invalid_argument(std::string("the saved state is of a ") +
+                                  (saved.periodic ? "periodic" : "walled") +
+                                  " scene, this scene is " + (periodic_ ? "periodic" : "walled"));
     if (saved.particles.size() != particles_.size() || saved.wall_position.size() != walls_.size())
       throw std::invalid_argument("the saved state has " + std::to_string(saved.particles.size()) +
                                   " particles and " + std::to_string(saved.wall_position.size()) +
@@ -305,17 +386,27 @@ namespace fe2dem::dem
       walls_[w].velocity = saved.wall_velocity[w];
       walls_[w].normal_force = saved.wall_normal_force[w];
     }
+    if (periodic_)
+    {
+      cell_.H = saved.cell;
+      cell_.L = saved.velocity_gradient;
+    }
     neighbours_ = std::move(lists);
     // The skin is this scene's setting (a speed knob: results do not depend on it).
     if (neighbours_.skin() != settings_.skin)
     {
       neighbours_.set_skin(settings_.skin);
-      neighbours_.build(particles_, walls_);
+      if (periodic_)
+        neighbours_.build(particles_, cell_);
+      else
+        neighbours_.build(particles_, walls_);
     }
     ledger_ = saved.ledger;
     time_ = saved.time;
     step_ = saved.step;
     broken_ = saved.broken_contacts;
     contacts_of_.assign(particles_.size(), 0);
+    tally_.reset();
+    tally_.moment = saved.contact_moment;
   }
 } // namespace fe2dem::dem

@@ -1,6 +1,7 @@
 #pragma once
-// A DEM system: spheres, walls, the contact laws, the neighbour lists, and one velocity-Verlet
-// step. It holds no file or parameter-format knowledge; scenes are assembled by the caller.
+// A DEM system: spheres, walls or a periodic cell, the contact laws, the neighbour lists, and one
+// velocity-Verlet step. It holds no file or parameter-format knowledge; scenes are assembled by
+// the caller.
 #include "contact_parameters.h"
 #include "contact_tally.h"
 #include "energy_ledger.h"
@@ -40,6 +41,10 @@ namespace fe2dem::dem
     Particles particles;
     std::vector<double> wall_position, wall_start_position, wall_start_time, wall_velocity,
         wall_normal_force;
+    bool periodic = false;
+    Mat3 cell = Mat3::Zero();              ///< periodic cell's edge vectors H
+    Mat3 velocity_gradient = Mat3::Zero(); ///< its L of the last step
+    Mat3 contact_moment = Mat3::Zero();    ///< sum f (x) d of the last measured step (cell servo)
     NeighbourList neighbours;
     EnergyLedger ledger;
     double time = 0;
@@ -54,6 +59,10 @@ namespace fe2dem::dem
     /// walls) and computes the initial forces.
     System(Particles particles, const Box &box, std::vector<Wall> walls,
            const ContactParameters &pair_contact, const SimulationSettings &settings);
+    /// A periodic scene: particles (unwrapped positions, fluctuation velocities) in `cell`, which
+    /// then deforms as its control says.
+    System(Particles particles, const PeriodicCell &cell, const ContactParameters &pair_contact,
+           const SimulationSettings &settings);
 
     /// One velocity-Verlet step. With `measure` (always when tracking energy) the contact tally
     /// of the step is kept for observe().
@@ -64,6 +73,15 @@ namespace fe2dem::dem
     const std::vector<Wall> &walls() const { return walls_; }
     std::vector<Wall> &walls() { return walls_; }
     const Box &box() const { return box_; }
+    bool periodic() const { return periodic_; }
+    /// The periodic cell (periodic scenes only); its control may be changed between steps.
+    const PeriodicCell &cell() const { return cell_; }
+    PeriodicCell &cell() { return cell_; }
+    /// Sample volume: the box between the walls, or the periodic cell.
+    double volume() const;
+    /// Love-Weber stress of the last measured step (compression positive) [Pa]: contact part
+    /// from the tally, kinetic part from the (fluctuation) velocities now.
+    Mat3 stress() const;
     const ContactParameters &pair_contact() const { return pair_contact_; }
     const SimulationSettings &settings() const { return settings_; }
     const ContactTime &contact_time() const { return contact_time_; }
@@ -100,12 +118,16 @@ namespace fe2dem::dem
     void compute_forces(double dt, bool measure);
     void check_divergence(double max_displacement);
     void select_kernels();
+    void start();
+    void deform_cell(double dt);
 
     Particles particles_;
     Box box_;
     std::vector<Wall> walls_;
     ContactParameters pair_contact_;
     SimulationSettings settings_;
+    bool periodic_ = false;
+    PeriodicCell cell_;
     ContactTime contact_time_;
     std::string dt_warning_;
     double mean_radius_ = 0;

@@ -80,6 +80,6 @@ namespace fe2dem::dem
 
   WallKernel select_wall_kernel(const Effects &effects, bool measure)
   {
-    return select_kernel<WallKernel, WallForces>(effects, measure);
+    return select_kernel<WallKernel, WallForces, kAllEffectBits>(effect_bits(effects, measure));
   }
 } // namespace fe2dem::dem

@@ -10,7 +10,7 @@ namespace fe2dem::dem::io
   namespace
   {
     const char *const kFormat = "fe2dem DEM state";
-    constexpr double kVersion = 1;
+    constexpr double kVersion = 2; // 2: periodic cells, the last contact moment
 
     std::vector<double> flatten(const std::vector<Vec3> &v)
     {
@@ -42,6 +42,52 @@ namespace fe2dem::dem::io
                                  std::to_string(v.size()) + " values, expected " +
                                  std::to_string(n) + " (corrupt file?)");
       return v;
+    }
+
+    /// Row-major 3x3.
+    std::vector<double> mat3(const Mat3 &m)
+    {
+      std::vector<double> out;
+      for (int r = 0; r < 3; ++r)
+        for (int c = 0; c < 3; ++c)
+          out.push_back(m(r, c));
+      return out;
+    }
+    Mat3 mat3(const std::vector<double> &v, const std::string &what, const std::string &path)
+    {
+      const auto w = checked(v, 9, what, path);
+      Mat3 m;
+      for (int r = 0; r < 3; ++r)
+        for (int c = 0; c < 3; ++c)
+          m(r, c) = w[3 * r + c];
+      return m;
+    }
+
+    /// Images as unsigned values offset by 128 (the files store unsigned integers).
+    std::vector<std::uint64_t> images(const std::vector<Image> &v)
+    {
+      std::vector<std::uint64_t> out;
+      for (const Image &s : v)
+        for (int d = 0; d < 3; ++d)
+          out.push_back(std::uint64_t(int(s[d]) + 128));
+      return out;
+    }
+    std::vector<Image> images(const std::vector<std::uint64_t> &v, std::size_t n,
+                              const std::string &path)
+    {
+      if (v.size() != 3 * n)
+        throw std::runtime_error("state file '" + path +
+                                 "': 'neighbours/pair_image' does not match the pair list "
+                                 "(corrupt file?)");
+      std::vector<Image> out(n);
+      for (std::size_t c = 0; c < n; ++c)
+        for (int d = 0; d < 3; ++d)
+        {
+          if (v[3 * c + d] > 255)
+            throw std::runtime_error("state file '" + path + "': bad pair image (corrupt file?)");
+          out[c][d] = std::int8_t(int(v[3 * c + d]) - 128);
+        }
+      return out;
     }
 
     std::vector<std::uint64_t> widen(const std::vector<std::uint32_t> &v)
@@ -154,6 +200,14 @@ namespace fe2dem::dem::io
                        f.write("walls/velocity", s.wall_velocity);
                        f.write("walls/normal_force", s.wall_normal_force);
 
+                       if (s.periodic)
+                       {
+                         f.create_group("cell");
+                         f.write("cell/edges", mat3(s.cell), 3);
+                         f.write("cell/velocity_gradient", mat3(s.velocity_gradient), 3);
+                       }
+                       f.write("contact_moment", mat3(s.contact_moment), 3);
+
                        const NeighbourList &nl = s.neighbours;
                        f.create_group("neighbours");
                        f.write("neighbours/skin", std::vector<double>{nl.skin()});
@@ -162,6 +216,11 @@ namespace fe2dem::dem::io
                        f.write("neighbours/reference_wall_position", nl.reference_wall_position);
                        f.write("neighbours/pair_i", widen(nl.pairs.i));
                        f.write("neighbours/pair_j", widen(nl.pairs.j));
+                       if (s.periodic)
+                       {
+                         f.write("neighbours/reference_cell", mat3(nl.reference_cell), 3);
+                         f.write("neighbours/pair_image", images(nl.pairs.image), 3);
+                       }
                        write_history(f, "neighbours/pair_history", nl.pairs.history);
                        for (std::size_t w = 0; w < nl.walls.size(); ++w)
                        {
@@ -216,6 +275,15 @@ namespace fe2dem::dem::io
     s.wall_normal_force =
         checked(f.read_doubles("walls/normal_force"), n_walls, "walls/normal_force", path);
 
+    s.periodic = f.exists("cell");
+    if (s.periodic)
+    {
+      s.cell = mat3(f.read_doubles("cell/edges"), "cell/edges", path);
+      s.velocity_gradient =
+          mat3(f.read_doubles("cell/velocity_gradient"), "cell/velocity_gradient", path);
+    }
+    s.contact_moment = mat3(f.read_doubles("contact_moment"), "contact_moment", path);
+
     NeighbourList &nl = s.neighbours;
     const double skin = checked(f.read_doubles("neighbours/skin"), 1, "neighbours/skin", path)[0];
     const auto pair_i = f.read_uints("neighbours/pair_i");
@@ -243,6 +311,12 @@ namespace fe2dem::dem::io
       if (nl.pairs.i[c] >= n || nl.pairs.j[c] >= n)
         throw std::runtime_error("state file '" + path + "': pair list names a particle beyond " +
                                  std::to_string(n) + " (corrupt file?)");
+    if (s.periodic)
+    {
+      nl.reference_cell =
+          mat3(f.read_doubles("neighbours/reference_cell"), "neighbours/reference_cell", path);
+      nl.pairs.image = images(f.read_uints("neighbours/pair_image"), nl.pairs.size(), path);
+    }
     nl.pairs.history = std::move(pair_history);
     nl.walls = std::move(walls);
     return s;

@@ -218,15 +218,15 @@ TEST(Effects, VanishingFrictionModesCompileToTheSameKernelAsAbsentOnes)
   without.rolling = without.torsion = SliderParameters{};
   for (bool measure : {false, true})
   {
-    EXPECT_EQ(select_pair_kernel(Effects::of(with_zero_mu), measure),
-              select_pair_kernel(Effects::of(without), measure));
+    EXPECT_EQ(select_pair_kernel(Effects::of(with_zero_mu), measure, false),
+              select_pair_kernel(Effects::of(without), measure, false));
     EXPECT_EQ(select_wall_kernel(Effects::of(with_zero_mu), measure),
               select_wall_kernel(Effects::of(without), measure));
   }
   ContactParameters rolling = with_zero_mu;
   rolling.rolling.mu = 0.1;
-  EXPECT_NE(select_pair_kernel(Effects::of(rolling), false),
-            select_pair_kernel(Effects::of(without), false));
+  EXPECT_NE(select_pair_kernel(Effects::of(rolling), false, false),
+            select_pair_kernel(Effects::of(without), false, false));
 }
 
 namespace
@@ -302,7 +302,7 @@ TEST(EnergyBalance, ClosesWithAllDissipationOn)
       w.programme.velocity = 0.005;
     }
     double scale = 0;
-    const double r = relative_residual(sys, std::uint64_t(0.02 / dt), scale);
+    relative_residual(sys, std::uint64_t(0.02 / dt), scale);
     const Observables o = observe(sys);
     dissipated = o.viscous + o.plastic + o.friction + o.background;
     EXPECT_GT(o.plastic, 0);

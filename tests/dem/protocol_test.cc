@@ -320,7 +320,9 @@ TEST(LostContacts, ProfileCountsTheContactsThatOpenedByPosition)
   {
     total += profile[b];
     if (b < 3 || b > 6)
+    {
       EXPECT_EQ(profile[b], 0u) << "bin " << b;
+    }
   }
   EXPECT_GT(total, 0u);
 }
