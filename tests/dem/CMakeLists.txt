@@ -5,6 +5,7 @@ add_executable(dem_tests
   integrator_test.cc
   io_test.cc
   packing_test.cc
+  periodic_test.cc
   protocol_test.cc
 )
 target_link_libraries(dem_tests fe2dem_dem GTest::gtest_main)
