@@ -17,6 +17,7 @@ namespace fe2dem::dem
     double *delta_max;
     Vec3 *xi_t, *xi_r;
     double *xi_o;
+    double *kc;
   };
 
   struct ContactHistory
@@ -26,8 +27,22 @@ namespace fe2dem::dem
     std::vector<double> delta_max;
     std::vector<Vec3> xi_t, xi_r;
     std::vector<double> xi_o;
+    /// Local adhesion only: each listed pair's kc (kept while listed, touching or not; a pair
+    /// entering the list takes new_kc), and whether it broke since the last healing.
+    std::vector<double> kc;
+    std::vector<std::uint8_t> broken;
+    double new_kc = 0;
 
     std::size_t size() const { return touching.size(); }
+
+    /// No entries, the same effects and new-pair adhesion.
+    ContactHistory empty_like() const
+    {
+      ContactHistory h;
+      h.effects = effects;
+      h.new_kc = new_kc;
+      return h;
+    }
 
     /// Switches to the entries of effects e: history of modes kept stays, new modes start from
     /// zero springs, dropped ones are discarded. A plastic history cannot be invented: returns
@@ -45,6 +60,11 @@ namespace fe2dem::dem
         xi_r.assign(e.rolling ? n : 0, Vec3::Zero());
       if (e.torsion != effects.torsion)
         xi_o.assign(e.torsion ? n : 0, 0.0);
+      if (e.local_adhesion != effects.local_adhesion)
+      {
+        kc.assign(e.local_adhesion ? n : 0, new_kc);
+        broken.assign(e.local_adhesion ? n : 0, 0);
+      }
       effects = e;
       return true;
     }
@@ -53,7 +73,8 @@ namespace fe2dem::dem
     bool same_entries(const Effects &e) const
     {
       return e.plastic == effects.plastic && e.sliding == effects.sliding &&
-             e.rolling == effects.rolling && e.torsion == effects.torsion;
+             e.rolling == effects.rolling && e.torsion == effects.torsion &&
+             e.local_adhesion == effects.local_adhesion;
     }
 
     void resize(std::size_t n)
@@ -63,9 +84,11 @@ namespace fe2dem::dem
       xi_t.assign(effects.sliding ? n : 0, Vec3::Zero());
       xi_r.assign(effects.rolling ? n : 0, Vec3::Zero());
       xi_o.assign(effects.torsion ? n : 0, 0.0);
+      kc.assign(effects.local_adhesion ? n : 0, new_kc);
+      broken.assign(effects.local_adhesion ? n : 0, 0);
     }
 
-    /// The pair separated: its history is deleted.
+    /// The pair separated: its history is deleted (its adhesion stays with the listed pair).
     void clear(std::size_t c)
     {
       touching[c] = 0;
@@ -77,6 +100,8 @@ namespace fe2dem::dem
         xi_r[c].setZero();
       if (effects.torsion)
         xi_o[c] = 0;
+      if (effects.local_adhesion)
+        broken[c] = 1;
     }
 
     void copy_entry(const ContactHistory &from, std::size_t from_c, std::size_t to_c)
@@ -90,6 +115,11 @@ namespace fe2dem::dem
         xi_r[to_c] = from.xi_r[from_c];
       if (effects.torsion)
         xi_o[to_c] = from.xi_o[from_c];
+      if (effects.local_adhesion)
+      {
+        kc[to_c] = from.kc[from_c];
+        broken[to_c] = from.broken[from_c];
+      }
     }
   };
 } // namespace fe2dem::dem

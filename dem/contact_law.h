@@ -15,12 +15,13 @@ namespace fe2dem::dem
 {
   /// Bit set of compiled-in effects; kMeasure adds the stress/energy tally.
   inline constexpr unsigned kPlastic = 1, kViscous = 2, kSliding = 4, kRolling = 8, kTorsion = 16,
-                            kMeasure = 32, kAllEffectBits = 64;
+                            kMeasure = 32, kLocalAdhesion = 64, kAllEffectBits = 128;
 
   inline unsigned effect_bits(const Effects &e, bool measure)
   {
     return (e.plastic ? kPlastic : 0) | (e.viscous ? kViscous : 0) | (e.sliding ? kSliding : 0) |
-           (e.rolling ? kRolling : 0) | (e.torsion ? kTorsion : 0) | (measure ? kMeasure : 0);
+           (e.rolling ? kRolling : 0) | (e.torsion ? kTorsion : 0) | (measure ? kMeasure : 0) |
+           (e.local_adhesion ? kLocalAdhesion : 0);
   }
 
   /// Kinematics of one touching contact, seen from particle i (j is the other particle or a wall).
@@ -56,6 +57,7 @@ namespace fe2dem::dem
     static constexpr bool rolling = Bits & kRolling;
     static constexpr bool torsion = Bits & kTorsion;
     static constexpr bool measure = Bits & kMeasure;
+    static constexpr bool local = (Bits & kLocalAdhesion) && plastic;
     static constexpr bool friction = sliding || rolling || torsion;
 
     const ContactParameters &p;
@@ -64,7 +66,17 @@ namespace fe2dem::dem
     static HistoryRef history(ContactHistory &h, std::size_t c)
     {
       return {plastic ? &h.delta_max[c] : nullptr, sliding ? &h.xi_t[c] : nullptr,
-              rolling ? &h.xi_r[c] : nullptr, torsion ? &h.xi_o[c] : nullptr};
+              rolling ? &h.xi_r[c] : nullptr, torsion ? &h.xi_o[c] : nullptr,
+              local ? &h.kc[c] : nullptr};
+    }
+
+    /// The adhesion of this contact: its own with local adhesion, the law's otherwise.
+    double kc(const HistoryRef &h) const
+    {
+      if constexpr (local)
+        return *h.kc;
+      else
+        return p.kc;
     }
 
     ContactResponse evaluate(const ContactGeometry &g, const HistoryRef &h, double dt,
@@ -83,9 +95,9 @@ namespace fe2dem::dem
           // the law at the start's overlap with the start's history reproduces that force
           double delta_max_before = *h.delta_max;
           if (!g.fresh)
-            f_prev = luding_force(p.k1, p.k2_max, p.kc, d_star, g.delta_prev, delta_max_before).f;
+            f_prev = luding_force(p.k1, p.k2_max, kc(h), d_star, g.delta_prev, delta_max_before).f;
         }
-        f_hys = luding_force(p.k1, p.k2_max, p.kc, d_star, g.delta, *h.delta_max).f;
+        f_hys = luding_force(p.k1, p.k2_max, kc(h), d_star, g.delta, *h.delta_max).f;
         if constexpr (measure)
           tally.stored_normal +=
               luding_stored_energy(p.k1, p.k2_max, d_star, g.delta, *h.delta_max);
@@ -116,7 +128,7 @@ namespace fe2dem::dem
       if constexpr (friction)
       {
         // Coulomb limit measured from the adhesive line: mu (f_n + kc delta)
-        const double f_ref = std::max(0.0, f_n + p.kc * g.delta);
+        const double f_ref = std::max(0.0, f_n + kc(h) * g.delta);
         bool slipped;
         if constexpr (sliding)
         {
@@ -171,7 +183,7 @@ namespace fe2dem::dem
       {
         double delta_max = *h.delta_max;
         f_prev =
-            luding_force(p.k1, p.k2_max, p.kc, luding_delta_max_star(p.k1, p.k2_max, p.phi_f, R),
+            luding_force(p.k1, p.k2_max, kc(h), luding_delta_max_star(p.k1, p.k2_max, p.phi_f, R),
                          delta_prev, delta_max)
                 .f;
       }

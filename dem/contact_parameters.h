@@ -37,10 +37,13 @@ namespace fe2dem::dem
   struct Effects
   {
     bool plastic = false, viscous = false, sliding = false, rolling = false, torsion = false;
+    /// Each contact keeps its own kc (local healing); only with the plastic law.
+    bool local_adhesion = false;
 
-    static Effects of(const ContactParameters &p)
+    static Effects of(const ContactParameters &p, bool local_adhesion = false)
     {
-      return {p.plastic(), p.gamma > 0, p.sliding.active(), p.rolling.active(), p.torsion.active()};
+      return {p.plastic(),        p.gamma > 0,        p.sliding.active(),
+              p.rolling.active(), p.torsion.active(), local_adhesion && p.plastic()};
     }
   };
 } // namespace fe2dem::dem

@@ -133,7 +133,7 @@ namespace fe2dem::dem
       for (std::size_t c = 0; c < pairs.size(); ++c)
         old_keys[c] = PairKey::of(pairs.i[c], pairs.j[c],
                                   pairs.image.empty() ? Image{0, 0, 0} : pairs.image[c]);
-      ContactHistory history{pairs.history.effects, {}, {}, {}, {}, {}};
+      ContactHistory history = pairs.history.empty_like();
       carry_history(old_keys, pairs.history, keys, history);
       pairs.history = std::move(history);
       pairs.i.resize(keys.size());
@@ -201,7 +201,7 @@ namespace fe2dem::dem
         if (wall.side * (x[i][wall.axis] - wall.position) < a[i] + skin_)
           candidates.push_back(i);
       WallList &list = walls[w];
-      ContactHistory wall_history{list.history.effects, {}, {}, {}, {}, {}};
+      ContactHistory wall_history = list.history.empty_like();
       carry_history(list.particle, list.history, candidates, wall_history);
       list.history = std::move(wall_history);
       list.particle = std::move(candidates);

@@ -73,7 +73,12 @@ namespace fe2dem::dem
     if (settings_.skin <= 0)
       settings_.skin = 0.1 * particles_.min_radius();
 
-    neighbours_.init(settings_.skin, Effects::of(pair_contact_), wall_effects(walls_));
+    if (settings_.local_adhesion && !pair_contact_.plastic())
+      throw std::invalid_argument("local adhesion needs the plastic normal law (k1 < k2 and "
+                                  "phi_f > 0)");
+    neighbours_.init(settings_.skin, Effects::of(pair_contact_, settings_.local_adhesion),
+                     wall_effects(walls_));
+    neighbours_.pairs.history.new_kc = pair_contact_.kc;
     if (periodic_)
       neighbours_.build(particles_, cell_);
     else
@@ -121,7 +126,41 @@ namespace fe2dem::dem
           "adhesion needs the plastic normal law (k1 < k2 and phi_f > 0) in the scene");
     pair_contact_.kc = kc;
     pair_contact_.check("particle contact");
-    contact_time_ = shortest_contact_time(particles_, pair_contact_, walls_);
+    ContactHistory &h = neighbours_.pairs.history;
+    h.new_kc = kc;
+    std::fill(h.kc.begin(), h.kc.end(), kc);
+    update_contact_time();
+  }
+
+  std::size_t System::heal_pairs(double kc, const std::vector<std::uint8_t> &selected)
+  {
+    ContactHistory &h = neighbours_.pairs.history;
+    if (!h.effects.local_adhesion)
+      throw std::invalid_argument("local healing needs a kc per contact: switch on local "
+                                  "adhesion in the scene ('Local adhesion = true')");
+    if (selected.size() != h.size())
+      throw std::invalid_argument("heal_pairs: one flag per listed pair is needed");
+    if (!(kc >= 0))
+      throw std::invalid_argument("heal_pairs: kc must be >= 0");
+    std::size_t changed = 0;
+    for (std::size_t c = 0; c < h.size(); ++c)
+      if (selected[c])
+      {
+        h.kc[c] = kc;
+        h.broken[c] = 0;
+        ++changed;
+      }
+    update_contact_time();
+    return changed;
+  }
+
+  /// The time-step check after an adhesion change, on the stiffest adhesion in force.
+  void System::update_contact_time()
+  {
+    ContactParameters stiffest = pair_contact_;
+    for (double kc : neighbours_.pairs.history.kc)
+      stiffest.kc = std::max(stiffest.kc, kc);
+    contact_time_ = shortest_contact_time(particles_, stiffest, walls_);
     dt_warning_ = check_time_step(settings_.time_step, contact_time_);
   }
 
@@ -133,8 +172,7 @@ namespace fe2dem::dem
                                   " needs its plastic normal law (k1 < k2 and phi_f > 0)");
     wall.contact.kc = kc;
     wall.contact.check(("wall " + wall.name()).c_str());
-    contact_time_ = shortest_contact_time(particles_, pair_contact_, walls_);
-    dt_warning_ = check_time_step(settings_.time_step, contact_time_);
+    update_contact_time();
   }
 
   void System::evaluate_forces(bool measure)

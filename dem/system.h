@@ -26,6 +26,9 @@ namespace fe2dem::dem
     double background_spin_damping = 0; ///< gamma_br [kg/s]: q_i -= gamma_br a_i^2 w_i
     double skin = 0;                    ///< neighbour-list skin [m]
     bool track_energy = false;          ///< keep the dissipation ledger (every step measured)
+    /// Keep a kc per particle contact, so that healing can be local (heal_pairs); off, the
+    /// adhesion is one value and costs no memory or time per contact.
+    bool local_adhesion = false;
   };
 
   /// Thrown when the state stops being finite or a particle runs away; the system has been
@@ -97,6 +100,10 @@ namespace fe2dem::dem
     /// Changes the particle-particle adhesion kc of all contacts, existing and new (healing);
     /// the history is kept. Effects stay those chosen at construction.
     void set_pair_adhesion(double kc);
+    /// Local healing (needs SimulationSettings::local_adhesion): listed pair c gets adhesion kc
+    /// where selected[c] (a flag per pair of neighbours().pairs), and its broken flag is reset.
+    /// Returns the number of pairs changed.
+    std::size_t heal_pairs(double kc, const std::vector<std::uint8_t> &selected);
     /// Changes the adhesion kc of wall w (e.g. the loading walls that pull the end layers in
     /// tension) for its existing and new contacts; the time-step check is redone.
     void set_wall_adhesion(std::size_t w, double kc);
@@ -120,6 +127,7 @@ namespace fe2dem::dem
     void select_kernels();
     void start();
     void deform_cell(double dt);
+    void update_contact_time();
 
     Particles particles_;
     Box box_;

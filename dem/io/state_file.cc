@@ -10,7 +10,7 @@ namespace fe2dem::dem::io
   namespace
   {
     const char *const kFormat = "fe2dem DEM state";
-    constexpr double kVersion = 2; // 2: periodic cells, the last contact moment
+    constexpr double kVersion = 2; // 2: periodic cells, the last contact moment, local adhesion
 
     std::vector<double> flatten(const std::vector<Vec3> &v)
     {
@@ -105,7 +105,11 @@ namespace fe2dem::dem::io
       f.write(g + "/touching", std::vector<std::uint64_t>(h.touching.begin(), h.touching.end()));
       f.write(g + "/effects",
               std::vector<std::uint64_t>{h.effects.plastic, h.effects.viscous, h.effects.sliding,
-                                         h.effects.rolling, h.effects.torsion});
+                                         h.effects.rolling, h.effects.torsion,
+                                         h.effects.local_adhesion});
+      f.write(g + "/kc", h.kc);
+      f.write(g + "/broken", std::vector<std::uint64_t>(h.broken.begin(), h.broken.end()));
+      f.write(g + "/new_kc", std::vector<double>{h.new_kc});
       f.write(g + "/delta_max", h.delta_max);
       f.write(g + "/xi_t", flatten(h.xi_t), 3);
       f.write(g + "/xi_r", flatten(h.xi_r), 3);
@@ -116,9 +120,9 @@ namespace fe2dem::dem::io
     {
       ContactHistory h;
       const auto e = f.read_uints(g + "/effects");
-      if (e.size() != 5)
+      if (e.size() != 6)
         throw std::runtime_error("state file '" + f.path() + "': bad '" + g + "/effects'");
-      h.effects = {e[0] != 0, e[1] != 0, e[2] != 0, e[3] != 0, e[4] != 0};
+      h.effects = {e[0] != 0, e[1] != 0, e[2] != 0, e[3] != 0, e[4] != 0, e[5] != 0};
       const auto touching = f.read_uints(g + "/touching");
       if (touching.size() != n)
         throw std::runtime_error("state file '" + f.path() + "': '" + g +
@@ -132,6 +136,14 @@ namespace fe2dem::dem::io
           unflatten(f.read_doubles(g + "/xi_r"), h.effects.rolling ? n : 0, g + "/xi_r", f.path());
       h.xi_o =
           checked(f.read_doubles(g + "/xi_o"), h.effects.torsion ? n : 0, g + "/xi_o", f.path());
+      const std::size_t n_local = h.effects.local_adhesion ? n : 0;
+      h.kc = checked(f.read_doubles(g + "/kc"), n_local, g + "/kc", f.path());
+      const auto broken = f.read_uints(g + "/broken");
+      if (broken.size() != n_local)
+        throw std::runtime_error("state file '" + f.path() + "': '" + g +
+                                 "/broken' does not match its contact list (corrupt file?)");
+      h.broken.assign(broken.begin(), broken.end());
+      h.new_kc = checked(f.read_doubles(g + "/new_kc"), 1, g + "/new_kc", f.path())[0];
       return h;
     }
 
@@ -163,78 +175,86 @@ namespace fe2dem::dem::io
     }
   } // namespace
 
+  void write_state(Hdf5File &f, const SystemState &s)
+  {
+    f.write_attribute("format", kFormat);
+    f.write_attribute("version", kVersion);
+    f.write_attribute("time", s.time);
+    f.write_attribute("step", double(s.step));
+    f.write_attribute("broken_contacts", double(s.broken_contacts));
+    EnergyLedger ledger = s.ledger;
+    for (int k = 0; k < 11; ++k)
+      f.write_attribute(std::string("ledger_") + kLedgerNames[k], *ledger_fields(ledger, k));
+
+    const Particles &P = s.particles;
+    f.create_group("particles");
+    f.write("particles/position", flatten(P.position), 3);
+    f.write("particles/velocity", flatten(P.velocity), 3);
+    f.write("particles/spin", flatten(P.spin), 3);
+    f.write("particles/force", flatten(P.force), 3);
+    f.write("particles/torque", flatten(P.torque), 3);
+    f.write("particles/radius", P.radius);
+    f.write("particles/mass", P.mass);
+    f.write("particles/inv_mass", P.inv_mass);
+    f.write("particles/inv_inertia", P.inv_inertia);
+    f.write("particles/material", std::vector<std::uint64_t>(P.material.begin(), P.material.end()));
+
+    f.create_group("walls");
+    f.write("walls/position", s.wall_position);
+    f.write("walls/start_position", s.wall_start_position);
+    f.write("walls/start_time", s.wall_start_time);
+    f.write("walls/velocity", s.wall_velocity);
+    f.write("walls/normal_force", s.wall_normal_force);
+
+    if (s.periodic)
+    {
+      f.create_group("cell");
+      f.write("cell/edges", mat3(s.cell), 3);
+      f.write("cell/velocity_gradient", mat3(s.velocity_gradient), 3);
+    }
+    f.write("contact_moment", mat3(s.contact_moment), 3);
+
+    const NeighbourList &nl = s.neighbours;
+    f.create_group("neighbours");
+    f.write("neighbours/skin", std::vector<double>{nl.skin()});
+    f.write("neighbours/builds", std::vector<std::uint64_t>{nl.builds});
+    f.write("neighbours/reference_position", flatten(nl.reference_position), 3);
+    f.write("neighbours/reference_wall_position", nl.reference_wall_position);
+    f.write("neighbours/pair_i", widen(nl.pairs.i));
+    f.write("neighbours/pair_j", widen(nl.pairs.j));
+    if (s.periodic)
+    {
+      f.write("neighbours/reference_cell", mat3(nl.reference_cell), 3);
+      f.write("neighbours/pair_image", images(nl.pairs.image), 3);
+    }
+    write_history(f, "neighbours/pair_history", nl.pairs.history);
+    for (std::size_t w = 0; w < nl.walls.size(); ++w)
+    {
+      const std::string g = "neighbours/wall" + std::to_string(w);
+      f.create_group(g);
+      f.write(g + "/particle", widen(nl.walls[w].particle));
+      write_history(f, g + "/history", nl.walls[w].history);
+    }
+  }
+
   void save_state(const std::string &path, const SystemState &s)
   {
     write_atomically(path,
                      [&](const std::string &tmp)
                      {
                        Hdf5File f(tmp, Hdf5File::Mode::create);
-                       f.write_attribute("format", kFormat);
-                       f.write_attribute("version", kVersion);
-                       f.write_attribute("time", s.time);
-                       f.write_attribute("step", double(s.step));
-                       f.write_attribute("broken_contacts", double(s.broken_contacts));
-                       EnergyLedger ledger = s.ledger;
-                       for (int k = 0; k < 11; ++k)
-                         f.write_attribute(std::string("ledger_") + kLedgerNames[k],
-                                           *ledger_fields(ledger, k));
-
-                       const Particles &P = s.particles;
-                       f.create_group("particles");
-                       f.write("particles/position", flatten(P.position), 3);
-                       f.write("particles/velocity", flatten(P.velocity), 3);
-                       f.write("particles/spin", flatten(P.spin), 3);
-                       f.write("particles/force", flatten(P.force), 3);
-                       f.write("particles/torque", flatten(P.torque), 3);
-                       f.write("particles/radius", P.radius);
-                       f.write("particles/mass", P.mass);
-                       f.write("particles/inv_mass", P.inv_mass);
-                       f.write("particles/inv_inertia", P.inv_inertia);
-                       f.write("particles/material",
-                               std::vector<std::uint64_t>(P.material.begin(), P.material.end()));
-
-                       f.create_group("walls");
-                       f.write("walls/position", s.wall_position);
-                       f.write("walls/start_position", s.wall_start_position);
-                       f.write("walls/start_time", s.wall_start_time);
-                       f.write("walls/velocity", s.wall_velocity);
-                       f.write("walls/normal_force", s.wall_normal_force);
-
-                       if (s.periodic)
-                       {
-                         f.create_group("cell");
-                         f.write("cell/edges", mat3(s.cell), 3);
-                         f.write("cell/velocity_gradient", mat3(s.velocity_gradient), 3);
-                       }
-                       f.write("contact_moment", mat3(s.contact_moment), 3);
-
-                       const NeighbourList &nl = s.neighbours;
-                       f.create_group("neighbours");
-                       f.write("neighbours/skin", std::vector<double>{nl.skin()});
-                       f.write("neighbours/builds", std::vector<std::uint64_t>{nl.builds});
-                       f.write("neighbours/reference_position", flatten(nl.reference_position), 3);
-                       f.write("neighbours/reference_wall_position", nl.reference_wall_position);
-                       f.write("neighbours/pair_i", widen(nl.pairs.i));
-                       f.write("neighbours/pair_j", widen(nl.pairs.j));
-                       if (s.periodic)
-                       {
-                         f.write("neighbours/reference_cell", mat3(nl.reference_cell), 3);
-                         f.write("neighbours/pair_image", images(nl.pairs.image), 3);
-                       }
-                       write_history(f, "neighbours/pair_history", nl.pairs.history);
-                       for (std::size_t w = 0; w < nl.walls.size(); ++w)
-                       {
-                         const std::string g = "neighbours/wall" + std::to_string(w);
-                         f.create_group(g);
-                         f.write(g + "/particle", widen(nl.walls[w].particle));
-                         write_history(f, g + "/history", nl.walls[w].history);
-                       }
+                       write_state(f, s);
                      });
   }
 
   SystemState load_state(const std::string &path)
   {
-    const Hdf5File f(path, Hdf5File::Mode::read);
+    return read_state(Hdf5File(path, Hdf5File::Mode::read));
+  }
+
+  SystemState read_state(const Hdf5File &f)
+  {
+    const std::string &path = f.path();
     if (!f.exists("particles") || f.read_string_attribute("format") != kFormat)
       throw std::runtime_error("'" + path + "' is not a fe2dem DEM state file");
     if (f.read_attribute("version") != kVersion)

@@ -12,4 +12,9 @@ namespace fe2dem::dem::io
 
   /// Throws std::runtime_error naming the file and what is wrong (missing, corrupt, other format).
   SystemState load_state(const std::string &path);
+
+  class Hdf5File;
+  /// The same, in (from) an open file, e.g. one in memory or one that also holds other data.
+  void write_state(Hdf5File &file, const SystemState &state);
+  SystemState read_state(const Hdf5File &file);
 } // namespace fe2dem::dem::io

@@ -41,15 +41,21 @@ namespace fe2dem::dem::protocols
     return keys;
   }
 
+  Span sample_span(const System &system, int axis)
+  {
+    Span s{system.box().lower[axis], system.box().upper[axis]};
+    for (const Wall &w : system.walls())
+      if (w.axis == axis)
+        (w.side > 0 ? s.lower : s.upper) = w.position;
+    return s;
+  }
+
   std::vector<std::size_t> lost_contact_profile(const System &system,
                                                 const std::vector<std::uint64_t> &before, int axis,
                                                 int bins)
   {
     const std::vector<std::uint64_t> now = touching_pairs(system);
-    double lo = system.box().lower[axis], hi = system.box().upper[axis];
-    for (const Wall &w : system.walls())
-      if (w.axis == axis)
-        (w.side > 0 ? lo : hi) = w.position;
+    const Span span = sample_span(system, axis);
     std::vector<std::size_t> profile(bins, 0);
     const Particles &P = system.particles();
     for (std::uint64_t key : before)
@@ -57,7 +63,7 @@ namespace fe2dem::dem::protocols
       {
         const std::uint32_t i = key >> 32, j = key & 0xffffffffu;
         const double mid = 0.5 * (P.position[i][axis] + P.position[j][axis]);
-        const int b = std::clamp(int((mid - lo) / (hi - lo) * bins), 0, bins - 1);
+        const int b = std::clamp(int(span.fraction(mid) * bins), 0, bins - 1);
         ++profile[b];
       }
     return profile;

@@ -16,7 +16,11 @@ namespace fe2dem::dem::protocols
   {
   public:
     /// initial_window: strain over which the initial stiffness C1 is taken (from the start).
-    DamageMonitor(double window, double initial_window) : window_(window), initial_(initial_window) {}
+    DamageMonitor(double window, double initial_window)
+        : window_(window)
+        , initial_(initial_window)
+    {
+    }
 
     void update(double strain, double stress, std::uint64_t broken, std::size_t contacts);
 
@@ -33,6 +37,16 @@ namespace fe2dem::dem::protocols
     std::uint64_t broken_ = 0;
     double stiffness_loss_ = 0, broken_rate_ = 0;
   };
+
+  /// The sample's extent along `axis`: between the walls of that axis (the box's faces where
+  /// there is none).
+  struct Span
+  {
+    double lower, upper;
+    /// Position as a fraction of the extent.
+    double fraction(double x) const { return (x - lower) / (upper - lower); }
+  };
+  Span sample_span(const System &system, int axis);
 
   /// Touching particle pairs as sorted keys i * 2^32 + j.
   std::vector<std::uint64_t> touching_pairs(const System &system);

@@ -1,15 +1,82 @@
 #include "healing.h"
 
+#include "../normal_luding.h"
+
 #include <cmath>
 #include <stdexcept>
 
 namespace fe2dem::dem::protocols
 {
-  HealingSchedule::HealingSchedule(std::vector<HealingEvent> events) : events_(std::move(events))
+  HealingSchedule::HealingSchedule(std::vector<HealingEvent> events)
+      : events_(std::move(events))
   {
     for (const HealingEvent &e : events_)
+    {
       if (!(e.kc >= 0) || !(e.ramp >= 0))
         throw std::invalid_argument("a healing event needs kc >= 0 and ramp >= 0");
+      if (e.where != HealingWhere::all && e.ramp > 0)
+        throw std::invalid_argument("local healing acts at once: give it no ramp");
+      if (e.where == HealingWhere::region &&
+          (e.region_axis < 0 || e.region_axis > 2 || !(e.region_from < e.region_to)))
+        throw std::invalid_argument("a healing region needs an axis 0, 1 or 2 and from < to");
+    }
+  }
+
+  std::vector<std::uint8_t> pairs_to_heal(const System &system, const HealingEvent &e)
+  {
+    const PairList &pairs = system.neighbours().pairs;
+    const ContactHistory &h = pairs.history;
+    const Particles &P = system.particles();
+    const ContactParameters &p = system.pair_contact();
+    const Span span = sample_span(system, e.region_axis);
+    std::vector<std::uint8_t> selected(pairs.size(), 0);
+    for (std::size_t c = 0; c < pairs.size(); ++c)
+    {
+      const std::uint32_t i = pairs.i[c], j = pairs.j[c];
+      Vec3 d = P.position[i] - P.position[j];
+      if (!pairs.image.empty())
+        d += system.cell().shift(pairs.image[c]);
+      switch (e.where)
+      {
+      case HealingWhere::all:
+        selected[c] = 1;
+        break;
+      case HealingWhere::damaged:
+      {
+        bool tensile = false;
+        if (h.touching[c] && p.plastic())
+        {
+          const double R = P.radius[i] * P.radius[j] / (P.radius[i] + P.radius[j]);
+          const double delta = P.radius[i] + P.radius[j] - d.norm();
+          double delta_max = h.delta_max[c];
+          const double kc = h.kc.empty() ? p.kc : h.kc[c];
+          tensile =
+              luding_force(p.k1, p.k2_max, kc, luding_delta_max_star(p.k1, p.k2_max, p.phi_f, R),
+                           delta, delta_max)
+                  .f < 0;
+        }
+        selected[c] = tensile || (!h.broken.empty() && h.broken[c]);
+        break;
+      }
+      case HealingWhere::region:
+      {
+        // midpoint of the contact, x_j + d / 2, as a fraction of the sample (of the cell's
+        // edge, wrapped, in a periodic scene)
+        const Vec3 mid = P.position[j] + 0.5 * d;
+        double f;
+        if (system.periodic())
+        {
+          const double s = system.cell().scaled(mid)[e.region_axis];
+          f = s - std::floor(s);
+        }
+        else
+          f = span.fraction(mid[e.region_axis]);
+        selected[c] = f >= e.region_from && f <= e.region_to;
+        break;
+      }
+      }
+    }
+    return selected;
   }
 
   bool HealingSchedule::update(System &system, const LoadingState &s)
@@ -32,18 +99,18 @@ namespace fe2dem::dem::protocols
     bool due = false;
     switch (e.trigger)
     {
-      case HealingTrigger::strain:
-        due = std::abs(s.strain) >= e.at;
-        break;
-      case HealingTrigger::time:
-        due = s.stage_time >= e.at;
-        break;
-      case HealingTrigger::stiffness_loss:
-        due = s.damage && s.damage->stiffness_loss() >= e.at;
-        break;
-      case HealingTrigger::broken_rate:
-        due = s.damage && s.damage->broken_rate() >= e.at;
-        break;
+    case HealingTrigger::strain:
+      due = std::abs(s.strain) >= e.at;
+      break;
+    case HealingTrigger::time:
+      due = s.stage_time >= e.at;
+      break;
+    case HealingTrigger::stiffness_loss:
+      due = s.damage && s.damage->stiffness_loss() >= e.at;
+      break;
+    case HealingTrigger::broken_rate:
+      due = s.damage && s.damage->broken_rate() >= e.at;
+      break;
     }
     if (!due)
       return changed;
@@ -57,9 +124,23 @@ namespace fe2dem::dem::protocols
       kc_from_ = from;
       kc_to_ = e.kc;
     }
-    else
+    else if (e.where == HealingWhere::all)
       system.set_pair_adhesion(e.kc);
+    else
+      system.heal_pairs(e.kc, pairs_to_heal(system, e));
     return true;
+  }
+
+  HealingWhere parse_healing_where(const std::string &name)
+  {
+    if (name == "all")
+      return HealingWhere::all;
+    if (name == "damaged")
+      return HealingWhere::damaged;
+    if (name == "region")
+      return HealingWhere::region;
+    throw std::invalid_argument("unknown healing place '" + name +
+                                "' (choose all, damaged or region)");
   }
 
   HealingTrigger parse_healing_trigger(const std::string &name)

@@ -18,13 +18,29 @@ namespace fe2dem::dem::protocols
     broken_rate     ///< DamageMonitor::broken_rate() >= at
   };
 
+  /// Which contacts heal. Local healing (all but `all`) needs the scene's local adhesion and
+  /// acts at once; pairs entering the lists later keep the adhesion in force before the event.
+  enum class HealingWhere
+  {
+    all,     ///< every contact, existing and new
+    damaged, ///< pairs broken since the last healing (still listed) or touching on the tensile
+             ///< (adhesive, softening) branch of the normal law
+    region   ///< listed pairs whose midpoint lies in a slab across region_axis
+  };
+
   struct HealingEvent
   {
     HealingTrigger trigger = HealingTrigger::strain;
     double at = 0;
     double kc = 0;   ///< adhesion reached [N/m]
     double ramp = 0; ///< [s] time over which kc rises linearly to its new value; 0: at once
+    HealingWhere where = HealingWhere::all;
+    int region_axis = 2;
+    double region_from = 0, region_to = 1; ///< slab bounds, fractions of the sample's extent
   };
+
+  /// The listed pairs a local event heals (one flag per pair of system.neighbours().pairs).
+  std::vector<std::uint8_t> pairs_to_heal(const System &system, const HealingEvent &e);
 
   /// The state a healing trigger looks at.
   struct LoadingState
@@ -57,4 +73,5 @@ namespace fe2dem::dem::protocols
   };
 
   HealingTrigger parse_healing_trigger(const std::string &name); ///< throws naming the choices
+  HealingWhere parse_healing_where(const std::string &name);     ///< throws naming the choices
 } // namespace fe2dem::dem::protocols

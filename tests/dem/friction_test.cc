@@ -56,7 +56,7 @@ TEST(Slider, RigidRotationOfAStuckPairCreatesNoForce)
   g.dv = omega.cross(d); // v_i - v_j of the rigid motion
   g.w_i = g.w_j = omega;
   Vec3 xi(0, 2e-6, 1e-6);
-  HistoryRef h{nullptr, &xi, nullptr, nullptr};
+  HistoryRef h{nullptr, &xi, nullptr, nullptr, nullptr};
   ContactTally tally;
   const Vec3 xi_before = xi;
   law.evaluate(g, h, 1e-6, tally);
@@ -91,7 +91,7 @@ namespace
     g.w_j.setZero();
     Vec3 xi_r = Vec3::Zero();
     double xi_o = 0;
-    HistoryRef h{nullptr, nullptr, &xi_r, &xi_o};
+    HistoryRef h{nullptr, nullptr, &xi_r, &xi_o, nullptr};
     ContactTally tally;
     ContactResponse r{};
     for (int n = 0; n < 20000; ++n)
