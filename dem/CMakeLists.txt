@@ -19,6 +19,9 @@ add_library(fe2dem_dem
   protocols/sintering.cc
   protocols/stage.cc
   protocols/uniaxial.cc
+  rve/contact_stiffness.cc
+  rve/material_point.cc
+  rve/preparation.cc
   io/curve_writer.cc
   io/hdf5_file.cc
   io/particles_csv.cc

@@ -93,26 +93,55 @@ namespace fe2dem::dem
       double inv_;
       std::unordered_map<long long, std::vector<std::size_t>> cells_;
     };
+    /// The spec's radii, largest first (random sequential addition jams later for big ones).
+    std::vector<double> draw_radii(const PackingSpec &spec, Random &rng)
+    {
+      const RadiusDistribution &r = spec.radii;
+      if (spec.count == 0 || !(r.mean > 0) || r.std < 0 || !(spec.density > 0))
+        throw std::invalid_argument(
+            "packing: count, mean radius and density must be > 0 and the radius std >= 0");
+      std::vector<double> radii(spec.count);
+      for (double &a : radii)
+        do
+          a = r.mean + r.std * rng.normal();
+        while (r.std > 0 && (std::abs(a - r.mean) > r.truncation * r.std || a <= 0));
+      std::sort(radii.begin(), radii.end(), std::greater<>());
+      return radii;
+    }
+
+    double sphere_volume(const std::vector<double> &radii)
+    {
+      double v = 0;
+      for (double a : radii)
+        v += 4.0 / 3.0 * M_PI * a * a * a;
+      return v;
+    }
+
+    Vec3 random_velocity(const PackingSpec &spec, Random &rng)
+    {
+      Vec3 v;
+      for (int d = 0; d < 3; ++d)
+        v[d] = spec.initial_speed * (2 * rng.uniform() - 1);
+      return v;
+    }
+
+    [[noreturn]] void jammed(std::size_t k, const PackingSpec &spec, std::size_t attempts,
+                             double fraction)
+    {
+      std::ostringstream s;
+      s << "packing: could not place sphere " << k + 1 << " of " << spec.count << " after "
+        << attempts << " attempts (solid fraction reached " << fraction
+        << "); random sequential addition jams near 0.35: ask for a looser packing (a "
+           "lower 'Solid fraction' or a larger box) and compress it";
+      throw std::invalid_argument(s.str());
+    }
   } // namespace
 
   Particles generate_random_packing(const PackingSpec &spec, Box &box)
   {
-    const RadiusDistribution &r = spec.radii;
-    if (spec.count == 0 || !(r.mean > 0) || r.std < 0 || !(spec.density > 0))
-      throw std::invalid_argument(
-          "packing: count, mean radius and density must be > 0 and the radius std >= 0");
     Random rng(spec.seed);
-    std::vector<double> radii(spec.count);
-    for (double &a : radii)
-      do
-        a = r.mean + r.std * rng.normal();
-      while (r.std > 0 && (std::abs(a - r.mean) > r.truncation * r.std || a <= 0));
-    // Large spheres first: random sequential addition jams later for big ones.
-    std::sort(radii.begin(), radii.end(), std::greater<>());
-
-    double particle_volume = 0;
-    for (double a : radii)
-      particle_volume += 4.0 / 3.0 * M_PI * a * a * a;
+    const std::vector<double> radii = draw_radii(spec, rng);
+    const double particle_volume = sphere_volume(radii);
     if (spec.solid_fraction > 0)
     {
       const Vec3 centre = 0.5 * (box.lower + box.upper);
@@ -136,23 +165,55 @@ namespace fe2dem::dem
       do
       {
         if (++attempt > max_attempts)
-        {
-          std::ostringstream s;
-          s << "packing: could not place sphere " << k + 1 << " of " << spec.count << " after "
-            << max_attempts << " attempts (solid fraction reached "
-            << P.total_volume() / size.prod()
-            << "); random sequential addition jams near 0.35: ask for a looser packing (a "
-               "lower 'Solid fraction' or a larger box) and compress it with the walls";
-          throw std::invalid_argument(s.str());
-        }
+          jammed(k, spec, max_attempts, P.total_volume() / size.prod());
         for (int d = 0; d < 3; ++d)
           x[d] = box.lower[d] + a + (size[d] - 2 * a) * rng.uniform();
       } while (grid.overlaps(P, x, a));
-      Vec3 v;
-      for (int d = 0; d < 3; ++d)
-        v[d] = spec.initial_speed * (2 * rng.uniform() - 1);
       grid.insert(x, P.size());
-      P.add(x, a, spec.density, v);
+      P.add(x, a, spec.density, random_velocity(spec, rng));
+    }
+    return P;
+  }
+
+  Particles generate_periodic_packing(const PackingSpec &spec, PeriodicCell &cell)
+  {
+    if (!(spec.solid_fraction > 0 && spec.solid_fraction < 1))
+      throw std::invalid_argument("periodic packing: the solid fraction must be in (0, 1)");
+    Random rng(spec.seed);
+    const std::vector<double> radii = draw_radii(spec, rng);
+    const double edge = std::cbrt(sphere_volume(radii) / spec.solid_fraction);
+    if (!(edge > 2 * radii.front()))
+      throw std::invalid_argument("periodic packing: the cell is smaller than the largest sphere "
+                                  "(use more spheres or a lower solid fraction)");
+    cell = PeriodicCell::box(Vec3::Constant(edge));
+
+    // Minimum-image overlap test against every placed sphere: O(N^2), ample for RVE sizes
+    // (a few thousand spheres at a loose fraction need few attempts each).
+    Particles P;
+    const std::size_t max_attempts = 20000;
+    for (std::size_t k = 0; k < radii.size(); ++k)
+    {
+      const double a = radii[k];
+      std::size_t attempt = 0;
+      Vec3 x;
+      bool overlaps;
+      do
+      {
+        if (++attempt > max_attempts)
+          jammed(k, spec, max_attempts, P.total_volume() / cell.volume());
+        for (int d = 0; d < 3; ++d)
+          x[d] = edge * rng.uniform();
+        overlaps = false;
+        for (std::size_t p = 0; p < P.size() && !overlaps; ++p)
+        {
+          Vec3 d = x - P.position[p];
+          for (int c = 0; c < 3; ++c)
+            d[c] -= edge * std::round(d[c] / edge);
+          const double s = a + P.radius[p];
+          overlaps = d.squaredNorm() < s * s;
+        }
+      } while (overlaps);
+      P.add(x, a, spec.density, random_velocity(spec, rng));
     }
     return P;
   }

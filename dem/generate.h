@@ -1,7 +1,9 @@
 #pragma once
 // Loose random packings: poly-disperse spheres placed one by one at random without overlap
-// (random sequential addition) inside a box, optionally resized to a target solid fraction.
+// (random sequential addition) inside a box, optionally resized to a target solid fraction, or
+// inside a periodic cube.
 #include "particles.h"
+#include "periodic_cell.h"
 #include "walls.h"
 
 #include <cstdint>
@@ -27,6 +29,10 @@ namespace fe2dem::dem
   /// Fills the box (resized first when a solid fraction is asked); throws when the spheres do not
   /// fit after many attempts, naming the fraction reached.
   Particles generate_random_packing(const PackingSpec &spec, Box &box);
+
+  /// Fills a periodic cube sized for spec.solid_fraction (required); overlaps are tested with
+  /// minimum images. Sets `cell` (no control: the caller chooses one).
+  Particles generate_periodic_packing(const PackingSpec &spec, PeriodicCell &cell);
 
   /// Gives each particle a material drawn at random with the given fractions (relative weights,
   /// one per density) and that material's density.

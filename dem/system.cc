@@ -402,6 +402,8 @@ namespace fe2dem::dem
     bool same = true;
     auto take_effects = [&](ContactHistory &h, const ContactHistory &own)
     {
+      if (std::isnan(h.new_kc)) // a file that did not record it (format 1): the scene's
+        h.new_kc = own.new_kc;
       if (adapt_effects && !h.same_entries(own.effects))
         h.adapt_to(own.effects);
       same = same && h.same_entries(own.effects);

@@ -2,6 +2,7 @@
 
 #include <hdf5.h>
 
+#include <atomic>
 #include <stdexcept>
 
 namespace fe2dem::dem::io
@@ -18,6 +19,13 @@ namespace fe2dem::dem::io
       Silence() { H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr); }
     };
     const Silence silence;
+
+    /// HDF5 identifies open files by name, also in memory: each memory file gets its own.
+    std::string memory_name()
+    {
+      static std::atomic<unsigned long> count{0};
+      return "fe2dem_memory_image_" + std::to_string(count++);
+    }
 
     template <class T>
     void write_dataset(hid_t file, const std::string &path, const std::string &name,
@@ -65,6 +73,53 @@ namespace fe2dem::dem::io
     if (id_ < 0)
       fail(path, mode == Mode::read ? "cannot be opened (missing, or not an HDF5 file)"
                                     : "cannot be created (does the directory exist?)");
+  }
+
+  Hdf5File Hdf5File::in_memory()
+  {
+    Hdf5File f;
+    f.path_ = "<memory buffer>";
+    const hid_t fapl = H5Pcreate(H5P_FILE_ACCESS);
+    // no backing store: the file never touches the disk
+    H5Pset_fapl_core(fapl, 1 << 16, 0);
+    f.id_ = H5Fcreate(memory_name().c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, fapl);
+    H5Pclose(fapl);
+    if (f.id_ < 0)
+      fail(f.path_, "cannot be created in memory");
+    return f;
+  }
+
+  Hdf5File::Hdf5File(const std::vector<char> &image)
+      : path_("<memory buffer>")
+  {
+    const hid_t fapl = H5Pcreate(H5P_FILE_ACCESS);
+    H5Pset_fapl_core(fapl, 1 << 16, 0);
+    // HDF5 copies the bytes (no callbacks), so `image` may go away after opening
+    const herr_t ok =
+        image.empty() ? -1 : H5Pset_file_image(fapl, (void *)image.data(), image.size());
+    if (ok >= 0)
+      id_ = H5Fopen(memory_name().c_str(), H5F_ACC_RDONLY, fapl);
+    H5Pclose(fapl);
+    if (id_ < 0)
+      fail(path_, "is not an HDF5 file image (" + std::to_string(image.size()) +
+                      " bytes: empty, truncated or foreign data)");
+  }
+
+  Hdf5File::Hdf5File(Hdf5File &&other) noexcept
+      : path_(std::move(other.path_))
+      , id_(other.id_)
+  {
+    other.id_ = -1;
+  }
+
+  std::vector<char> Hdf5File::image() const
+  {
+    const hid_t id = hid_t(id_);
+    const ssize_t n = H5Fflush(id, H5F_SCOPE_LOCAL) < 0 ? -1 : H5Fget_file_image(id, nullptr, 0);
+    std::vector<char> bytes(n > 0 ? std::size_t(n) : 0);
+    if (n <= 0 || H5Fget_file_image(id, bytes.data(), bytes.size()) != n)
+      fail(path_, "cannot make its file image");
+    return bytes;
   }
 
   Hdf5File::~Hdf5File()

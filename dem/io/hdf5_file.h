@@ -1,7 +1,8 @@
 #pragma once
 // A minimal RAII layer over the HDF5 C API: one file, named datasets of doubles or unsigned
 // integers (flat, with a row width) and scalar attributes. Errors throw with the file and the
-// object named, instead of HDF5 printing its stack.
+// object named, instead of HDF5 printing its stack. A file may also live in memory (HDF5's core
+// driver), so that a byte buffer (e.g. an MPI message) carries exactly the file format.
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -17,6 +18,10 @@ namespace fe2dem::dem::io
       create
     };
     Hdf5File(const std::string &path, Mode mode);
+    /// A new, empty file in memory; image() returns its bytes.
+    static Hdf5File in_memory();
+    /// Opens (read only) a file image made by image(); throws if the bytes are not an HDF5 file.
+    explicit Hdf5File(const std::vector<char> &image);
     ~Hdf5File();
     Hdf5File(const Hdf5File &) = delete;
     Hdf5File &operator=(const Hdf5File &) = delete;
@@ -36,9 +41,15 @@ namespace fe2dem::dem::io
     void write_attribute(const std::string &name, const std::string &value);
     std::string read_string_attribute(const std::string &name) const;
 
+    /// The file's bytes as they would be on disk (flushes first).
+    std::vector<char> image() const;
+
     const std::string &path() const { return path_; }
 
+    Hdf5File(Hdf5File &&other) noexcept;
+
   private:
+    Hdf5File() = default;
     std::string path_;
     long long id_ = -1;
   };

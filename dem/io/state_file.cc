@@ -3,6 +3,7 @@
 #include "atomic_write.h"
 #include "hdf5_file.h"
 
+#include <limits>
 #include <stdexcept>
 
 namespace fe2dem::dem::io
@@ -10,7 +11,9 @@ namespace fe2dem::dem::io
   namespace
   {
     const char *const kFormat = "fe2dem DEM state";
-    constexpr double kVersion = 2; // 2: periodic cells, the last contact moment, local adhesion
+    // 2: periodic cells, the last contact moment, local adhesion. Version 1 files (walled scenes,
+    // one adhesion) are still read: what they lack has a value that continues them exactly.
+    constexpr double kVersion = 2;
 
     std::vector<double> flatten(const std::vector<Vec3> &v)
     {
@@ -103,10 +106,9 @@ namespace fe2dem::dem::io
     {
       f.create_group(g);
       f.write(g + "/touching", std::vector<std::uint64_t>(h.touching.begin(), h.touching.end()));
-      f.write(g + "/effects",
-              std::vector<std::uint64_t>{h.effects.plastic, h.effects.viscous, h.effects.sliding,
-                                         h.effects.rolling, h.effects.torsion,
-                                         h.effects.local_adhesion});
+      f.write(g + "/effects", std::vector<std::uint64_t>{
+                                  h.effects.plastic, h.effects.viscous, h.effects.sliding,
+                                  h.effects.rolling, h.effects.torsion, h.effects.local_adhesion});
       f.write(g + "/kc", h.kc);
       f.write(g + "/broken", std::vector<std::uint64_t>(h.broken.begin(), h.broken.end()));
       f.write(g + "/new_kc", std::vector<double>{h.new_kc});
@@ -116,13 +118,14 @@ namespace fe2dem::dem::io
       f.write(g + "/xi_o", h.xi_o);
     }
 
-    ContactHistory read_history(const Hdf5File &f, const std::string &g, std::size_t n)
+    ContactHistory read_history(const Hdf5File &f, const std::string &g, std::size_t n,
+                                double version)
     {
       ContactHistory h;
       const auto e = f.read_uints(g + "/effects");
-      if (e.size() != 6)
+      if (e.size() != (version == 1 ? 5u : 6u))
         throw std::runtime_error("state file '" + f.path() + "': bad '" + g + "/effects'");
-      h.effects = {e[0] != 0, e[1] != 0, e[2] != 0, e[3] != 0, e[4] != 0, e[5] != 0};
+      h.effects = {e[0] != 0, e[1] != 0, e[2] != 0, e[3] != 0, e[4] != 0, version > 1 && e[5] != 0};
       const auto touching = f.read_uints(g + "/touching");
       if (touching.size() != n)
         throw std::runtime_error("state file '" + f.path() + "': '" + g +
@@ -136,6 +139,11 @@ namespace fe2dem::dem::io
           unflatten(f.read_doubles(g + "/xi_r"), h.effects.rolling ? n : 0, g + "/xi_r", f.path());
       h.xi_o =
           checked(f.read_doubles(g + "/xi_o"), h.effects.torsion ? n : 0, g + "/xi_o", f.path());
+      if (version == 1)
+      {
+        h.new_kc = std::numeric_limits<double>::quiet_NaN(); // unknown: the scene's (restore)
+        return h;
+      }
       const std::size_t n_local = h.effects.local_adhesion ? n : 0;
       h.kc = checked(f.read_doubles(g + "/kc"), n_local, g + "/kc", f.path());
       const auto broken = f.read_uints(g + "/broken");
@@ -257,7 +265,8 @@ namespace fe2dem::dem::io
     const std::string &path = f.path();
     if (!f.exists("particles") || f.read_string_attribute("format") != kFormat)
       throw std::runtime_error("'" + path + "' is not a fe2dem DEM state file");
-    if (f.read_attribute("version") != kVersion)
+    const double version = f.read_attribute("version");
+    if (version != kVersion && version != 1)
       throw std::runtime_error("state file '" + path + "' has an unsupported format version");
     SystemState s;
     s.time = f.read_attribute("time");
@@ -302,19 +311,21 @@ namespace fe2dem::dem::io
       s.velocity_gradient =
           mat3(f.read_doubles("cell/velocity_gradient"), "cell/velocity_gradient", path);
     }
-    s.contact_moment = mat3(f.read_doubles("contact_moment"), "contact_moment", path);
+    if (version > 1)
+      s.contact_moment = mat3(f.read_doubles("contact_moment"), "contact_moment", path);
 
     NeighbourList &nl = s.neighbours;
     const double skin = checked(f.read_doubles("neighbours/skin"), 1, "neighbours/skin", path)[0];
     const auto pair_i = f.read_uints("neighbours/pair_i");
-    ContactHistory pair_history = read_history(f, "neighbours/pair_history", pair_i.size());
+    ContactHistory pair_history =
+        read_history(f, "neighbours/pair_history", pair_i.size(), version);
     std::vector<WallList> walls(n_walls);
     std::vector<Effects> wall_effects;
     for (std::size_t w = 0; w < n_walls; ++w)
     {
       const std::string g = "neighbours/wall" + std::to_string(w);
       walls[w].particle = narrow(f.read_uints(g + "/particle"));
-      walls[w].history = read_history(f, g + "/history", walls[w].particle.size());
+      walls[w].history = read_history(f, g + "/history", walls[w].particle.size(), version);
       wall_effects.push_back(walls[w].history.effects);
     }
     nl.init(skin, pair_history.effects, wall_effects);

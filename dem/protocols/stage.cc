@@ -1,5 +1,6 @@
 #include "stage.h"
 
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 
@@ -30,6 +31,30 @@ namespace fe2dem::dem::protocols
           ok = false;
         }
       }
+    if (system.periodic() && system.cell().control.any_stress_control())
+    {
+      // off-diagonal targets are often zero: the error is measured against the largest target
+      const CellControl &control = system.cell().control;
+      const Mat3 stress = system.stress();
+      double scale = 0;
+      for (int i = 0; i < 3; ++i)
+        for (int j = 0; j < 3; ++j)
+          if (control.stress_controlled(i, j))
+            scale = std::max(scale, std::abs(control.target_stress(i, j)));
+      for (int i = 0; i < 3; ++i)
+        for (int j = i; j < 3; ++j)
+        {
+          const double have = 0.5 * (stress(i, j) + stress(j, i));
+          if (control.stress_controlled(i, j) &&
+              !(std::abs(have - control.target_stress(i, j)) <= c.stress_tolerance * scale))
+          {
+            if (ok)
+              s << "cell stress (" << i << "," << j << ") is " << have << " Pa, target "
+                << control.target_stress(i, j);
+            ok = false;
+          }
+        }
+    }
     if (why)
       *why = s.str();
     return ok;

@@ -12,7 +12,9 @@ namespace fe2dem::dem::protocols
 {
   /// A packing is static when its kinetic energy (translation + rotation) is negligible against
   /// the elastic energy it stores: (K + R) < energy_ratio * (stored normal + spring energy), and
-  /// every stress-controlled wall carries its target stress within stress_tolerance (relative).
+  /// every stress-controlled wall carries its target stress within stress_tolerance (relative),
+  /// as does every stress-controlled component of a periodic cell (relative to the largest
+  /// controlled target, since off-diagonal targets are often zero).
   /// Checked every check_interval steps; a stage gives up after max_steps (not converged).
   struct StaticCriterion
   {

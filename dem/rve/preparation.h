@@ -1,0 +1,40 @@
+#pragma once
+// The study's sample preparation (paper.md) in a periodic cell instead of six walls: a loose gas
+// (generate_periodic_packing) is pressure-sintered -- all three normal stresses held at p_s by
+// the cell servo, no shear of the cell -- until static, then relaxed: the adhesion becomes kc and
+// the pressure is lowered (ramped) to p_r, until static again. The relaxed state is the sample
+// that every material point starts from.
+#include "../protocols/stage.h"
+#include "../system.h"
+
+namespace fe2dem::dem::rve
+{
+  struct PreparationSettings
+  {
+    /// Isotropic compression at this prescribed strain rate [1/s, > 0] until the pressure first
+    /// reaches p_s (0: the servo alone from the start). A loose gas carries no stress, so the
+    /// servo would compress it at its cap; a prescribed rate chooses the speed explicitly.
+    double precompression_rate = 0;
+    double sintering_pressure = 0; ///< p_s [Pa], compression positive
+    double sintering_kc = 0;       ///< particle adhesion while sintering [N/m]
+    double relaxed_pressure = 0;   ///< p_r [Pa], > 0
+    double relaxed_kc = 0;         ///< particle adhesion of the relaxed sample [N/m]
+    double ramp_time = 0;          ///< [s] p_s -> p_r linearly; 0: at once
+    protocols::StaticCriterion until;
+  };
+
+  struct PreparationOutcome
+  {
+    protocols::StageOutcome precompression, sinter, relax;
+    SystemState sintered, relaxed;
+  };
+
+  /// Puts all three normal stresses of the cell under stress control at `pressure`
+  /// (compression positive), the shears under strain control at L = 0.
+  void servo_isotropic(System &system, double pressure);
+
+  /// Prepares the periodic `system` in place (it ends relaxed, with adhesion relaxed_kc).
+  /// Throws std::invalid_argument for a walled system or bad settings.
+  PreparationOutcome prepare_periodic_sample(System &system, const PreparationSettings &settings,
+                                             protocols::Recorder *recorder = nullptr);
+} // namespace fe2dem::dem::rve
