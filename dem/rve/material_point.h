@@ -74,15 +74,19 @@ namespace fe2dem::dem::rve
   };
 
   /// Internal variables a macro model can show, of the trial state (or the committed one after
-  /// commit/rollback).
+  /// commit/rollback). Measured by a force evaluation of that state (on a copy: the point's state
+  /// stays bit-exact); the springs of sliding contacts then see the end-of-step velocities, so the
+  /// energies differ from the last step's own tally by some 1e-8 (relative).
   struct InternalVariables
   {
     double coordination = 0; ///< contacts per particle
     double solid_fraction = 0;
-    double contacts = 0;          ///< touching particle pairs
-    double broken_fraction = 0;   ///< contacts broken since the preparation / contacts then
-    double stored_energy = 0;     ///< elastic energy density [J/m^3]
-    double dissipated_energy = 0; ///< plastic + friction + viscous + background density [J/m^3]
+    double contacts = 0;        ///< touching particle pairs
+    double broken_fraction = 0; ///< contacts broken since the preparation / contacts then
+    double stored_energy = 0;   ///< elastic energy density [J/m^3]
+    /// Plastic + friction + viscous + background, since the prepared sample [J/m^3]; NaN
+    /// unless the scene tracks energy.
+    double dissipated_energy = 0;
     /// Damage: 1 - (current contact-network stiffness / the prepared sample's), trace norm.
     double damage = 0;
     double kc = 0; ///< the particle adhesion in force [N/m]

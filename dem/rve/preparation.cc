@@ -8,11 +8,13 @@
 
 namespace fe2dem::dem::rve
 {
-  void servo_isotropic(System &system, double pressure)
+  void servo_isotropic(System &system, double pressure, bool shear)
   {
     CellControl &c = system.cell().control;
     c.velocity_gradient.setZero();
     c.stress_controlled = Eigen::Matrix<bool, 3, 3>::Identity();
+    if (shear)
+      c.stress_controlled.setConstant(true);
     c.target_stress = pressure * Mat3::Identity();
   }
 
@@ -53,7 +55,7 @@ namespace fe2dem::dem::rve
       out.precompression =
           precompress(system, s.precompression_rate, s.sintering_pressure, s.until.max_steps);
 
-    servo_isotropic(system, s.sintering_pressure);
+    servo_isotropic(system, s.sintering_pressure, false);
     out.sinter =
         protocols::run_until_static(system, s.until, {"sinter", NAN, s.sintering_kc}, 0, recorder);
     out.sintered = system.state();
@@ -64,12 +66,12 @@ namespace fe2dem::dem::rve
     {
       const double f = std::min(1.0, (system.time() + dt - t0) / s.ramp_time);
       servo_isotropic(system,
-                      s.sintering_pressure + f * (s.relaxed_pressure - s.sintering_pressure));
+                      s.sintering_pressure + f * (s.relaxed_pressure - s.sintering_pressure), true);
       system.step(false);
       ++out.relax.steps;
     }
     const std::uint64_t ramp_steps = out.relax.steps;
-    servo_isotropic(system, s.relaxed_pressure);
+    servo_isotropic(system, s.relaxed_pressure, true);
     out.relax =
         protocols::run_until_static(system, s.until, {"relax", NAN, s.relaxed_kc}, 0, recorder);
     out.relax.steps += ramp_steps;

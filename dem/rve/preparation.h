@@ -2,8 +2,10 @@
 // The study's sample preparation (paper.md) in a periodic cell instead of six walls: a loose gas
 // (generate_periodic_packing) is pressure-sintered -- all three normal stresses held at p_s by
 // the cell servo, no shear of the cell -- until static, then relaxed: the adhesion becomes kc and
-// the pressure is lowered (ramped) to p_r, until static again. The relaxed state is the sample
-// that every material point starts from.
+// the pressure is lowered (ramped) to p_r, until static again. While relaxing, the shear
+// stresses are held at zero too (the cell may shear): the paper's nearly frictionless walls
+// carry no shear, and a cell of fixed shape would lock in a residual shear stress larger than
+// p_r. The relaxed state is the sample that every material point starts from.
 #include "../protocols/stage.h"
 #include "../system.h"
 
@@ -29,9 +31,9 @@ namespace fe2dem::dem::rve
     SystemState sintered, relaxed;
   };
 
-  /// Puts all three normal stresses of the cell under stress control at `pressure`
-  /// (compression positive), the shears under strain control at L = 0.
-  void servo_isotropic(System &system, double pressure);
+  /// Puts the three normal stresses of the cell under stress control at `pressure` (compression
+  /// positive), and the shears under stress control at zero (`shear`) or strain control at L = 0.
+  void servo_isotropic(System &system, double pressure, bool shear);
 
   /// Prepares the periodic `system` in place (it ends relaxed, with adhesion relaxed_kc).
   /// Throws std::invalid_argument for a walled system or bad settings.
