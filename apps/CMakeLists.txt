@@ -1,6 +1,7 @@
 # The fe2dem command. The only place that knows .prm names: each subcommand file declares its
 # parameters and turns them into the config structs of the library it drives.
-set(_app_sources fe2dem.cc rve.cc prm_dem.cc prm_protocol.cc macro.cc)
+set(_app_sources fe2dem.cc rve.cc prm_dem.cc prm_protocol.cc macro.cc
+  curves.cc prm_curves.cc curve_path.cc curves_output.cc)
 foreach(_s ${_app_sources})
   if(NOT EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${_s})
     message(STATUS "apps/${_s} not written yet: the fe2dem command is not built")

@@ -19,6 +19,8 @@ namespace
   const Subcommand subcommands[] = {
       {"rve", fe2dem::apps::rve_main, "run a DEM scene (standalone RVE) from a .prm file"},
       {"macro", fe2dem::apps::macro_main, "run a deal.II macro-scale solid mechanics job"},
+      {"curves", fe2dem::apps::curves_main,
+       "homogenised stress-strain curves of periodic samples along strain paths"},
   };
 
   void print_usage(std::ostream &out)

@@ -75,14 +75,64 @@ namespace fe2dem::apps
     return p;
   }
 
-  void declare_rve_parameters(ParameterHandler &prm)
+  void declare_radius_parameters(ParameterHandler &prm)
   {
-    prm.enter_subsection("Simulation");
+    prm.declare_entry("Mean radius", "5e-6", Double(0), "Mean of the Gaussian radii [m].");
+    prm.declare_entry("Radius standard deviation", "0.1", Double(0),
+                      "Standard deviation of the radii, relative to the mean.");
+    prm.declare_entry("Radius truncation", "2", Double(0),
+                      "Radii beyond mean +- this many standard deviations are redrawn.");
+  }
+
+  dem::RadiusDistribution parse_radius_parameters(ParameterHandler &prm)
+  {
+    dem::RadiusDistribution r;
+    r.mean = prm.get_double("Mean radius");
+    r.std = prm.get_double("Radius standard deviation") * r.mean;
+    r.truncation = prm.get_double("Radius truncation");
+    return r;
+  }
+
+  void declare_step_parameters(ParameterHandler &prm)
+  {
     prm.declare_entry("Time step", "0", Double(0),
                       "Time step [s]. 0: Time step fraction times the shortest contact time tc. "
                       "Above tc/10 the run is refused, above tc/50 it warns.");
     prm.declare_entry("Time step fraction", "0.02", Double(0, 0.1),
                       "Time step as a fraction of tc, used when Time step = 0.");
+    prm.declare_entry("Neighbour skin", "0.2", Double(0.001),
+                      "Verlet-list skin in units of the smallest radius (speed knob, no effect "
+                      "on results).");
+    prm.declare_entry("Track energy", "true", Bool(),
+                      "Keep the energy ledger (dissipation per mechanism, balance residual); "
+                      "costs a measured force evaluation every step.");
+    prm.declare_entry("Background damping", "0", Double(0),
+                      "gamma_b [kg/s]: force -gamma_b v on every particle.");
+    prm.declare_entry("Background rotational damping", "0", Double(0),
+                      "gamma_br [kg/s]: torque -gamma_br a^2 w on every particle.");
+    prm.declare_entry("Progress", "true", Bool(),
+                      "Print a progress line (steps/s, ETA) on stderr for long runs.");
+  }
+
+  bool parse_step_parameters(ParameterHandler &prm, dem::SimulationSettings &settings,
+                             double &time_step_fraction, double &skin_in_radii)
+  {
+    settings.time_step = prm.get_double("Time step");
+    time_step_fraction = prm.get_double("Time step fraction");
+    skin_in_radii = prm.get_double("Neighbour skin");
+    settings.track_energy = prm.get_bool("Track energy");
+    settings.background_damping = prm.get_double("Background damping");
+    settings.background_spin_damping = prm.get_double("Background rotational damping");
+    if (settings.time_step == 0 && time_step_fraction == 0)
+      throw std::invalid_argument(
+          "Simulation/Time step and Simulation/Time step fraction are both 0: set one of them");
+    return prm.get_bool("Progress");
+  }
+
+  void declare_rve_parameters(ParameterHandler &prm)
+  {
+    prm.enter_subsection("Simulation");
+    declare_step_parameters(prm);
     prm.declare_entry("Number of steps", "1000", Integer(0), "Steps to run (if End time = 0).");
     prm.declare_entry("End time", "0", Double(0),
                       "Simulated time [s] to reach; > 0 overrides Number of steps.");
@@ -90,25 +140,13 @@ namespace fe2dem::apps
                       "Steps between rows of curve.csv (0: first and last only).");
     prm.declare_entry("Snapshot interval", "0", Integer(0),
                       "Steps between VTU particle snapshots for ParaView (0: none).");
-    prm.declare_entry("Neighbour skin", "0.2", Double(0.001),
-                      "Verlet-list skin in units of the smallest radius (speed knob, no effect "
-                      "on results).");
-    prm.declare_entry("Track energy", "true", Bool(),
-                      "Keep the energy ledger (dissipation per mechanism, balance residual); "
-                      "costs a measured force evaluation every step.");
     prm.declare_entry("Gravity", "0, 0, 0", List(Double(), 3, 3), "Gravity vector [m/s^2].");
-    prm.declare_entry("Background damping", "0", Double(0),
-                      "gamma_b [kg/s]: force -gamma_b v on every particle.");
-    prm.declare_entry("Background rotational damping", "0", Double(0),
-                      "gamma_br [kg/s]: torque -gamma_br a^2 w on every particle.");
     prm.declare_entry("Allow initial overlaps", "false", Bool(),
                       "Accept particles that overlap at the start (e.g. a dense packing from a "
                       "file); otherwise overlaps are an input error.");
     prm.declare_entry("Restart file", "", Anything(),
                       "HDF5 state (state_final.h5 of an earlier run of this scene) to continue "
                       "from exactly; empty: start from the particles below.");
-    prm.declare_entry("Progress", "true", Bool(),
-                      "Print a progress line (steps/s, ETA) on stderr for long runs.");
     prm.leave_subsection();
 
     prm.enter_subsection("Particles");
@@ -122,11 +160,7 @@ namespace fe2dem::apps
                       "generated particles draw theirs with Generate/Material fractions.");
     prm.enter_subsection("Generate");
     prm.declare_entry("Count", "200", Integer(1), "Number of spheres.");
-    prm.declare_entry("Mean radius", "5e-6", Double(0), "Mean of the Gaussian radii [m].");
-    prm.declare_entry("Radius standard deviation", "0.1", Double(0),
-                      "Standard deviation of the radii, relative to the mean.");
-    prm.declare_entry("Radius truncation", "2", Double(0),
-                      "Radii beyond mean +- this many standard deviations are redrawn.");
+    declare_radius_parameters(prm);
     prm.declare_entry("Seed", "1", Integer(0), "Random seed.");
     prm.declare_entry("Solid fraction", "0.3", Double(0, 0.4),
                       "Target solid fraction: the box is scaled about its centre to reach it "
@@ -185,23 +219,14 @@ namespace fe2dem::apps
   {
     RveScene s;
     prm.enter_subsection("Simulation");
-    s.settings.time_step = prm.get_double("Time step");
-    s.time_step_fraction = prm.get_double("Time step fraction");
+    s.plan.progress = parse_step_parameters(prm, s.settings, s.time_step_fraction, s.skin_in_radii);
     s.steps = prm.get_integer("Number of steps");
     s.end_time = prm.get_double("End time");
     s.plan.output_interval = prm.get_integer("Output interval");
     s.plan.snapshot_interval = prm.get_integer("Snapshot interval");
-    s.skin_in_radii = prm.get_double("Neighbour skin");
-    s.settings.track_energy = prm.get_bool("Track energy");
     s.settings.gravity = parse_vector(prm.get("Gravity"));
-    s.settings.background_damping = prm.get_double("Background damping");
-    s.settings.background_spin_damping = prm.get_double("Background rotational damping");
     s.allow_overlaps = prm.get_bool("Allow initial overlaps");
     s.restart_file = prm.get("Restart file");
-    s.plan.progress = prm.get_bool("Progress");
-    if (s.settings.time_step == 0 && s.time_step_fraction == 0)
-      throw std::invalid_argument(
-          "Simulation/Time step and Simulation/Time step fraction are both 0: set one of them");
     prm.leave_subsection();
 
     prm.enter_subsection("Particles");
@@ -213,9 +238,7 @@ namespace fe2dem::apps
       throw std::invalid_argument("Particles/Source = file needs Particles/File");
     prm.enter_subsection("Generate");
     s.packing.count = prm.get_integer("Count");
-    s.packing.radii.mean = prm.get_double("Mean radius");
-    s.packing.radii.std = prm.get_double("Radius standard deviation") * s.packing.radii.mean;
-    s.packing.radii.truncation = prm.get_double("Radius truncation");
+    s.packing.radii = parse_radius_parameters(prm);
     s.packing.seed = prm.get_integer("Seed");
     s.packing.solid_fraction = prm.get_double("Solid fraction");
     s.packing.initial_speed = prm.get_double("Initial speed");
@@ -279,7 +302,7 @@ namespace fe2dem::apps
   }
 
   void read_parameters(ParameterHandler &prm, const std::string &file,
-                       const std::vector<std::string> &overrides)
+                       const std::vector<std::string> &overrides, bool skip_undefined)
   {
     if (!file.empty())
     {
@@ -292,7 +315,7 @@ namespace fe2dem::apps
       try
       {
         std::filesystem::current_path(folder);
-        prm.parse_input(in, file);
+        prm.parse_input(in, file, "", skip_undefined);
         std::filesystem::current_path(cwd);
       }
       catch (const dealii::ExceptionBase &e)
@@ -327,7 +350,8 @@ namespace fe2dem::apps
       {
         std::ostringstream s;
         e.print_info(s);
-        throw std::invalid_argument("--set '" + o + "': " + s.str());
+        if (!skip_undefined)
+          throw std::invalid_argument("--set '" + o + "': " + s.str());
       }
       for (; depth > 0; --depth)
         prm.leave_subsection();

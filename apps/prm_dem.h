@@ -37,12 +37,26 @@ namespace fe2dem::apps
   void declare_rve_parameters(dealii::ParameterHandler &prm);
   RveScene parse_rve_parameters(dealii::ParameterHandler &prm);
 
+  /// Mean radius, Radius standard deviation (relative), Radius truncation: Gaussian radii.
+  void declare_radius_parameters(dealii::ParameterHandler &prm);
+  dem::RadiusDistribution parse_radius_parameters(dealii::ParameterHandler &prm);
+
+  /// Time step (or its fraction of tc), neighbour skin, energy tracking, background damping and
+  /// the progress line, in the current subsection: what every DEM run is stepped with.
+  void declare_step_parameters(dealii::ParameterHandler &prm);
+  /// Fills those fields of `settings` (time_step 0: use time_step_fraction of tc; the skin is in
+  /// smallest radii) and returns whether to show progress.
+  bool parse_step_parameters(dealii::ParameterHandler &prm, dem::SimulationSettings &settings,
+                             double &time_step_fraction, double &skin_in_radii);
+
   /// Declares k1, k2, kc, phi_f, gamma and the three sliders in the current subsection.
   void declare_contact_parameters(dealii::ParameterHandler &prm);
   dem::ContactParameters parse_contact_parameters(dealii::ParameterHandler &prm);
 
   /// Reads `file` (if not empty) and then applies each "Section/Sub/Name=value" override;
   /// errors name the parameter and the file.
+  /// With `skip_undefined`, sections and entries that are not declared (and overrides naming
+  /// them) are skipped: a first pass that reads the names of sections declared later.
   void read_parameters(dealii::ParameterHandler &prm, const std::string &file,
-                       const std::vector<std::string> &overrides);
+                       const std::vector<std::string> &overrides, bool skip_undefined = false);
 } // namespace fe2dem::apps

@@ -23,6 +23,10 @@ namespace fe2dem::apps
   };
 
   void declare_protocol_parameters(dealii::ParameterHandler &prm);
+  /// Energy ratio, Stress tolerance, Check interval, Maximum steps (when a stage is static), in
+  /// the current subsection; shared by every stage that runs until static.
+  void declare_static_criterion(dealii::ParameterHandler &prm);
+  dem::protocols::StaticCriterion parse_static_criterion(dealii::ParameterHandler &prm);
   ProtocolScene parse_protocol_parameters(dealii::ParameterHandler &prm);
 
   /// Runs the stages on `system` (prepared and possibly restored by the caller) and writes to

@@ -6,4 +6,5 @@ namespace fe2dem::apps
 {
   int rve_main(int argc, char **argv);
   int macro_main(int argc, char **argv);
+  int curves_main(int argc, char **argv);
 } // namespace fe2dem::apps

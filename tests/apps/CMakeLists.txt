@@ -57,3 +57,45 @@ add_test(NAME cli.rve.protocol.error.lateral_stress
 add_test(NAME cli.rve.protocol.error.missing_prepared_sample
          COMMAND ${ERR} "no_such_sample.h5" ${FE2DEM} rve ${PAPER}/uniaxial.prm
                  --set "Simulation/Restart file=no_such_sample.h5")
+
+# Homogenised curves (examples/curves): a tiny run of every path kind on two seeds, its output
+# layout, the sample cache, 1 and 2 MPI ranks giving the same numbers, bad input.
+set(CURVES ${PROJECT_SOURCE_DIR}/examples/curves/paths.prm)
+set(CURVES_TINY --set "Sample/Particle counts=120" --set "Simulation/Progress=false")
+set(CURVES_OUT ${CMAKE_CURRENT_BINARY_DIR}/curves)
+add_test(NAME cli.curves.print_parameters COMMAND ${FE2DEM} curves --print-parameters)
+set_tests_properties(cli.curves.print_parameters PROPERTIES
+  PASS_REGULAR_EXPRESSION "subsection Path compression.*Healing strains.*subsection Sample")
+add_test(NAME cli.curves.print_parameters_of_a_file COMMAND ${FE2DEM} curves ${CURVES} --print-parameters)
+set_tests_properties(cli.curves.print_parameters_of_a_file PROPERTIES
+  PASS_REGULAR_EXPRESSION "subsection Path cyclic.*subsection Path isotropic.*subsection Path shear")
+# the runs prepare their samples afresh (Cache = false), the second one shared by two ranks
+add_test(NAME cli.curves.run_one_rank
+         COMMAND ${FE2DEM} curves ${CURVES} ${CURVES_TINY} --set "Sample/Cache=false"
+                 --output ${CURVES_OUT}/one)
+set_tests_properties(cli.curves.run_one_rank PROPERTIES FIXTURES_SETUP curves_one)
+fe2dem_add_mpi_test(cli.curves.run_two_ranks 2
+                    ${FE2DEM} curves ${CURVES} ${CURVES_TINY} --set "Sample/Cache=false"
+                    --output ${CURVES_OUT}/two)
+set_tests_properties(cli.curves.run_two_ranks PROPERTIES FIXTURES_SETUP curves_two)
+add_test(NAME cli.curves.outputs_and_cache
+         COMMAND ${HERE}/curves_outputs.sh ${FE2DEM} ${CURVES} ${CURVES_OUT}/one ${CURVES_TINY})
+set_tests_properties(cli.curves.outputs_and_cache PROPERTIES FIXTURES_REQUIRED curves_one)
+add_test(NAME cli.curves.two_ranks_match_one
+         COMMAND ${HERE}/compare_curves.py ${CURVES_OUT}/one ${CURVES_OUT}/two)
+set_tests_properties(cli.curves.two_ranks_match_one PROPERTIES FIXTURES_REQUIRED "curves_one;curves_two")
+add_test(NAME cli.curves.error.unknown_path_kind
+         COMMAND ${ERR} "<frobnicate> does not match.*Selection uniaxial stress" ${FE2DEM} curves
+                 ${CURVES} --set "Path compression/Kind=frobnicate")
+add_test(NAME cli.curves.error.missing_sample_file
+         COMMAND ${ERR} "no_such_sample.h5' does not exist" ${FE2DEM} curves ${CURVES}
+                 --set "Sample/Source=file" --set "Sample/Files=no_such_sample.h5")
+add_test(NAME cli.curves.error.corrupt_sample_file
+         COMMAND ${ERR} "not_a_state.bin.*must name prepared periodic samples" ${FE2DEM} curves
+                 ${CURVES} --set "Sample/Source=file" --set "Sample/Files=${HERE}/not_a_state.bin"
+                 --output ${CURVES_OUT}/corrupt)
+add_test(NAME cli.curves.error.healing_never_reached
+         COMMAND ${ERR} "healing strain 0.5.* is never reached" ${FE2DEM} curves ${CURVES}
+                 --set "Path tension/Healing strains=0.5")
+add_test(NAME cli.curves.error.unknown_parameter
+         COMMAND ${ERR} "Tangentt" ${FE2DEM} curves ${CURVES} --set "Path shear/Tangentt=none")

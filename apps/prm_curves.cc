@@ -1,0 +1,286 @@
+#include "prm_curves.h"
+
+#include "prm_dem.h"
+#include "prm_protocol.h"
+
+#include <deal.II/base/utilities.h>
+
+#include <algorithm>
+#include <cctype>
+#include <stdexcept>
+
+namespace fe2dem::apps
+{
+  using dealii::ParameterHandler;
+  using dealii::Patterns::Anything;
+  using dealii::Patterns::Bool;
+  using dealii::Patterns::Double;
+  using dealii::Patterns::Integer;
+  using dealii::Patterns::List;
+  using dealii::Patterns::Selection;
+
+  namespace
+  {
+    const char *const kKinds = "uniaxial stress|uniaxial strain|isotropic|simple shear";
+
+    std::vector<std::string> names_of(const std::string &list)
+    {
+      std::vector<std::string> names = dealii::Utilities::split_string_list(list);
+      names.erase(std::remove(names.begin(), names.end(), std::string()), names.end());
+      return names;
+    }
+
+    std::vector<double> numbers(const std::string &list)
+    {
+      return dealii::Utilities::string_to_double(names_of(list));
+    }
+
+    void declare_path(ParameterHandler &prm)
+    {
+      prm.declare_entry("Kind", "uniaxial stress", Selection(kKinds),
+                        "uniaxial stress: the axial strain is prescribed, the other components "
+                        "are held by the cell servo (lateral normal stresses at -Lateral "
+                        "stress, shear stresses at 0); uniaxial strain: the axial strain is "
+                        "prescribed, all other components are fixed; isotropic: the three "
+                        "normal strains are prescribed equal; simple shear: the displacement "
+                        "gradient component G_ij of Shear component is prescribed, all others "
+                        "fixed.");
+      prm.declare_entry("Axis", "z", Selection("x|y|z"), "Loading axis of the uniaxial kinds.");
+      prm.declare_entry("Shear component", "xz", Selection("xy|xz|yz|yx|zx|zy"),
+                        "Simple shear: ij of the prescribed G_ij (xz: x-displacement growing "
+                        "with z).");
+      prm.declare_entry("Strain", "0.01", Double(),
+                        "End value of the control strain, TENSION POSITIVE (compression < 0): "
+                        "the engineering strain (L - L0)/L0 of the loading axis (isotropic: of "
+                        "each axis), or G_ij for simple shear. Must stay above -1.");
+      prm.declare_entry("Amplitudes", "", List(Double(), 0, 1000),
+                        "Cyclic loading: the control strain goes 0 -> a1 -> 0 -> a2 -> 0 ... "
+                        "-> an -> Strain (set Strain = 0 to end unloaded). Empty: monotonic "
+                        "0 -> Strain.");
+      prm.declare_entry("Lateral stress", "0", Double(0),
+                        "Uniaxial stress: compressive stress [Pa] held on the lateral faces "
+                        "(e.g. the relaxed pressure p_r of the preparation).");
+      prm.declare_entry("Increments", "10", Integer(1),
+                        "Increments (material-point apply + commit, one curve row each) over "
+                        "the first leg (0 -> Strain, or 0 -> a1); later legs use the same "
+                        "strain per increment.");
+      prm.declare_entry("Steps per increment", "1000", Integer(1),
+                        "DEM steps over which each increment is applied (when Strain rate = 0).");
+      prm.declare_entry("Strain rate", "0", Double(0),
+                        "> 0: steps per increment = max(Minimum steps, |dG|_max / (rate dt)) "
+                        "instead [1/s].");
+      prm.declare_entry("Minimum steps", "10", Integer(1),
+                        "Fewest steps per increment with a Strain rate.");
+      prm.declare_entry("Relaxation steps", "0", Integer(0),
+                        "Steps with the cell held after each increment (quasi-static rows).");
+      prm.declare_entry("Adhesion", "-1", Double(-1),
+                        "Particle kc [N/m] at the start of the path; -1: the sample's "
+                        "(Sample/Preparation/Adhesion of a prepared one).");
+      prm.declare_entry("Healing strains", "", List(Double(), 0, 1000),
+                        "Control strains (tension positive) at which all contacts, existing "
+                        "and new, get the adhesion of Healing adhesion: the first time the path "
+                        "reaches each one (an increment is split there).");
+      prm.declare_entry("Healing adhesion", "", List(Double(0), 0, 1000),
+                        "kc [N/m] after each healing event: one value for all, or one per "
+                        "Healing strains entry.");
+      prm.declare_entry("Tangent", "none", Selection("none|contact network|perturbation"),
+                        "Consistent tangent to record: contact network (method a: affine "
+                        "stiffness of the contacts, cheap) or perturbation (method b: six short "
+                        "strain-controlled runs from the committed state).");
+      prm.declare_entry("Tangent interval", "1", Integer(1),
+                        "Rows between tangents; row 0 (the start) always has one.");
+      prm.declare_entry("Perturbation strain", "1e-5", Double(0), "Perturbation size of method b.");
+      prm.declare_entry("Perturbation steps", "200", Integer(1),
+                        "Steps of each perturbation run of method b.");
+      prm.declare_entry("Central differences", "false", Bool(),
+                        "Method b with +/- perturbations (12 runs) instead of forward ones (6).");
+    }
+
+    PathSpec parse_path(ParameterHandler &prm, const std::string &name)
+    {
+      PathSpec p;
+      p.name = name;
+      const std::string kind = prm.get("Kind");
+      p.kind = kind == "uniaxial stress"   ? PathKind::uniaxial_stress
+               : kind == "uniaxial strain" ? PathKind::uniaxial_strain
+               : kind == "isotropic"       ? PathKind::isotropic
+                                           : PathKind::simple_shear;
+      p.axis = prm.get("Axis")[0] - 'x';
+      const std::string ij = prm.get("Shear component");
+      p.i = ij[0] - 'x';
+      p.j = ij[1] - 'x';
+      p.strain = prm.get_double("Strain");
+      p.amplitudes = numbers(prm.get("Amplitudes"));
+      p.lateral_stress = prm.get_double("Lateral stress");
+      p.increments = prm.get_integer("Increments");
+      p.load.steps = prm.get_integer("Steps per increment");
+      p.load.strain_rate = prm.get_double("Strain rate");
+      p.load.min_steps = prm.get_integer("Minimum steps");
+      p.load.relax_steps = prm.get_integer("Relaxation steps");
+      p.adhesion = prm.get_double("Adhesion");
+      const std::vector<double> at = numbers(prm.get("Healing strains"));
+      const std::vector<double> kc = numbers(prm.get("Healing adhesion"));
+      if (kc.size() != at.size() && !(kc.size() == 1 && !at.empty()))
+        throw std::invalid_argument(
+            "Path " + name + "/Healing adhesion has " + std::to_string(kc.size()) + " values for " +
+            std::to_string(at.size()) + " Healing strains: give one for all or one per strain");
+      for (std::size_t h = 0; h < at.size(); ++h)
+        p.healing.push_back({at[h], kc[kc.size() == 1 ? 0 : h]});
+      const std::string tangent = prm.get("Tangent");
+      p.tangent = tangent != "none";
+      p.tangent_method = tangent == "perturbation" ? dem::rve::TangentMethod::perturbation
+                                                   : dem::rve::TangentMethod::contact_network;
+      p.tangent_interval = prm.get_integer("Tangent interval");
+      p.tangent_settings.strain = prm.get_double("Perturbation strain");
+      p.tangent_settings.steps = prm.get_integer("Perturbation steps");
+      p.tangent_settings.central = prm.get_bool("Central differences");
+      plan_increments(p); // refuses a path that does not move or never reaches a healing strain
+      return p;
+    }
+  } // namespace
+
+  void declare_curves_parameters(ParameterHandler &prm, const std::vector<std::string> &path_names)
+  {
+    prm.enter_subsection("Sample");
+    prm.declare_entry("Source", "prepare", Selection("prepare|file"),
+                      "prepare: periodic samples made here (sintered and relaxed, see "
+                      "Preparation), one per Particle counts x Seeds entry; file: the prepared "
+                      "samples of Files.");
+    prm.declare_entry("Files", "", List(Anything(), 0, 10000),
+                      "Prepared periodic samples (HDF5 written by a material point's save, e.g. "
+                      "the cache files of an earlier run), relative to this .prm file. Samples "
+                      "with the same particle count count as seeds of one RVE size.");
+    prm.declare_entry("Particle counts", "200", List(Integer(8), 1, 1000),
+                      "RVE sizes to prepare: number of spheres of each sample.");
+    prm.declare_entry("Seeds", "1", List(Integer(0), 1, 1000),
+                      "Random seeds: every size is prepared with each; curves give mean and "
+                      "spread over them.");
+    prm.declare_entry("Cache", "true", Bool(),
+                      "Keep prepared samples in OUTPUT/samples/ (the name holds a hash of every "
+                      "input of the preparation) and reuse them on the next run.");
+    prm.declare_entry("Density", "2000", Double(0), "Particle density [kg/m^3].");
+    prm.declare_entry("Initial solid fraction", "0.3", Double(0, 0.4),
+                      "Solid fraction of the loose random gas in the periodic cube.");
+    declare_radius_parameters(prm);
+    prm.enter_subsection("Preparation");
+    prm.declare_entry("Precompression rate", "0", Double(0),
+                      "Isotropic compression at this strain rate [1/s] until the pressure first "
+                      "reaches the sintering pressure; 0: the servo alone from the start (a "
+                      "loose gas carries no stress, so the servo compresses at its cap).");
+    prm.declare_entry("Sintering pressure", "1e10", Double(0),
+                      "p_s [Pa] held on all three normal components while sintering (> 0).");
+    prm.declare_entry("Sintering adhesion", "0", Double(0), "Particle kc [N/m] while sintering.");
+    prm.declare_entry("Relaxed pressure", "1e7", Double(0),
+                      "p_r [Pa] of the relaxed sample (> 0; 1e-5 sigma0 stands for \"virtually "
+                      "zero\").");
+    prm.declare_entry("Adhesion", "1e6", Double(0),
+                      "Particle kc [N/m] of the relaxed sample (paper: k2/5).");
+    prm.declare_entry("Ramp time", "2e-7", Double(0),
+                      "Time [s] over which the pressure falls linearly from p_s to p_r.");
+    declare_static_criterion(prm);
+    prm.leave_subsection();
+    prm.leave_subsection();
+
+    prm.enter_subsection("Contact");
+    declare_contact_parameters(prm);
+    prm.leave_subsection();
+
+    prm.enter_subsection("Simulation");
+    declare_step_parameters(prm);
+    prm.leave_subsection();
+
+    prm.enter_subsection("Paths");
+    prm.declare_entry("Names", kDefaultPathNames, List(Anything(), 1, 1000),
+                      "Paths to run on every sample, each described by its own \"subsection "
+                      "Path <name>\" (names: letters, digits, _ and -). "
+                      "--print-parameters with a .prm file lists the sections of its names.");
+    prm.declare_entry("Stress unit", "0", Double(0),
+                      "sigma0 [Pa] of the normalised stress columns; 0: k2 / mean radius.");
+    prm.leave_subsection();
+
+    for (const std::string &name : path_names)
+    {
+      prm.enter_subsection("Path " + name);
+      declare_path(prm);
+      prm.leave_subsection();
+    }
+  }
+
+  std::vector<std::string> read_path_names(const std::string &file,
+                                           const std::vector<std::string> &overrides)
+  {
+    ParameterHandler prm;
+    declare_curves_parameters(prm, {});
+    read_parameters(prm, file, overrides, true);
+    prm.enter_subsection("Paths");
+    std::vector<std::string> names = names_of(prm.get("Names"));
+    prm.leave_subsection();
+    for (const std::string &n : names)
+      if (n.empty() ||
+          !std::all_of(n.begin(), n.end(),
+                       [](unsigned char c) { return std::isalnum(c) || c == '_' || c == '-'; }))
+        throw std::invalid_argument("Paths/Names: '" + n +
+                                    "' is not a valid path name (use letters, digits, _ and -; "
+                                    "it names files and HDF5 groups)");
+    for (std::size_t a = 0; a < names.size(); ++a)
+      for (std::size_t b = a + 1; b < names.size(); ++b)
+        if (names[a] == names[b])
+          throw std::invalid_argument("Paths/Names lists '" + names[a] + "' twice");
+    return names;
+  }
+
+  CurvesSetup parse_curves_parameters(ParameterHandler &prm,
+                                      const std::vector<std::string> &path_names)
+  {
+    CurvesSetup s;
+    prm.enter_subsection("Sample");
+    s.prepare = prm.get("Source") == "prepare";
+    s.files = names_of(prm.get("Files"));
+    for (const double c : numbers(prm.get("Particle counts")))
+      s.counts.push_back(std::size_t(c));
+    for (const double c : numbers(prm.get("Seeds")))
+      s.seeds.push_back(std::uint64_t(c));
+    s.cache = prm.get_bool("Cache");
+    s.packing.density = prm.get_double("Density");
+    s.packing.solid_fraction = prm.get_double("Initial solid fraction");
+    s.packing.radii = parse_radius_parameters(prm);
+    prm.enter_subsection("Preparation");
+    dem::rve::PreparationSettings &p = s.preparation;
+    p.precompression_rate = prm.get_double("Precompression rate");
+    p.sintering_pressure = prm.get_double("Sintering pressure");
+    p.sintering_kc = prm.get_double("Sintering adhesion");
+    p.relaxed_pressure = prm.get_double("Relaxed pressure");
+    p.relaxed_kc = prm.get_double("Adhesion");
+    p.ramp_time = prm.get_double("Ramp time");
+    p.until = parse_static_criterion(prm);
+    prm.leave_subsection();
+    prm.leave_subsection();
+    if (!s.prepare && s.files.empty())
+      throw std::invalid_argument("Sample/Source = file needs Sample/Files (prepared samples)");
+    if (s.prepare && !(s.packing.solid_fraction > 0))
+      throw std::invalid_argument("Sample/Initial solid fraction must be > 0 (the periodic cube "
+                                  "is sized for it)");
+    if (s.prepare && !(p.sintering_pressure > 0 && p.relaxed_pressure > 0))
+      throw std::invalid_argument("Sample/Preparation/Sintering pressure and Relaxed pressure "
+                                  "must be > 0");
+
+    prm.enter_subsection("Contact");
+    s.scene.pair_contact = parse_contact_parameters(prm);
+    prm.leave_subsection();
+    prm.enter_subsection("Simulation");
+    s.progress =
+        parse_step_parameters(prm, s.scene.settings, s.time_step_fraction, s.skin_in_radii);
+    prm.leave_subsection();
+    prm.enter_subsection("Paths");
+    s.stress_unit = prm.get_double("Stress unit");
+    prm.leave_subsection();
+
+    for (const std::string &name : path_names)
+    {
+      prm.enter_subsection("Path " + name);
+      s.paths.push_back(parse_path(prm, name));
+      prm.leave_subsection();
+    }
+    return s;
+  }
+} // namespace fe2dem::apps
