@@ -15,7 +15,9 @@ namespace fe2dem::dem::rve
   {
     /// Isotropic compression at this prescribed strain rate [1/s, > 0] until the pressure first
     /// reaches p_s (0: the servo alone from the start). A loose gas carries no stress, so the
-    /// servo would compress it at its cap; a prescribed rate chooses the speed explicitly.
+    /// servo compresses it at its automatic cap, 0.01 a / (tc w) -- fast enough: 216 spheres
+    /// from nu = 0.3 are sintered and static in 17400 steps at dt = tc/50 (rve_test.cc); a
+    /// prescribed rate chooses the speed explicitly.
     double precompression_rate = 0;
     double sintering_pressure = 0; ///< p_s [Pa], compression positive
     double sintering_kc = 0;       ///< particle adhesion while sintering [N/m]

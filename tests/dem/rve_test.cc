@@ -250,6 +250,23 @@ TEST(RveVoigt, OrderIsElevenTwentytwoThirtythreeTwentythreeThirteenTwelve)
   EXPECT_EQ(from_voigt(e, true), t);
 }
 
+TEST(RvePreparation, PrecompressionStopsAtTheSinteringPressure)
+{
+  System system = periodic_gas();
+  PreparationSettings p = study_preparation();
+  p.precompression_rate = 1e6; // [1/s]: 1.5e-5 strain per step, about the servo's cap
+  const PreparationOutcome o = prepare_periodic_sample(system, p);
+  ASSERT_TRUE(o.precompression.converged);
+  // it stops at the first step whose mean stress reaches p_s (one step overshoots by at most
+  // the stiffness times the strain of a step)
+  EXPECT_GE(o.precompression.last.stress.trace() / 3, kPeriodicSinterPressure);
+  EXPECT_LT(o.precompression.last.stress.trace() / 3, 1.5 * kPeriodicSinterPressure);
+  EXPECT_TRUE(o.sinter.converged && o.relax.converged);
+  std::printf("with precompression: %llu + %llu steps to the sintered state, nu %.4f\n",
+              (unsigned long long)o.precompression.steps, (unsigned long long)o.sinter.steps,
+              o.sinter.last.solid_fraction);
+}
+
 TEST(RveContactStiffness, RectangularLatticeMatchesTheAnalyticAndThePerturbedStiffness)
 {
   // 3 x 3 x 3 spheres on a rectangular lattice of spacings s = (s_x, s_y, s_z) (overlaps 1, 2
