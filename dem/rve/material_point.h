@@ -50,9 +50,12 @@ namespace fe2dem::dem::rve
     /// Steps over which the increment is applied; with strain_rate > 0 it is derived instead
     /// (steps = max(min_steps, |dG|_max / (strain_rate dt))).
     std::uint64_t steps = 1000;
-    double strain_rate = 0;        ///< [1/s]
-    std::uint64_t min_steps = 10;  ///< with strain_rate
-    std::uint64_t relax_steps = 0; ///< steps with the final cell held, after the increment
+    double strain_rate = 0;       ///< [1/s]
+    std::uint64_t min_steps = 10; ///< with strain_rate
+    /// Steps with the final cell held, after the increment; they let the servo of the
+    /// stress-controlled components catch up (with its automatic gain it lags by some 200 steps
+    /// at dt = tc/50: 14 % of the axial stress change at the end of a 400-step uniaxial-stress
+    /// increment, 3 % after 400 held steps; rve_test.cc).
     /// Mixed control: components held at target_stress (tension positive) by the cell servo
     /// instead of following dG (symmetric pattern). E.g. uniaxial stress along x: 22 and 33
     /// (and the shears) stress-controlled at 0.
@@ -63,7 +66,10 @@ namespace fe2dem::dem::rve
   enum class TangentMethod
   {
     contact_network, ///< (a) affine stiffness of the contact network: sum k n(x)d(x)n(x)d / V
-    perturbation     ///< (b) six short strain-controlled runs from the committed state
+    /// (b) short strain-controlled runs from the committed state: forward differences against a
+    /// run without strain over the same steps (7 runs; the committed state's own residual
+    /// motion cancels), or central ones (12)
+    perturbation
   };
 
   struct TangentSettings
