@@ -56,6 +56,7 @@ namespace fe2dem::dem::rve
     /// stress-controlled components catch up (with its automatic gain it lags by some 200 steps
     /// at dt = tc/50: 14 % of the axial stress change at the end of a 400-step uniaxial-stress
     /// increment, 3 % after 400 held steps; rve_test.cc).
+    std::uint64_t relax_steps = 0;
     /// Mixed control: components held at target_stress (tension positive) by the cell servo
     /// instead of following dG (symmetric pattern). E.g. uniaxial stress along x: 22 and 33
     /// (and the shears) stress-controlled at 0.
