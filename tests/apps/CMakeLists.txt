@@ -97,5 +97,10 @@ add_test(NAME cli.curves.error.corrupt_sample_file
 add_test(NAME cli.curves.error.healing_never_reached
          COMMAND ${ERR} "healing strain 0.5.* is never reached" ${FE2DEM} curves ${CURVES}
                  --set "Path tension/Healing strains=0.5")
+# the paper-sized study parses completely (every path planned) before its samples are looked for
+add_test(NAME cli.curves.example.paper_paths_parses
+         COMMAND ${ERR} "no_such_sample.h5' does not exist" ${FE2DEM} curves
+                 ${PROJECT_SOURCE_DIR}/examples/curves/paper_paths.prm
+                 --set "Sample/Source=file" --set "Sample/Files=no_such_sample.h5")
 add_test(NAME cli.curves.error.unknown_parameter
          COMMAND ${ERR} "Tangentt" ${FE2DEM} curves ${CURVES} --set "Path shear/Tangentt=none")
