@@ -190,9 +190,19 @@ namespace fe2dem::apps
                       "1 - tangent/C1 >= At; broken rate: broken contacts per contact per unit "
                       "strain >= At.");
     prm.declare_entry("At", "0", Double(0), "Trigger level.");
-    prm.declare_entry("Adhesion", "5e6", Double(0), "kc [N/m] reached (all contacts).");
+    prm.declare_entry("Adhesion", "5e6", Double(0), "kc [N/m] reached.");
     prm.declare_entry("Ramp time", "0", Double(0),
-                      "Time [s] over which kc rises linearly to its new value; 0: at once.");
+                      "Time [s] over which kc rises linearly to its new value; 0: at once (local "
+                      "healing is always at once).");
+    prm.declare_entry("Where", "all", Selection("all|damaged|region"),
+                      "all: every contact, existing and new (the paper); damaged: contacts "
+                      "broken since the last healing (pairs still in the neighbour lists) or "
+                      "pulling on the tensile branch; region: pairs whose midpoint lies in the "
+                      "slab below. Local healing keeps a kc per contact (switched on only then).");
+    prm.declare_entry("Region axis", "z", Selection("x|y|z"), "Axis across the healing slab.");
+    prm.declare_entry("Region from", "0", Double(0, 1),
+                      "Lower slab bound, as a fraction of the sample's extent along the axis.");
+    prm.declare_entry("Region to", "1", Double(0, 1), "Upper slab bound (fraction).");
     prm.leave_subsection();
     prm.leave_subsection();
     prm.leave_subsection();
@@ -248,7 +258,10 @@ namespace fe2dem::apps
     prm.enter_subsection("Healing");
     if (prm.get("Trigger") != "none")
       u.healing.push_back({pr::parse_healing_trigger(prm.get("Trigger")), prm.get_double("At"),
-                           prm.get_double("Adhesion"), prm.get_double("Ramp time")});
+                           prm.get_double("Adhesion"), prm.get_double("Ramp time"),
+                           pr::parse_healing_where(prm.get("Where")),
+                           int(prm.get("Region axis")[0] - 'x'), prm.get_double("Region from"),
+                           prm.get_double("Region to")});
     prm.leave_subsection();
     prm.leave_subsection();
     prm.leave_subsection();

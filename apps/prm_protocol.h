@@ -20,6 +20,15 @@ namespace fe2dem::apps
     dem::protocols::SinteringConfig sinter;
     dem::protocols::RelaxationConfig relax;
     dem::protocols::UniaxialConfig uniaxial;
+
+    /// A healing event acts on chosen contacts only: the system must keep a kc per contact.
+    bool heals_locally() const
+    {
+      for (const auto &e : uniaxial.healing)
+        if (e.where != dem::protocols::HealingWhere::all)
+          return true;
+      return false;
+    }
   };
 
   void declare_protocol_parameters(dealii::ParameterHandler &prm);

@@ -131,6 +131,7 @@ namespace fe2dem::apps
     place_walls(scene);
     scene.settings.time_step = time_step(scene, particles);
     scene.settings.skin = scene.skin_in_radii * particles.min_radius();
+    scene.settings.local_adhesion = protocol.heals_locally();
     dem::System system(std::move(particles), scene.box, scene.walls, scene.contact, scene.settings);
     if (!system.time_step_warning().empty())
       std::cerr << "fe2dem rve: " << system.time_step_warning() << '\n';

@@ -31,4 +31,20 @@ assert abs(float(last["strain"]) - 0.008) < 1e-6, last["strain"]
 print("healing branch: from eps", first["strain"], "to", last["strain"], "at kc/k2", first["kc_over_k2"])
 PY
 grep -q '^uniaxial,[0-9]*,1,.*,0.004' "$work/healed/stages.csv"
+# local healing from the prepared sample: only the pairs in the middle slab heal at 0.004; the
+# sample's own kc stays weak, and the end stress lies between the weak and the fully healed run
+"$fe2dem" rve "$ex/uniaxial.prm" "${load[@]}" \
+  --set "Protocol/Uniaxial/Healing/Trigger=strain" --set "Protocol/Uniaxial/Healing/At=0.004" \
+  --set "Protocol/Uniaxial/Healing/Adhesion=5e6" --set "Protocol/Uniaxial/Healing/Where=region" \
+  --set "Protocol/Uniaxial/Healing/Region from=0.3" --set "Protocol/Uniaxial/Healing/Region to=0.7" \
+  --output "$work/local"
+grep -q '^uniaxial,[0-9]*,1,.*,0.004' "$work/local/stages.csv"
+/usr/bin/python3 - "$work/weak/curve.csv" "$work/local/curve.csv" "$work/healed/curve.csv" <<'PY'
+import csv, sys
+end = [list(csv.DictReader(open(f)))[-1] for f in sys.argv[1:]]
+weak, local, healed = (float(r["axial_stress_over_sigma0"]) for r in end)
+assert float(end[1]["kc_over_k2"]) == 0.2, end[1]["kc_over_k2"]
+assert weak < local < healed, (weak, local, healed)
+print("local healing: end stress", local, "between weak", weak, "and healed", healed)
+PY
 echo "protocol chain ran"
