@@ -282,7 +282,10 @@ namespace fe2dem::dem::io
     P.inv_mass = checked(f.read_doubles("particles/inv_mass"), n, "particles/inv_mass", path);
     P.inv_inertia =
         checked(f.read_doubles("particles/inv_inertia"), n, "particles/inv_inertia", path);
-    const auto material = f.read_uints("particles/material");
+    // early format-1 files had one material
+    const auto material = version == 1 && !f.exists("particles/material")
+                              ? std::vector<std::uint64_t>(n, 0)
+                              : f.read_uints("particles/material");
     if (material.size() != n)
       throw std::runtime_error("state file '" + path +
                                "': 'particles/material' does not match "
