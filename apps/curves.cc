@@ -14,6 +14,7 @@
 
 #include <mpi.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
@@ -167,15 +168,19 @@ namespace fe2dem::apps
       return list;
     }
 
-    void send(const std::vector<char> &bytes, int tag)
+    // One tag: MPI keeps the order of the messages from one rank, and rank 0 receives the jobs
+    // of each rank in the order that rank sends them.
+    void send(const std::vector<char> &bytes)
     {
+      const int tag = 0;
       unsigned long n = bytes.size();
       MPI_Send(&n, 1, MPI_UNSIGNED_LONG, 0, tag, MPI_COMM_WORLD);
       MPI_Send(bytes.data(), int(n), MPI_CHAR, 0, tag, MPI_COMM_WORLD);
     }
 
-    std::vector<char> receive(int from, int tag)
+    std::vector<char> receive(int from)
     {
+      const int tag = 0;
       unsigned long n = 0;
       MPI_Recv(&n, 1, MPI_UNSIGNED_LONG, from, tag, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
       std::vector<char> bytes(n);
@@ -216,11 +221,18 @@ namespace fe2dem::apps
           std::cerr << kUsage;
         return 2;
       }
+      // the paths run, and those declared: also the file's own, so that --set "Paths/Names=a"
+      // picks one of them without its sections becoming unknown
       const std::vector<std::string> names = file.empty() && overrides.empty()
                                                  ? std::vector<std::string>{kDefaultPathNames}
                                                  : read_path_names(file, overrides);
+      std::vector<std::string> declared = names;
+      if (!file.empty())
+        for (const std::string &n : read_path_names(file, {}))
+          if (std::find(declared.begin(), declared.end(), n) == declared.end())
+            declared.push_back(n);
       dealii::ParameterHandler prm;
-      declare_curves_parameters(prm, names);
+      declare_curves_parameters(prm, declared);
       if (print)
       {
         if (mpi.rank == 0)
@@ -244,29 +256,30 @@ namespace fe2dem::apps
       std::vector<std::vector<char>> done;
       std::string error;
       {
+        // every job starts from its sample file; a first pass checks the files and sums the
+        // steps for the progress line's ETA (a strain rate needs the sample's time step)
+        auto load = [&](const Sample &sample)
+        {
+          try
+          {
+            return dem::rve::MaterialPoint::load(sample.file);
+          }
+          catch (const std::exception &e)
+          {
+            throw std::runtime_error(
+                std::string(e.what()) +
+                (setup.prepare ? "; delete this cached sample to prepare it again"
+                               : "; Sample/Files must name prepared periodic samples "
+                                 "(material-point files, e.g. OUTPUT/samples/*.h5 of a run "
+                                 "with Source = prepare)"));
+          }
+        };
         std::uint64_t total = 0, finished = 0;
-        std::vector<dem::rve::MaterialPoint> points;
         try
         {
           for (const std::size_t j : mine)
-          {
-            const Sample &sample = list[j % list.size()];
-            try
-            {
-              points.push_back(dem::rve::MaterialPoint::load(sample.file));
-            }
-            catch (const std::exception &e)
-            {
-              throw std::runtime_error(
-                  std::string(e.what()) +
-                  (setup.prepare ? "; delete this cached sample to prepare it again"
-                                 : "; Sample/Files must name prepared periodic samples "
-                                   "(material-point files, e.g. OUTPUT/samples/*.h5 of a run "
-                                   "with Source = prepare)"));
-            }
             total += estimated_steps(setup.paths[j / list.size()],
-                                     points.back().system().settings().time_step);
-          }
+                                     load(list[j % list.size()]).system().settings().time_step);
         }
         catch (const std::exception &e)
         {
@@ -279,7 +292,7 @@ namespace fe2dem::apps
         {
           const PathSpec &path = setup.paths[mine[k] / list.size()];
           Sample sample = list[mine[k] % list.size()];
-          dem::rve::MaterialPoint &point = points[k];
+          dem::rve::MaterialPoint point = load(sample);
           sample.particles = point.system().particles().size();
           if (!setup.prepare)
             sample.label = "n" + std::to_string(sample.particles) + "_" + sample.label;
@@ -312,14 +325,14 @@ namespace fe2dem::apps
       if (mpi.rank != 0)
       {
         for (std::size_t k = 0; k < mine.size(); ++k)
-          send(done[k], int(mine[k]));
+          send(done[k]);
         return 0;
       }
       std::vector<PathResult> results;
       for (std::size_t j = 0; j < jobs; ++j)
-        results.push_back(PathResult::from_bytes(
-            j % std::size_t(mpi.size) == 0 ? done[j / std::size_t(mpi.size)]
-                                           : receive(int(j % std::size_t(mpi.size)), int(j))));
+        results.push_back(PathResult::from_bytes(j % std::size_t(mpi.size) == 0
+                                                     ? done[j / std::size_t(mpi.size)]
+                                                     : receive(int(j % std::size_t(mpi.size)))));
       write_curves_h5(output + "/curves.h5", setup.paths, results);
       for (const PathSpec &p : setup.paths)
         write_curves_csv(output + "/curves_" + p.name + ".csv", p, results);
