@@ -63,8 +63,12 @@ namespace fe2dem::apps
     public:
       CurveRecorder(const std::string &dir, const dem::System &system, double sigma0, int axis,
                     bool append)
-        : dir_(dir), sigma0_(sigma0), axis_(axis), k2_(system.pair_contact().k2_max),
-          pvd_(dir + "/particles.pvd"), start_(std::chrono::steady_clock::now())
+          : dir_(dir)
+          , sigma0_(sigma0)
+          , axis_(axis)
+          , k2_(system.pair_contact().k2_max)
+          , pvd_(dir + "/particles.pvd")
+          , start_(std::chrono::steady_clock::now())
       {
         // a resumed stage appends to the curve it continues, if that is in the same folder
         append = append && std::filesystem::exists(dir + "/curve.csv");
@@ -92,8 +96,8 @@ namespace fe2dem::apps
              << (std::isnan(r.strain) ? 0.0 : r.strain) << ',' << r.pair_kc / k2_ << ','
              << o.stress(a, a) / sigma0_ << ',' << o.stress(a, a) << ',' << o.stress(b, b) << ','
              << o.stress(c, c) << ',' << axial_wall / 2 << ',' << lateral_wall / 4 << ','
-             << o.coordination << ',' << o.coordination_without_rattlers << ','
-             << o.solid_fraction << ',' << o.contacts << ',' << s.broken_contacts() << ','
+             << o.coordination << ',' << o.coordination_without_rattlers << ',' << o.solid_fraction
+             << ',' << o.contacts << ',' << s.broken_contacts() << ','
              << (elastic > 0 ? (o.kinetic + o.rotational) / elastic : 0.0) << ','
              << std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count()
              << '\n';
@@ -266,7 +270,8 @@ namespace fe2dem::apps
     prm.leave_subsection();
     prm.leave_subsection();
     // bad values are refused before any stage runs (not after a long preparation)
-    auto has = [&](const char *st) { return std::find(s.stages.begin(), s.stages.end(), st) != s.stages.end(); };
+    auto has = [&](const char *st)
+    { return std::find(s.stages.begin(), s.stages.end(), st) != s.stages.end(); };
     if (has("sinter") && !(s.sinter.pressure > 0))
       throw std::invalid_argument("Protocol/Sintering/Pressure must be > 0");
     if (has("relax") && !(s.relax.pressure > 0))
@@ -276,16 +281,16 @@ namespace fe2dem::apps
       throw std::invalid_argument("uniaxial loading needs Protocol/Uniaxial/End strain > 0, "
                                   "Period > 0 and Lateral stress > 0");
     if (u.resume && (s.stages.size() != 1 || s.stages[0] != "uniaxial"))
-      throw std::invalid_argument(
-        "Protocol/Uniaxial/Resume = true continues a saved uniaxial stage: set Stages = uniaxial");
+      throw std::invalid_argument("Protocol/Uniaxial/Resume = true continues a saved uniaxial "
+                                  "stage: set Stages = uniaxial");
     return s;
   }
 
   int run_protocol(dem::System &system, const ProtocolScene &scene, const std::string &output)
   {
-    const double sigma0 =
-      scene.stress_unit > 0 ? scene.stress_unit
-                            : system.pair_contact().k2_max / system.particles().mean_radius();
+    const double sigma0 = scene.stress_unit > 0
+                              ? scene.stress_unit
+                              : system.pair_contact().k2_max / system.particles().mean_radius();
     CurveRecorder curve(output, system, sigma0, scene.uniaxial.axis, scene.uniaxial.resume);
     std::ofstream summary(output + "/stages.csv");
     summary << std::setprecision(6)
@@ -313,17 +318,20 @@ namespace fe2dem::apps
         c1 = uniaxial.resume ? NAN : u.initial_stiffness / sigma0; // resumed: no start seen
         if (!u.healing.empty())
           healed = u.healing.front().strain;
+        for (const pr::HealingRecord &h : u.healing)
+          std::cerr << "fe2dem rve: healed at eps " << h.strain << ": kc " << h.kc_from << " -> "
+                    << h.kc_to << " N/m for " << h.healed_pairs << " of " << h.listed_pairs
+                    << " listed pairs (" << h.touching_pairs << " touching)\n";
         std::ofstream lost(output + "/lost_contacts.csv");
         lost << "axial_position_over_length,lost_contacts\n";
         for (std::size_t b = 0; b < u.lost_contacts.size(); ++b)
           lost << (b + 0.5) / u.lost_contacts.size() << ',' << u.lost_contacts[b] << '\n';
       }
       const double seconds =
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+          std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
       summary << stage << ',' << o.steps << ',' << o.converged << ',' << o.last.solid_fraction
               << ',' << o.last.coordination << ',' << o.last.coordination_without_rattlers << ','
-              << peak << ',' << peak_strain << ',' << c1 << ',' << healed << ',' << seconds
-              << '\n';
+              << peak << ',' << peak_strain << ',' << c1 << ',' << healed << ',' << seconds << '\n';
       summary.flush();
       dem::io::save_state(output + "/state_after_" + stage + ".h5", system.state());
       std::cerr << "fe2dem rve: stage " << stage << ": " << o.steps << " steps, "

@@ -104,6 +104,7 @@ def beyond(out):
         h = float(p[2]) if p[2] not in ("", "nan") else math.nan
         b.text(p[1], k, "" if math.isnan(h) else r" healed at $\varepsilon$=%.4f" % h, va="center", fontsize=7)
     b.set_xlabel(r"tensile peak $|\sigma|/\sigma_0$")
+    b.ticklabel_format(axis="x", style="sci", scilimits=(0, 0))
     b.set_title("strength reached by each strategy", fontsize=10)
     fig.tight_layout()
     fig.savefig(os.path.join(out, "fig_beyond.png"), dpi=130)

@@ -2,6 +2,7 @@
 
 #include "../normal_luding.h"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
@@ -116,7 +117,10 @@ namespace fe2dem::dem::protocols
       return changed;
     ++next_;
     const double from = system.pair_contact().kc;
-    records_.push_back({s.strain, t, from, e.kc});
+    const ContactHistory &h = system.neighbours().pairs.history;
+    const std::size_t listed = h.size(),
+                      touching = std::size_t(std::count(h.touching.begin(), h.touching.end(), 1));
+    records_.push_back({s.strain, t, from, e.kc, listed, listed, touching});
     if (e.ramp > 0)
     {
       ramp_start_ = t;
@@ -127,7 +131,7 @@ namespace fe2dem::dem::protocols
     else if (e.where == HealingWhere::all)
       system.set_pair_adhesion(e.kc);
     else
-      system.heal_pairs(e.kc, pairs_to_heal(system, e));
+      records_.back().healed_pairs = system.heal_pairs(e.kc, pairs_to_heal(system, e));
     return true;
   }
 

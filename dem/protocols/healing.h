@@ -53,6 +53,8 @@ namespace fe2dem::dem::protocols
   struct HealingRecord
   {
     double strain = 0, time = 0, kc_from = 0, kc_to = 0;
+    std::size_t healed_pairs = 0, listed_pairs = 0; ///< how many of the listed pairs it raised
+    std::size_t touching_pairs = 0;                 ///< contacts then
   };
 
   /// Fires each event once, in order of the list (an event waits for the earlier ones).
