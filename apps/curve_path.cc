@@ -52,17 +52,12 @@ namespace fe2dem::apps
     /// normal ones at -lateral_stress (tension positive), the shears at 0.
     dem::rve::LoadSettings load_settings(const PathSpec &p)
     {
-      dem::rve::LoadSettings s = p.load;
-      s.stress_controlled.setConstant(false);
-      s.target_stress.setZero();
-      if (p.kind == PathKind::uniaxial_stress)
-      {
-        s.stress_controlled.setConstant(true);
-        s.stress_controlled(p.axis, p.axis) = false;
-        for (int d = 0; d < 3; ++d)
-          if (d != p.axis)
-            s.target_stress(d, d) = -p.lateral_stress;
-      }
+      if (p.kind != PathKind::uniaxial_stress)
+        return p.load;
+      dem::rve::LoadSettings s = dem::rve::LoadSettings::uniaxial_stress(
+          p.axis, -p.lateral_stress, p.load.steps, p.load.relax_steps);
+      s.strain_rate = p.load.strain_rate;
+      s.min_steps = p.load.min_steps;
       return s;
     }
 

@@ -61,7 +61,8 @@ namespace fe2dem::apps
       }
     };
 
-    /// FNV-1a of the text of every input of a preparation: the cache file's name changes with any.
+    /// FNV-1a of the text of every input of a preparation and of its version: the cache file's
+    /// name changes with any.
     std::string preparation_key(const CurvesSetup &s, std::size_t count, std::uint64_t seed)
     {
       const dem::ContactParameters &c = s.scene.pair_contact;
@@ -69,7 +70,8 @@ namespace fe2dem::apps
       const dem::rve::PreparationSettings &p = s.preparation;
       std::ostringstream text;
       text.precision(17);
-      text << count << ' ' << seed << ' ' << s.packing.radii.mean << ' ' << s.packing.radii.std
+      text << dem::rve::kPreparationVersion << ' ' << count << ' ' << seed << ' '
+           << s.packing.radii.mean << ' ' << s.packing.radii.std
            << ' ' << s.packing.radii.truncation << ' ' << s.packing.density << ' '
            << s.packing.solid_fraction << ' ' << c.k1 << ' ' << c.k2_max << ' ' << c.kc << ' '
            << c.phi_f << ' ' << c.gamma;

@@ -3,8 +3,6 @@
 #include "dem/io/atomic_write.h"
 #include "dem/io/hdf5_file.h"
 
-#include <hdf5.h>
-
 #include <algorithm>
 #include <cmath>
 #include <fstream>
@@ -13,7 +11,6 @@
 #include <map>
 #include <sstream>
 #include <stdexcept>
-#include <variant>
 
 namespace fe2dem::apps
 {
@@ -117,44 +114,6 @@ namespace fe2dem::apps
       return s.str();
     }
 
-    using Attribute = std::variant<double, std::string>;
-    struct GroupAttribute
-    {
-      std::string group, name;
-      Attribute value;
-    };
-
-    /// Attributes of groups (dem::io::Hdf5File writes those of the root only), added once the
-    /// datasets are written.
-    void write_group_attributes(const std::string &file, const std::vector<GroupAttribute> &list)
-    {
-      const hid_t f = H5Fopen(file.c_str(), H5F_ACC_RDWR, H5P_DEFAULT);
-      if (f < 0)
-        throw std::runtime_error("HDF5 file '" + file + "': cannot be reopened for attributes");
-      bool ok = true;
-      for (const GroupAttribute &a : list)
-      {
-        const hid_t space = H5Screate(H5S_SCALAR);
-        const bool text = std::holds_alternative<std::string>(a.value);
-        const hid_t type = text ? H5Tcopy(H5T_C_S1) : H5Tcopy(H5T_NATIVE_DOUBLE);
-        if (text)
-          H5Tset_size(type, std::get<std::string>(a.value).size() + 1);
-        const hid_t id = H5Acreate_by_name(f, a.group.c_str(), a.name.c_str(), type, space,
-                                           H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
-        ok = ok && id >= 0 &&
-             H5Awrite(id, type,
-                      text ? static_cast<const void *>(std::get<std::string>(a.value).c_str())
-                           : static_cast<const void *>(&std::get<double>(a.value))) >= 0;
-        if (id >= 0)
-          H5Aclose(id);
-        H5Tclose(type);
-        H5Sclose(space);
-      }
-      H5Fclose(f);
-      if (!ok)
-        throw std::runtime_error("HDF5 file '" + file + "': cannot write its attributes");
-    }
-
     std::string sample_group(const PathResult &r)
     {
       return r.path + "/" + r.sample;
@@ -168,103 +127,97 @@ namespace fe2dem::apps
         file,
         [&](const std::string &tmp)
         {
-          std::vector<GroupAttribute> attributes;
+          dem::io::Hdf5File h5(tmp, dem::io::Hdf5File::Mode::create);
+          std::string names;
+          for (const PathSpec &p : paths)
+            names += (names.empty() ? "" : ", ") + p.name;
+          h5.write_attribute("format", "fe2dem curves 1");
+          h5.write_attribute("paths", names);
+          h5.write_attribute("conventions",
+                             "tension positive; strain = sym(displacement gradient from the "
+                             "prepared sample); Cauchy stress [Pa]; tensors as rows of 9 "
+                             "(row-major); tangents as rows of 36: 6x6 Voigt (xx,yy,zz,yz,xz,xy), "
+                             "engineering shear strains");
+          for (const PathSpec &p : paths)
           {
-            dem::io::Hdf5File h5(tmp, dem::io::Hdf5File::Mode::create);
-            std::string names;
-            for (const PathSpec &p : paths)
-              names += (names.empty() ? "" : ", ") + p.name;
-            h5.write_attribute("format", "fe2dem curves 1");
-            h5.write_attribute("paths", names);
-            h5.write_attribute(
-                "conventions",
-                "tension positive; strain = sym(displacement gradient from the "
-                "prepared sample); Cauchy stress [Pa]; tensors as rows of 9 "
-                "(row-major); tangents as rows of 36: 6x6 Voigt (xx,yy,zz,yz,xz,xy), "
-                "engineering shear strains");
-            for (const PathSpec &p : paths)
+            h5.create_group(p.name);
+            auto attr = [&](const char *n, const auto &v)
+            { h5.write_attribute(p.name + "/" + n, v); };
+            attr("kind", p.kind_name());
+            attr("control", p.control_name());
+            attr("axis", std::string(1, "xyz"[p.axis]));
+            attr("shear_component", std::string{"xyz"[p.i], "xyz"[p.j]});
+            attr("strain", p.strain);
+            attr("amplitudes", join(p.amplitudes));
+            attr("lateral_stress", p.lateral_stress);
+            attr("increments", double(p.increments));
+            attr("steps_per_increment", double(p.load.steps));
+            attr("strain_rate", p.load.strain_rate);
+            attr("relaxation_steps", double(p.load.relax_steps));
+            attr("adhesion", p.adhesion);
+            std::vector<double> at, kc;
+            for (const HealingEvent &h : p.healing)
             {
-              h5.create_group(p.name);
-              auto attr = [&](const char *n, Attribute v) {
-                attributes.push_back({p.name, n, std::move(v)});
-              };
-              attr("kind", p.kind_name());
-              attr("control", p.control_name());
-              attr("axis", std::string(1, "xyz"[p.axis]));
-              attr("shear_component", std::string{"xyz"[p.i], "xyz"[p.j]});
-              attr("strain", p.strain);
-              attr("amplitudes", join(p.amplitudes));
-              attr("lateral_stress", p.lateral_stress);
-              attr("increments", double(p.increments));
-              attr("steps_per_increment", double(p.load.steps));
-              attr("strain_rate", p.load.strain_rate);
-              attr("relaxation_steps", double(p.load.relax_steps));
-              attr("adhesion", p.adhesion);
-              std::vector<double> at, kc;
-              for (const HealingEvent &h : p.healing)
-              {
-                at.push_back(h.strain);
-                kc.push_back(h.adhesion);
-              }
-              attr("healing_strains", join(at));
-              attr("healing_adhesion", join(kc));
-              attr("tangent", !p.tangent ? std::string("none")
-                              : p.tangent_method == dem::rve::TangentMethod::perturbation
-                                  ? std::string("perturbation")
-                                  : std::string("contact network"));
-              attr("tangent_interval", double(p.tangent_interval));
-
-              for (const auto &[size, runs] : by_size(p.name, results))
-              {
-                const Statistics s = statistics(runs);
-                const std::string g = p.name + "/statistics_n" + std::to_string(size);
-                h5.create_group(g);
-                h5.write(g + "/samples", s.samples);
-                h5.write(g + "/mean", s.mean, s.names.size());
-                h5.write(g + "/std", s.std, s.names.size());
-                h5.write(g + "/min", s.min, s.names.size());
-                h5.write(g + "/max", s.max, s.names.size());
-                std::string columns;
-                for (const std::string &n : s.names)
-                  columns += (columns.empty() ? "" : ",") + n;
-                attributes.push_back({g, "columns", columns});
-                attributes.push_back({g, "particles", double(size)});
-              }
+              at.push_back(h.strain);
+              kc.push_back(h.adhesion);
             }
-            for (const PathResult &r : results)
+            attr("healing_strains", join(at));
+            attr("healing_adhesion", join(kc));
+            attr("tangent", !p.tangent ? std::string("none")
+                            : p.tangent_method == dem::rve::TangentMethod::perturbation
+                                ? std::string("perturbation")
+                                : std::string("contact network"));
+            attr("tangent_interval", double(p.tangent_interval));
+
+            for (const auto &[size, runs] : by_size(p.name, results))
             {
-              const std::string g = sample_group(r);
+              const Statistics s = statistics(runs);
+              const std::string g = p.name + "/statistics_n" + std::to_string(size);
               h5.create_group(g);
-              attributes.push_back({g, "particles", double(r.particles)});
-              attributes.push_back({g, "seed", double(r.seed)});
-              attributes.push_back({g, "sigma0", r.sigma0});
-              attributes.push_back({g, "status", r.status});
-              h5.write(g + "/control_strain", r.control_strain);
-              h5.write(g + "/control_stress", r.control_stress);
-              h5.write(g + "/displacement_gradient", r.displacement_gradient, 9);
-              std::vector<double> strain(r.displacement_gradient.size());
-              for (std::size_t k = 0; k < r.rows(); ++k)
-                for (int a = 0; a < 3; ++a)
-                  for (int b = 0; b < 3; ++b)
-                    strain[9 * k + 3 * a + b] = 0.5 * (r.displacement_gradient[9 * k + 3 * a + b] +
-                                                       r.displacement_gradient[9 * k + 3 * b + a]);
-              h5.write(g + "/strain", strain, 9);
-              h5.write(g + "/stress", r.stress, 9);
-              h5.write(g + "/steps", r.steps);
-              h5.write(g + "/tangent_rows", r.tangent_rows);
-              h5.write(g + "/tangent", r.tangents, 36);
-              h5.create_group(g + "/internal");
-              const std::size_t m = r.internal_names.size();
-              for (std::size_t c = 0; c < m; ++c)
-              {
-                std::vector<double> v(r.rows());
-                for (std::size_t k = 0; k < r.rows(); ++k)
-                  v[k] = r.internal[k * m + c];
-                h5.write(g + "/internal/" + r.internal_names[c], v);
-              }
+              h5.write(g + "/samples", s.samples);
+              h5.write(g + "/mean", s.mean, s.names.size());
+              h5.write(g + "/std", s.std, s.names.size());
+              h5.write(g + "/min", s.min, s.names.size());
+              h5.write(g + "/max", s.max, s.names.size());
+              std::string columns;
+              for (const std::string &n : s.names)
+                columns += (columns.empty() ? "" : ",") + n;
+              h5.write_attribute(g + "/columns", columns);
+              h5.write_attribute(g + "/particles", double(size));
             }
           }
-          write_group_attributes(tmp, attributes);
+          for (const PathResult &r : results)
+          {
+            const std::string g = sample_group(r);
+            h5.create_group(g);
+            h5.write_attribute(g + "/particles", double(r.particles));
+            h5.write_attribute(g + "/seed", double(r.seed));
+            h5.write_attribute(g + "/sigma0", r.sigma0);
+            h5.write_attribute(g + "/status", r.status);
+            h5.write(g + "/control_strain", r.control_strain);
+            h5.write(g + "/control_stress", r.control_stress);
+            h5.write(g + "/displacement_gradient", r.displacement_gradient, 9);
+            std::vector<double> strain(r.displacement_gradient.size());
+            for (std::size_t k = 0; k < r.rows(); ++k)
+              for (int a = 0; a < 3; ++a)
+                for (int b = 0; b < 3; ++b)
+                  strain[9 * k + 3 * a + b] = 0.5 * (r.displacement_gradient[9 * k + 3 * a + b] +
+                                                     r.displacement_gradient[9 * k + 3 * b + a]);
+            h5.write(g + "/strain", strain, 9);
+            h5.write(g + "/stress", r.stress, 9);
+            h5.write(g + "/steps", r.steps);
+            h5.write(g + "/tangent_rows", r.tangent_rows);
+            h5.write(g + "/tangent", r.tangents, 36);
+            h5.create_group(g + "/internal");
+            const std::size_t m = r.internal_names.size();
+            for (std::size_t c = 0; c < m; ++c)
+            {
+              std::vector<double> v(r.rows());
+              for (std::size_t k = 0; k < r.rows(); ++k)
+                v[k] = r.internal[k * m + c];
+              h5.write(g + "/internal/" + r.internal_names[c], v);
+            }
+          }
         });
   }
 

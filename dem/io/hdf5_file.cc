@@ -4,6 +4,7 @@
 
 #include <atomic>
 #include <stdexcept>
+#include <utility>
 
 namespace fe2dem::dem::io
 {
@@ -159,11 +160,33 @@ namespace fe2dem::dem::io
     return read_dataset<std::uint64_t>(hid_t(id_), path_, name, H5T_NATIVE_UINT64);
   }
 
+  namespace
+  {
+    /// "object/attribute" -> the object ("." for the root) and the attribute's own name.
+    std::pair<std::string, std::string> attribute_location(const std::string &name)
+    {
+      const std::size_t slash = name.rfind('/');
+      if (slash == std::string::npos)
+        return {".", name};
+      return {name.substr(0, slash), name.substr(slash + 1)};
+    }
+    hid_t create_attribute(hid_t file, const std::string &name, hid_t type, hid_t space)
+    {
+      const auto [object, attribute] = attribute_location(name);
+      return H5Acreate_by_name(file, object.c_str(), attribute.c_str(), type, space, H5P_DEFAULT,
+                               H5P_DEFAULT, H5P_DEFAULT);
+    }
+    hid_t open_attribute(hid_t file, const std::string &name)
+    {
+      const auto [object, attribute] = attribute_location(name);
+      return H5Aopen_by_name(file, object.c_str(), attribute.c_str(), H5P_DEFAULT, H5P_DEFAULT);
+    }
+  } // namespace
+
   void Hdf5File::write_attribute(const std::string &name, double value)
   {
     const hid_t space = H5Screate(H5S_SCALAR);
-    const hid_t a =
-        H5Acreate2(hid_t(id_), name.c_str(), H5T_NATIVE_DOUBLE, space, H5P_DEFAULT, H5P_DEFAULT);
+    const hid_t a = create_attribute(hid_t(id_), name, H5T_NATIVE_DOUBLE, space);
     const herr_t ok = a < 0 ? -1 : H5Awrite(a, H5T_NATIVE_DOUBLE, &value);
     if (a >= 0)
       H5Aclose(a);
@@ -175,7 +198,7 @@ namespace fe2dem::dem::io
   double Hdf5File::read_attribute(const std::string &name) const
   {
     double value = 0;
-    const hid_t a = H5Aopen(hid_t(id_), name.c_str(), H5P_DEFAULT);
+    const hid_t a = open_attribute(hid_t(id_), name);
     if (a < 0)
       fail(path_, "attribute '" + name + "' is missing (not a fe2dem file, or corrupt)");
     const herr_t ok = H5Aread(a, H5T_NATIVE_DOUBLE, &value);
@@ -190,7 +213,7 @@ namespace fe2dem::dem::io
     const hid_t type = H5Tcopy(H5T_C_S1);
     H5Tset_size(type, value.size() + 1);
     const hid_t space = H5Screate(H5S_SCALAR);
-    const hid_t a = H5Acreate2(hid_t(id_), name.c_str(), type, space, H5P_DEFAULT, H5P_DEFAULT);
+    const hid_t a = create_attribute(hid_t(id_), name, type, space);
     const herr_t ok = a < 0 ? -1 : H5Awrite(a, type, value.c_str());
     if (a >= 0)
       H5Aclose(a);
@@ -202,7 +225,7 @@ namespace fe2dem::dem::io
 
   std::string Hdf5File::read_string_attribute(const std::string &name) const
   {
-    const hid_t a = H5Aopen(hid_t(id_), name.c_str(), H5P_DEFAULT);
+    const hid_t a = open_attribute(hid_t(id_), name);
     if (a < 0)
       fail(path_, "attribute '" + name + "' is missing (not a fe2dem file, or corrupt)");
     const hid_t type = H5Aget_type(a);

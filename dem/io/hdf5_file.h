@@ -36,6 +36,7 @@ namespace fe2dem::dem::io
     std::vector<double> read_doubles(const std::string &name) const;
     std::vector<std::uint64_t> read_uints(const std::string &name) const;
 
+    /// Attributes of the root, or of a group or dataset: name = "object/attribute".
     void write_attribute(const std::string &name, double value);
     double read_attribute(const std::string &name) const;
     void write_attribute(const std::string &name, const std::string &value);

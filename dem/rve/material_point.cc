@@ -107,6 +107,20 @@ namespace fe2dem::dem::rve
     return t;
   }
 
+  LoadSettings LoadSettings::uniaxial_stress(int axis, double lateral, std::uint64_t steps,
+                                             std::uint64_t relax_steps)
+  {
+    LoadSettings l;
+    l.steps = steps;
+    l.relax_steps = relax_steps;
+    l.stress_controlled.setConstant(true);
+    l.stress_controlled(axis, axis) = false;
+    for (int d = 0; d < 3; ++d)
+      if (d != axis)
+        l.target_stress(d, d) = lateral;
+    return l;
+  }
+
   std::vector<std::string> InternalVariables::names()
   {
     return {"coordination",  "solid_fraction",    "contacts", "broken_fraction",

@@ -62,6 +62,11 @@ namespace fe2dem::dem::rve
     /// (and the shears) stress-controlled at 0.
     Eigen::Matrix<bool, 3, 3> stress_controlled = Eigen::Matrix<bool, 3, 3>::Constant(false);
     Mat3 target_stress = Mat3::Zero();
+
+    /// Uniaxial stress along `axis`: its strain follows dG; the other two normal stresses are
+    /// held at `lateral` (tension positive: a confining pressure p is -p) and the shears at 0.
+    static LoadSettings uniaxial_stress(int axis, double lateral, std::uint64_t steps,
+                                        std::uint64_t relax_steps = 0);
   };
 
   enum class TangentMethod

@@ -11,6 +11,10 @@
 
 namespace fe2dem::dem::rve
 {
+  /// Changes whenever the preparation's algorithm does (caches of prepared samples key on it).
+  /// 2: the relaxation also holds the cell's shears at zero stress.
+  inline constexpr int kPreparationVersion = 2;
+
   struct PreparationSettings
   {
     /// Isotropic compression at this prescribed strain rate [1/s, > 0] until the pressure first

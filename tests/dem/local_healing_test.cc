@@ -38,7 +38,7 @@ namespace
     st.local_adhesion = true;
     System local(s.particles(), s.box(), s.walls(), s.pair_contact(), st);
     local.restore(prepared_sample().relaxed, true);
-    local.set_pair_adhesion(kWeakKc);
+    local.set_pair_adhesion(paper::kWeakKc);
     return local;
   }
 
@@ -130,12 +130,12 @@ TEST(LocalHealing, ARegionEventHealsExactlyThePairsWhoseMidpointLiesInTheSlab)
         0.5 * (s.particles().position[pairs.i[c]][2] + s.particles().position[pairs.j[c]][2]);
     const double f = (z - lo) / (hi - lo);
     const bool inside = f >= 0.4 && f <= 0.6;
-    EXPECT_EQ(pairs.history.kc[c], inside ? 5e6 : kWeakKc) << "pair " << c << " at " << f;
+    EXPECT_EQ(pairs.history.kc[c], inside ? 5e6 : paper::kWeakKc) << "pair " << c << " at " << f;
     healed += inside;
   }
   EXPECT_GT(healed, pairs.size() / 10);
   EXPECT_LT(healed, pairs.size() / 3);
-  EXPECT_EQ(s.pair_contact().kc, kWeakKc) << "pairs entering the lists later are not healed";
+  EXPECT_EQ(s.pair_contact().kc, paper::kWeakKc) << "pairs entering the lists later are not healed";
 }
 
 TEST(LocalHealing, HealingTheDamagedContactsInTensionLiesBetweenNoAndFullHealing)

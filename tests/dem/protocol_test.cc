@@ -61,7 +61,7 @@ TEST(StaticCriterion, NeedsNegligibleKineticEnergyAndWallsAtTarget)
   // a wall target the wall does not carry makes it not static
   s.particles().velocity[0].setZero();
   s.walls()[0].programme.control = WallControl::stress;
-  s.walls()[0].programme.target_stress = 2 * kRelaxedPressure;
+  s.walls()[0].programme.target_stress = 2 * paper::kRelaxedPressure;
   EXPECT_FALSE(is_static(s, observe(s), c, &why));
   EXPECT_NE(why.find("wall x-"), std::string::npos) << why;
 }
@@ -105,11 +105,11 @@ TEST(Relaxation, AdhesionKeepsTheSampleStandingAtLowPressure)
   const Observables o = observe(s);
   for (const Wall &w : s.walls())
   {
-    EXPECT_NEAR(wall_stress(s, w) / kRelaxedPressure, 1.0, 0.02) << w.name();
+    EXPECT_NEAR(wall_stress(s, w) / paper::kRelaxedPressure, 1.0, 0.02) << w.name();
     std::printf("relaxed: wall %s %g Pa, Love-Weber %g Pa\n", w.name().c_str(), wall_stress(s, w),
                 o.stress(w.axis, w.axis));
   }
-  EXPECT_EQ(s.pair_contact().kc, kWeakKc);
+  EXPECT_EQ(s.pair_contact().kc, paper::kWeakKc);
 }
 
 TEST(Uniaxial, WallFollowsTheCosineProgrammeAndStrainIsMeasuredBetweenTheWalls)
@@ -130,7 +130,7 @@ TEST(Uniaxial, WallFollowsTheCosineProgrammeAndStrainIsMeasuredBetweenTheWalls)
   EXPECT_NEAR(axial_strain(s, 2), expected, 1e-9 * expected);
   EXPECT_EQ(s.walls()[4].position, s.walls()[4].start_position);
   EXPECT_EQ(s.walls()[0].programme.control, WallControl::stress);
-  EXPECT_EQ(s.walls()[0].programme.target_stress, kRelaxedPressure);
+  EXPECT_EQ(s.walls()[0].programme.target_stress, paper::kRelaxedPressure);
   EXPECT_EQ(s.walls()[4].contact.kc, 1e8);
   EXPECT_GT(L0, 0);
 }
@@ -143,9 +143,9 @@ TEST(Uniaxial, CompressionAndTensionShareTheInitialStiffnessAndCompressionIsStro
   const UniaxialOutcome ot = load_uniaxially(t, study_loading(true, 0.03), &rt);
   std::printf("C1 compression %g, tension %g sigma0; peaks %g at %g, %g at %g; end of tension "
               "%g\n",
-              oc.initial_stiffness / kSigma0, ot.initial_stiffness / kSigma0,
-              oc.peak_stress / kSigma0, oc.peak_strain, ot.peak_stress / kSigma0, ot.peak_strain,
-              rt.stress.back() / kSigma0);
+              oc.initial_stiffness / paper::kSigma0, ot.initial_stiffness / paper::kSigma0,
+              oc.peak_stress / paper::kSigma0, oc.peak_strain, ot.peak_stress / paper::kSigma0,
+              ot.peak_strain, rt.stress.back() / paper::kSigma0);
   ASSERT_TRUE(oc.converged);
   ASSERT_TRUE(ot.converged);
   // the same sample on the same k2 lines: C1 equal in tension and compression (paper: 0.26
@@ -171,7 +171,7 @@ TEST(Healing, ChangesKcOfAllContactsAtTheStrainAndKeepsTheHistory)
   const UniaxialOutcome o = load_uniaxially(s, u, &rows);
   ASSERT_EQ(o.healing.size(), 1u);
   EXPECT_GE(std::abs(o.healing[0].strain), 0.002);
-  EXPECT_EQ(o.healing[0].kc_from, kWeakKc);
+  EXPECT_EQ(o.healing[0].kc_from, paper::kWeakKc);
   EXPECT_EQ(s.pair_contact().kc, 5e6);
   // the state saved at the healing strain is the weak one; healing there keeps delta_max
   ASSERT_EQ(rows.saved.size(), 1u);
@@ -190,13 +190,13 @@ TEST(Healing, RampRaisesKcLinearlyInTime)
   const DamageMonitor d(1e-3, 1e-3);
   const double t0 = s.time();
   EXPECT_TRUE(h.update(s, {0, 0, &d}));
-  EXPECT_EQ(s.pair_contact().kc, kWeakKc);
+  EXPECT_EQ(s.pair_contact().kc, paper::kWeakKc);
   for (int n = 0; n < 500; ++n)
   {
     s.step(false);
     h.update(s, {0, s.time() - t0, &d});
   }
-  EXPECT_NEAR(s.pair_contact().kc, 0.5 * (kWeakKc + 5e6), 1e-6 * 5e6);
+  EXPECT_NEAR(s.pair_contact().kc, 0.5 * (paper::kWeakKc + 5e6), 1e-6 * 5e6);
   EXPECT_TRUE(h.ramping());
   for (int n = 0; n < 600; ++n)
   {
@@ -309,10 +309,10 @@ TEST(LostContacts, ProfileCountsTheContactsThatOpenedByPosition)
   EXPECT_EQ(lost_contact_profile(s, before, 2, 10), std::vector<std::size_t>(10, 0));
   // pull every particle of the upper half up by a radius: the contacts across the middle open
   double lo = s.walls()[4].position, hi = s.walls()[5].position, mid = 0.5 * (lo + hi);
-  s.walls()[5].position += kStudyRadius;
+  s.walls()[5].position += paper::kRadius;
   for (Vec3 &x : s.particles().position)
     if (x[2] > mid)
-      x[2] += kStudyRadius;
+      x[2] += paper::kRadius;
   s.evaluate_forces(true);
   const std::vector<std::size_t> profile = lost_contact_profile(s, before, 2, 10);
   std::size_t total = 0;
@@ -340,7 +340,7 @@ namespace
       ASSERT_TRUE(f);
       std::fprintf(f, "strain,axial_stress_over_sigma0\n");
       for (std::size_t k = 0; k < r.strain.size(); ++k)
-        std::fprintf(f, "%.8g,%.8g\n", r.strain[k], r.stress[k] / kSigma0);
+        std::fprintf(f, "%.8g,%.8g\n", r.strain[k], r.stress[k] / paper::kSigma0);
       std::fclose(f);
       return;
     }
@@ -353,7 +353,7 @@ namespace
     while (std::fscanf(f, "%lf,%lf", &e, &s) == 2)
     {
       ref.strain.push_back(e);
-      ref.stress.push_back(s * kSigma0);
+      ref.stress.push_back(s * paper::kSigma0);
     }
     std::fclose(f);
     ASSERT_GT(ref.strain.size(), 10u);
@@ -371,7 +371,7 @@ namespace
     }
     const double rms = std::sqrt(sq / (n + 1)) / peak_ref;
     std::printf("%s: peak %g (reference %g), RMS deviation %g of the reference peak\n",
-                name.c_str(), peak / kSigma0, peak_ref / kSigma0, rms);
+                name.c_str(), peak / paper::kSigma0, peak_ref / paper::kSigma0, rms);
     // Tolerances, measured with FE2DEM_PERTURB_DT (dt changed by 1e-9, 1e-6, 1e-3 relative:
     // RMS deviations 3e-7, 1e-5, 8e-5 of the peak, peaks within 2e-5): round-off (other
     // compilers, -march=native) stays far below 2e-3; a real change does not (a time step 2x to

@@ -20,25 +20,17 @@
 
 using namespace fe2dem::dem;
 using namespace fe2dem::dem::rve;
-using fe2dem::dem::test::kRelaxedPressure;
-using fe2dem::dem::test::kSigma0;
-using fe2dem::dem::test::kStudyRadius;
-using fe2dem::dem::test::kWeakKc;
-using fe2dem::dem::test::study_pair_law;
+namespace paper = fe2dem::dem::protocols::paper;
 
 namespace
 {
   constexpr std::size_t kCount = 216;
-  constexpr double kPeriodicSinterPressure = 1e-2 * kSigma0; // p_s of the paper
+  constexpr double kPeriodicSinterPressure = 1e-2 * paper::kSigma0; // p_s of the paper
 
   SimulationSettings study_settings(const Particles &P, const ContactParameters &law,
                                     bool track_energy = false)
   {
-    SimulationSettings s;
-    s.background_damping = 5e-5;      // gamma_b / gamma = 1
-    s.background_spin_damping = 2e-4; // gamma_br / gamma = 4
-    s.time_step = 0.02 * shortest_contact_time(P, law, {}).tc;
-    s.skin = 0.2 * P.min_radius();
+    SimulationSettings s = paper::settings(P, law, {}, 0.02);
     s.track_energy = track_energy;
     return s;
   }
@@ -46,24 +38,20 @@ namespace
   /// kCount loose spheres (solid fraction 0.3) of the study in a periodic cube.
   System periodic_gas(double solid_fraction = 0.3)
   {
-    PackingSpec spec;
-    spec.count = kCount;
-    spec.radii = {kStudyRadius, 0.1 * kStudyRadius, 2};
-    spec.density = 2000;
-    spec.seed = 1;
+    PackingSpec spec = paper::loose_packing(kCount, 1);
     spec.solid_fraction = solid_fraction;
     PeriodicCell cell;
     Particles P = generate_periodic_packing(spec, cell);
-    const SimulationSettings s = study_settings(P, study_pair_law());
-    return System(std::move(P), cell, study_pair_law(), s);
+    const SimulationSettings s = study_settings(P, paper::pair_law());
+    return System(std::move(P), cell, paper::pair_law(), s);
   }
 
   PreparationSettings study_preparation()
   {
     PreparationSettings p;
     p.sintering_pressure = kPeriodicSinterPressure;
-    p.relaxed_pressure = kRelaxedPressure;
-    p.relaxed_kc = kWeakKc;
+    p.relaxed_pressure = paper::kRelaxedPressure;
+    p.relaxed_kc = paper::kWeakKc;
     p.ramp_time = 2e-7;
     p.until = fe2dem::dem::test::study_static();
     return p;
@@ -125,7 +113,7 @@ namespace
           }
       }
       r.after_sintering = measured(r.sintered);
-      system.set_pair_adhesion(kWeakKc);
+      system.set_pair_adhesion(paper::kWeakKc);
       r.after_relaxation = measured(r.relaxed);
       r.scene = RveScene::of(system);
       return r;
@@ -162,18 +150,10 @@ namespace
     EXPECT_EQ(a.broken_contacts, b.broken_contacts);
   }
 
-  /// Uniaxial stress along x: the axial strain prescribed, the other five stress components held
-  /// at the relaxed pressure (compression: a tension-positive target of -p_r).
+  /// Uniaxial stress along x at the relaxed pressure (compression: a tension-positive -p_r).
   LoadSettings uniaxial_stress(std::uint64_t steps, std::uint64_t relax_steps)
   {
-    LoadSettings l;
-    l.steps = steps;
-    l.relax_steps = relax_steps;
-    l.stress_controlled.setConstant(true);
-    l.stress_controlled(0, 0) = false;
-    l.target_stress = -kRelaxedPressure * Mat3::Identity();
-    l.target_stress(0, 0) = 0;
-    return l;
+    return LoadSettings::uniaxial_stress(0, -paper::kRelaxedPressure, steps, relax_steps);
   }
 } // namespace
 
@@ -217,7 +197,7 @@ TEST(RvePreparation, SinteredAndRelaxedSamplesAreStaticAtTheirPressures)
               kCount, s.solid_fraction, s.coordination, r.solid_fraction, r.coordination);
   // the static criterion's 2 % on each normal stress; the shears are strain-controlled (L = 0),
   // and a small cell of fixed shape keeps a residual shear stress (reported, not asserted)
-  for (auto [o, pressure] : {std::pair{&s, kPeriodicSinterPressure}, {&r, kRelaxedPressure}})
+  for (auto [o, pressure] : {std::pair{&s, kPeriodicSinterPressure}, {&r, paper::kRelaxedPressure}})
   {
     for (int i = 0; i < 3; ++i)
       EXPECT_NEAR(o->stress(i, i), pressure, 0.02 * pressure) << i;
@@ -325,7 +305,7 @@ TEST(RveMaterialPoint, AffineDeformationOfAGasGivesNoStress)
         P.add(spacing *
                   Vec3(x + 0.1 * rng.uniform(), y + 0.1 * rng.uniform(), z + 0.1 * rng.uniform()),
               a * (1 + 0.1 * rng.uniform()), 2000);
-  const ContactParameters law = study_pair_law();
+  const ContactParameters law = paper::pair_law();
   const SimulationSettings set = study_settings(P, law);
   System gas(std::move(P), PeriodicCell::box(Vec3::Constant(4 * spacing)), law, set);
   MaterialPoint point(RveScene::of(gas), gas.state());
@@ -349,7 +329,7 @@ TEST(RveMaterialPoint, RollbackRestoresTheCommittedStateBitwise)
   const InternalVariables before = point.internal_variables();
   EXPECT_EQ(before.damage, 0);
   EXPECT_EQ(before.broken_fraction, 0);
-  EXPECT_EQ(before.kc, kWeakKc);
+  EXPECT_EQ(before.kc, paper::kWeakKc);
   EXPECT_NEAR(before.coordination, 2 * before.contacts / kCount, 1e-12);
 
   Mat3 dG = Mat3::Zero();
@@ -361,7 +341,7 @@ TEST(RveMaterialPoint, RollbackRestoresTheCommittedStateBitwise)
   point.set_adhesion(5e6);
   point.rollback();
   expect_same_state(point.system().state(), start);
-  EXPECT_EQ(point.system().pair_contact().kc, kWeakKc);
+  EXPECT_EQ(point.system().pair_contact().kc, paper::kWeakKc);
   // the same increment again gives the same result, bit for bit
   EXPECT_EQ(point.apply(dG, load), first);
 
@@ -445,14 +425,16 @@ TEST(RveTangent, ContactNetworkBoundsThePerturbedStiffnessOfTheRelaxedSample)
   const Matrix6 perturbed = point.tangent(TangentMethod::perturbation, t);
   std::printf("affine tangent / sigma0:\n");
   for (int I = 0; I < 6; ++I)
-    std::printf("  %9.5f %9.5f %9.5f %9.5f %9.5f %9.5f\n", affine(I, 0) / kSigma0,
-                affine(I, 1) / kSigma0, affine(I, 2) / kSigma0, affine(I, 3) / kSigma0,
-                affine(I, 4) / kSigma0, affine(I, 5) / kSigma0);
+    std::printf("  %9.5f %9.5f %9.5f %9.5f %9.5f %9.5f\n", affine(I, 0) / paper::kSigma0,
+                affine(I, 1) / paper::kSigma0, affine(I, 2) / paper::kSigma0,
+                affine(I, 3) / paper::kSigma0, affine(I, 4) / paper::kSigma0,
+                affine(I, 5) / paper::kSigma0);
   std::printf("perturbed tangent / sigma0:\n");
   for (int I = 0; I < 6; ++I)
-    std::printf("  %9.5f %9.5f %9.5f %9.5f %9.5f %9.5f\n", perturbed(I, 0) / kSigma0,
-                perturbed(I, 1) / kSigma0, perturbed(I, 2) / kSigma0, perturbed(I, 3) / kSigma0,
-                perturbed(I, 4) / kSigma0, perturbed(I, 5) / kSigma0);
+    std::printf("  %9.5f %9.5f %9.5f %9.5f %9.5f %9.5f\n", perturbed(I, 0) / paper::kSigma0,
+                perturbed(I, 1) / paper::kSigma0, perturbed(I, 2) / paper::kSigma0,
+                perturbed(I, 3) / paper::kSigma0, perturbed(I, 4) / paper::kSigma0,
+                perturbed(I, 5) / paper::kSigma0);
   // Measured (216 spheres): (a)/(b) 2.7-3.0 on the normal diagonal, 3.7-4.4 on the shear one,
   // 1.3 off the diagonal: the affine network is stiffer, most of all in shear, where the
   // particles of a near-isostatic packing relax most. A factor 2 in either (tensor against
@@ -483,7 +465,8 @@ TEST(RveMaterialPoint, ServoHoldsTheLateralStressAndTheInitialSlopeIsThePapersOr
   t.strain = 1e-5;
   t.steps = 1000;
   // Young's modulus of the perturbed tangent: the same sample, computed independently
-  const double E = 1 / point.tangent(TangentMethod::perturbation, t).inverse()(0, 0) / kSigma0;
+  const double E =
+      1 / point.tangent(TangentMethod::perturbation, t).inverse()(0, 0) / paper::kSigma0;
   const double start = point.stress()(0, 0);
   const double increment = -2e-4;
   std::vector<double> axial;
@@ -502,17 +485,17 @@ TEST(RveMaterialPoint, ServoHoldsTheLateralStressAndTheInitialSlopeIsThePapersOr
       for (int j = 0; j < 3; ++j)
         if (i + j > 0)
           lateral_error =
-              std::max(lateral_error, std::abs(s(i, j) - (i == j ? -kRelaxedPressure : 0)));
+              std::max(lateral_error, std::abs(s(i, j) - (i == j ? -paper::kRelaxedPressure : 0)));
     std::printf("strain %.1e: axial %.4e Pa, largest lateral error %.3e Pa = %.4f of |axial - "
                 "start|\n",
                 n * increment, s(0, 0), lateral_error, lateral_error / std::abs(s(0, 0) - start));
     // measured: at most 0.028 of the axial stress change (and 0.035 p_r)
     EXPECT_LT(lateral_error, 0.05 * std::abs(s(0, 0) - start)) << n;
   }
-  const double C1 = (axial[0] - start) / increment / kSigma0;
+  const double C1 = (axial[0] - start) / increment / paper::kSigma0;
   std::printf("C1/sigma0 = %.4f (paper 0.26); secant over 1e-3: %.4f; E of the perturbed "
               "tangent %.4f\n",
-              C1, (axial[4] - start) / (5 * increment) / kSigma0, E);
+              C1, (axial[4] - start) / (5 * increment) / paper::kSigma0, E);
   // The paper's 0.26 is not reached: like the walled study sample (0.048, docs/validation.md)
   // the relaxed periodic packing is loose and near-isostatic (nu 0.56, C 4.3). Asserted: the
   // paper's order (within a factor 13 below), and agreement with the tangent's modulus.

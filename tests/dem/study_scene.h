@@ -1,10 +1,10 @@
 #pragma once
-// The self-healing study's scene (paper.md: Luding's law with k^_2 = 5e6 N/m, radii 5 um +- 10 %,
-// frictional particles, nearly frictionless walls) at a size the tests can afford, and a
-// prepared (sintered + relaxed) sample made once per test program and shared by the tests.
+// The self-healing study's scene (dem/protocols/paper_material.h) at a size the tests can afford,
+// and a prepared (sintered + relaxed) sample made once per test program and shared by the tests.
 #include "dem/generate.h"
 #include "dem/io/state_file.h"
 #include "dem/observables.h"
+#include "dem/protocols/paper_material.h"
 #include "dem/protocols/relaxation.h"
 #include "dem/protocols/sintering.h"
 #include "dem/protocols/uniaxial.h"
@@ -18,52 +18,18 @@
 
 namespace fe2dem::dem::test
 {
-  inline ContactParameters study_pair_law()
-  {
-    ContactParameters c;
-    c.k1 = 2.5e6;
-    c.k2_max = 5e6;
-    c.phi_f = 0.05;
-    c.gamma = 5e-5;
-    c.sliding = {1e6, 1e-5, 1.0};
-    c.rolling = {5e5, 5e-6, 0.0};
-    c.torsion = {5e5, 5e-6, 0.0};
-    return c;
-  }
-
-  inline ContactParameters study_wall_law()
-  {
-    ContactParameters w = study_pair_law();
-    w.sliding.mu = 0.01;
-    w.rolling = w.torsion = {};
-    return w;
-  }
-
-  inline constexpr double kStudyRadius = 5e-6;
-  inline constexpr double kSigma0 = 5e6 / kStudyRadius; // k^_2 / a = 1e12 Pa
-  inline constexpr double kSinterPressure = 2e-2 * kSigma0;
-  inline constexpr double kRelaxedPressure = 1e-5 * kSigma0;
-  inline constexpr double kWeakKc = 1e6; // k^_2 / 5
+  namespace paper = protocols::paper;
+  inline constexpr double kSinterPressure = 2e-2 * paper::kSigma0; // tuned: nu = 0.676 (walls)
 
   /// n loose spheres (solid fraction 0.3) in six walls; dt = dt_fraction * tc.
   inline System study_system(std::size_t n, double dt_fraction, std::uint64_t seed = 1,
-                             const ContactParameters &pair = study_pair_law())
+                             const ContactParameters &pair = paper::pair_law())
   {
-    PackingSpec spec;
-    spec.count = n;
-    spec.radii = {kStudyRadius, 0.1 * kStudyRadius, 2};
-    spec.density = 2000;
-    spec.seed = seed;
-    spec.solid_fraction = 0.3;
     Box box;
     box.upper = Vec3::Constant(1e-4);
-    Particles P = generate_random_packing(spec, box);
-    std::vector<Wall> walls = box_walls(study_wall_law(), box);
-    SimulationSettings s;
-    s.background_damping = 5e-5;      // gamma_b / gamma = 1
-    s.background_spin_damping = 2e-4; // gamma_br / gamma = 4
-    s.time_step = dt_fraction * shortest_contact_time(P, pair, walls).tc;
-    s.skin = 0.2 * P.min_radius();
+    Particles P = generate_random_packing(paper::loose_packing(n, seed), box);
+    std::vector<Wall> walls = box_walls(paper::wall_law(), box);
+    const SimulationSettings s = paper::settings(P, pair, walls, dt_fraction);
     return System(std::move(P), box, walls, pair, s);
   }
 
@@ -95,8 +61,8 @@ namespace fe2dem::dem::test
       // The cache belongs to this build of the test binary: a file left by another build (other
       // code, other format) is never read.
       const auto built = std::filesystem::last_write_time("/proc/self/exe").time_since_epoch();
-      const std::string dir = ::testing::TempDir() + "fe2dem_study_sample_" +
-                              std::to_string(built.count()) + "/";
+      const std::string dir =
+          ::testing::TempDir() + "fe2dem_study_sample_" + std::to_string(built.count()) + "/";
       if (!fresh && std::filesystem::exists(dir + "relaxed.h5"))
       {
         s.sintered = io::load_state(dir + "sintered.h5");
@@ -108,7 +74,7 @@ namespace fe2dem::dem::test
           outcome->converged = true; // saved only when converged
           outcome->last = observe(*s.system);
         }
-        s.system->set_pair_adhesion(kWeakKc);
+        s.system->set_pair_adhesion(paper::kWeakKc);
         return s;
       }
       protocols::SinteringConfig sc;
@@ -117,8 +83,8 @@ namespace fe2dem::dem::test
       s.sinter = protocols::sinter(*s.system, sc);
       s.sintered = s.system->state();
       protocols::RelaxationConfig rc;
-      rc.pressure = kRelaxedPressure;
-      rc.pair_kc = kWeakKc;
+      rc.pressure = paper::kRelaxedPressure;
+      rc.pair_kc = paper::kWeakKc;
       rc.ramp_time = 2e-7;
       rc.until = study_static();
       s.relax = protocols::relax(*s.system, rc);
@@ -128,7 +94,8 @@ namespace fe2dem::dem::test
         {   // temporary name renamed into place (atomic), relaxed.h5 last
           std::filesystem::create_directories(dir);
           const std::string tag = "." + std::to_string(::getpid());
-          for (auto [name, state] : {std::pair{"sintered.h5", &s.sintered}, {"relaxed.h5", &s.relaxed}})
+          for (auto [name, state] :
+               {std::pair{"sintered.h5", &s.sintered}, {"relaxed.h5", &s.relaxed}})
           {
             io::save_state(dir + name + tag, *state);
             std::filesystem::rename(dir + name + tag, dir + name);
@@ -147,7 +114,7 @@ namespace fe2dem::dem::test
   {
     System s = study_system(216, 0.02);
     s.restore(prepared_sample().relaxed);
-    s.set_pair_adhesion(kWeakKc);
+    s.set_pair_adhesion(paper::kWeakKc);
     return s;
   }
 
@@ -159,8 +126,8 @@ namespace fe2dem::dem::test
     u.tension = tension;
     u.end_strain = end_strain;
     u.period = 4e-6 * end_strain / 0.05;
-    u.lateral_stress = kRelaxedPressure;
-    u.pair_kc = kWeakKc;
+    u.lateral_stress = paper::kRelaxedPressure;
+    u.pair_kc = paper::kWeakKc;
     u.axial_wall_kc = 20 * 5e6;
     return u;
   }

@@ -1,0 +1,215 @@
+// Accuracy against cost of the periodic RVE material point (docs/accuracy-cost.md, "RVE material
+// point"): the paper's material (protocols/paper_material.h, kc = k^_2/5) prepared in a periodic
+// cell, loaded in uniaxial stress (lateral stresses held at p_r by the cell servo).
+//   tangent.csv     tangent (a) contact network vs (b) perturbation along a tension path to and
+//                   past the peak: uniaxial moduli 1/S_11 of both, the curve's own slope, the
+//                   relative difference |C_a - C_b| / |C_b| and the time of each
+//   increments.csv  one strain (compression to 0.004) applied with increments of several sizes
+//                   and steps per increment: stress error against the finest, wall time
+//   size.csv        C1 and the stress at a compression of 0.004 for several particle counts and
+//   seeds: scatter
+//                   and cost
+// A benchmark-style report, not a test. Usage: rve_accuracy OUTDIR [--quick]
+#include "dem/generate.h"
+#include "dem/io/state_file.h"
+#include "dem/protocols/paper_material.h"
+#include "dem/rve/material_point.h"
+#include "dem/rve/preparation.h"
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <string>
+#include <vector>
+
+using namespace fe2dem::dem;
+using namespace fe2dem::dem::rve;
+
+namespace
+{
+  namespace paper = protocols::paper;
+  using paper::kSigma0;
+
+  double seconds_since(std::chrono::steady_clock::time_point t0)
+  {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  }
+
+  /// A relaxed periodic sample of n spheres (cached as OUTDIR/sample_n_seed.h5) and its scene.
+  struct Sample
+  {
+    RveScene scene;
+    SystemState relaxed;
+    double preparation_seconds = 0;
+  };
+
+  Sample prepared(std::size_t n, std::uint64_t seed, const std::string &dir)
+  {
+    PeriodicCell cell;
+    Particles P = generate_periodic_packing(paper::loose_packing(n, seed), cell);
+    const ContactParameters law = paper::pair_law();
+    const SimulationSettings s = paper::settings(P, law, {}, 0.02);
+    System system(std::move(P), cell, law, s);
+    Sample out;
+    const std::string file =
+        dir + "/sample_" + std::to_string(n) + "_" + std::to_string(seed) + ".h5";
+    const auto t0 = std::chrono::steady_clock::now();
+    if (std::filesystem::exists(file))
+      out.relaxed = io::load_state(file);
+    else
+    {
+      PreparationSettings p;
+      p.sintering_pressure = 1e-2 * kSigma0;
+      p.relaxed_pressure = paper::kRelaxedPressure;
+      p.relaxed_kc = paper::kWeakKc;
+      p.ramp_time = 2e-7;
+      p.until.max_steps = 400000;
+      const PreparationOutcome o = prepare_periodic_sample(system, p);
+      out.relaxed = o.relaxed;
+      io::save_state(file, out.relaxed);
+    }
+    out.preparation_seconds = seconds_since(t0);
+    system.set_pair_adhesion(paper::kWeakKc);
+    out.scene = RveScene::of(system);
+    return out;
+  }
+
+  /// Uniaxial stress along x, the lateral stresses held at p_r (compression).
+  LoadSettings uniaxial(std::uint64_t steps)
+  {
+    return LoadSettings::uniaxial_stress(0, -paper::kRelaxedPressure, steps);
+  }
+
+  Mat3 axial(double e)
+  {
+    Mat3 g = Mat3::Zero();
+    g(0, 0) = e;
+    return g;
+  }
+
+  /// Uniaxial-stress modulus of a 6x6 stiffness: 1 / (C^-1)_11.
+  double axial_modulus(const Matrix6 &C)
+  {
+    return 1.0 / C.inverse()(0, 0);
+  }
+
+  /// Axial stress (tension positive) after loading to `strain` in increments de with `steps`
+  /// steps each; the curve's first increment gives C1.
+  struct PathResult
+  {
+    double c1 = 0, stress = 0, seconds = 0;
+  };
+  PathResult load_path(const Sample &s, double strain, double de, std::uint64_t steps)
+  {
+    MaterialPoint point(s.scene, s.relaxed);
+    const auto t0 = std::chrono::steady_clock::now();
+    PathResult r;
+    const int n = int(std::lround(std::abs(strain) / de));
+    for (int k = 0; k < n; ++k)
+    {
+      const Mat3 sigma = point.apply(axial(strain / n), uniaxial(steps));
+      point.commit();
+      if (k == 0)
+        r.c1 = sigma(0, 0) / (strain / n);
+      r.stress = sigma(0, 0);
+    }
+    r.seconds = seconds_since(t0);
+    return r;
+  }
+
+  void tangents(const Sample &s, const std::string &dir, bool quick)
+  {
+    std::ofstream out(dir + "/tangent.csv");
+    out << "strain,stress_over_sigma0,E_curve_over_sigma0,E_a_over_sigma0,E_b_over_sigma0,"
+           "relative_difference,seconds_a,seconds_b\n";
+    MaterialPoint point(s.scene, s.relaxed);
+    const double de = -2.5e-4; // tension
+    const int increments = quick ? 16 : 48, every = quick ? 4 : 4;
+    double previous = 0;
+    for (int k = 1; k <= increments; ++k)
+    {
+      const double sigma = point.apply(axial(de), uniaxial(500))(0, 0);
+      point.commit();
+      const double slope = (sigma - previous) / de;
+      previous = sigma;
+      if (k % every != 0)
+        continue;
+      auto t0 = std::chrono::steady_clock::now();
+      const Matrix6 Ca = point.tangent(TangentMethod::contact_network);
+      const double ta = seconds_since(t0);
+      t0 = std::chrono::steady_clock::now();
+      const Matrix6 Cb = point.tangent(TangentMethod::perturbation);
+      const double tb = seconds_since(t0);
+      out << k * de << ',' << sigma / kSigma0 << ',' << slope / kSigma0 << ','
+          << axial_modulus(Ca) / kSigma0 << ',' << axial_modulus(Cb) / kSigma0 << ','
+          << (Ca - Cb).norm() / Cb.norm() << ',' << ta << ',' << tb << '\n';
+      std::printf("tangent at %.4f: E_a %.4f E_b %.4f curve %.4f (sigma0), %.2g s / %.2g s\n",
+                  k * de, axial_modulus(Ca) / kSigma0, axial_modulus(Cb) / kSigma0, slope / kSigma0,
+                  ta, tb);
+    }
+  }
+
+  void increments(const Sample &s, const std::string &dir, bool quick)
+  {
+    std::ofstream out(dir + "/increments.csv");
+    out << "increment,steps_per_increment,strain_rate,stress_over_sigma0,relative_error,seconds\n";
+    const double strain = -0.004, dt = s.scene.settings.time_step;
+    const std::vector<double> sizes =
+        quick ? std::vector<double>{1e-3, 4e-3} : std::vector<double>{2.5e-4, 1e-3, 4e-3};
+    const std::vector<std::uint64_t> steps =
+        quick ? std::vector<std::uint64_t>{250, 1000} : std::vector<std::uint64_t>{125, 500, 2000};
+    // the finest: the smallest increments, the most steps each (the slowest loading)
+    const PathResult reference = load_path(s, strain, sizes.front(), steps.back());
+    for (double de : sizes)
+      for (std::uint64_t n : steps)
+      {
+        const PathResult r =
+            (de == sizes.front() && n == steps.back()) ? reference : load_path(s, strain, de, n);
+        out << de << ',' << n << ',' << de / (n * dt) << ',' << r.stress / kSigma0 << ','
+            << std::abs(r.stress - reference.stress) / std::abs(reference.stress) << ','
+            << r.seconds << '\n';
+        std::printf("increment %.1e x %llu steps: sigma %.4e sigma0, error %.2e, %.2f s\n", de,
+                    (unsigned long long)n, r.stress / kSigma0,
+                    std::abs(r.stress - reference.stress) / std::abs(reference.stress), r.seconds);
+      }
+  }
+
+  void sizes(const std::string &dir, bool quick)
+  {
+    std::ofstream out(dir + "/size.csv");
+    out << "particles,seed,C1_over_sigma0,stress_over_sigma0,preparation_seconds,path_seconds\n";
+    const std::vector<std::size_t> counts =
+        quick ? std::vector<std::size_t>{216} : std::vector<std::size_t>{125, 216, 512};
+    const int seeds = quick ? 2 : 3;
+    for (std::size_t n : counts)
+      for (int seed = 1; seed <= seeds; ++seed)
+      {
+        const Sample s = prepared(n, seed, dir);
+        const PathResult r = load_path(s, -0.004, 1e-3, 500);
+        out << n << ',' << seed << ',' << r.c1 / kSigma0 << ',' << r.stress / kSigma0 << ','
+            << s.preparation_seconds << ',' << r.seconds << '\n';
+        std::printf("N %zu seed %d: C1 %.4f sigma0, sigma(0.004) %.4e sigma0, prep %.1f s, path "
+                    "%.2f s\n",
+                    n, seed, r.c1 / kSigma0, r.stress / kSigma0, s.preparation_seconds, r.seconds);
+      }
+  }
+} // namespace
+
+int main(int argc, char **argv)
+{
+  if (argc < 2)
+  {
+    std::fprintf(stderr, "usage: rve_accuracy OUTDIR [--quick]\n");
+    return 2;
+  }
+  const std::string dir = argv[1];
+  const bool quick = argc > 2 && std::string(argv[2]) == "--quick";
+  std::filesystem::create_directories(dir);
+  const Sample s = prepared(216, 1, dir);
+  tangents(s, dir, quick);
+  increments(s, dir, quick);
+  sizes(dir, quick);
+  return 0;
+}
