@@ -1,9 +1,9 @@
 // Accuracy against cost of the periodic RVE material point (docs/accuracy-cost.md, "RVE material
 // point"): the paper's material (protocols/paper_material.h, kc = k^_2/5) prepared in a periodic
 // cell, loaded in uniaxial stress (lateral stresses held at p_r by the cell servo).
-//   tangent.csv     tangent (a) contact network vs (b) perturbation along a tension path to and
-//                   past the peak: uniaxial moduli 1/S_11 of both, the curve's own slope, the
-//                   relative difference |C_a - C_b| / |C_b| and the time of each
+//   tangent.csv     tangent (a) contact network vs (b) perturbation (three sizes) along a
+//                   tension path to and past the peak: uniaxial moduli 1/S_11, the curve's own
+//                   slope, |C_a - C_b| / |C_b| (smallest size) and the time of each
 //   increments.csv  one strain (compression to 0.004) applied with increments of several sizes
 //                   and steps per increment: stress error against the finest, wall time
 //   size.csv        C1 and the stress at a compression of 0.004 for several particle counts and
@@ -121,16 +121,23 @@ namespace
 
   void tangents(const Sample &s, const std::string &dir, bool quick)
   {
+    // (b) with three perturbation sizes, each run at least at the path's strain rate
+    const std::vector<double> perturbations = {1e-5, 1e-4, 1e-3};
+    const double de = 2.5e-4; // tension (tension positive)
+    const std::uint64_t steps = 500;
     std::ofstream out(dir + "/tangent.csv");
-    out << "strain,stress_over_sigma0,E_curve_over_sigma0,E_a_over_sigma0,E_b_over_sigma0,"
-           "relative_difference,seconds_a,seconds_b\n";
+    out << "strain,stress_over_sigma0,lateral_yy_over_sigma0,lateral_zz_over_sigma0,"
+           "E_curve_over_sigma0,E_a_over_sigma0";
+    for (double e : perturbations)
+      out << ",E_b_" << e << "_over_sigma0";
+    out << ",relative_difference,seconds_a,seconds_b\n";
     MaterialPoint point(s.scene, s.relaxed);
-    const double de = -2.5e-4; // tension
-    const int increments = quick ? 16 : 48, every = quick ? 4 : 4;
+    const int increments = quick ? 16 : 80, every = 4;
     double previous = 0;
     for (int k = 1; k <= increments; ++k)
     {
-      const double sigma = point.apply(axial(de), uniaxial(500))(0, 0);
+      const Mat3 stress = point.apply(axial(de), uniaxial(steps));
+      const double sigma = stress(0, 0);
       point.commit();
       const double slope = (sigma - previous) / de;
       previous = sigma;
@@ -139,15 +146,30 @@ namespace
       auto t0 = std::chrono::steady_clock::now();
       const Matrix6 Ca = point.tangent(TangentMethod::contact_network);
       const double ta = seconds_since(t0);
-      t0 = std::chrono::steady_clock::now();
-      const Matrix6 Cb = point.tangent(TangentMethod::perturbation);
-      const double tb = seconds_since(t0);
-      out << k * de << ',' << sigma / kSigma0 << ',' << slope / kSigma0 << ','
-          << axial_modulus(Ca) / kSigma0 << ',' << axial_modulus(Cb) / kSigma0 << ','
-          << (Ca - Cb).norm() / Cb.norm() << ',' << ta << ',' << tb << '\n';
-      std::printf("tangent at %.4f: E_a %.4f E_b %.4f curve %.4f (sigma0), %.2g s / %.2g s\n",
-                  k * de, axial_modulus(Ca) / kSigma0, axial_modulus(Cb) / kSigma0, slope / kSigma0,
-                  ta, tb);
+      out << k * de << ',' << sigma / kSigma0 << ',' << stress(1, 1) / kSigma0 << ','
+          << stress(2, 2) / kSigma0 << ',' << slope / kSigma0 << ',' << axial_modulus(Ca) / kSigma0;
+      std::printf("tangent at %.4f (sigma %.3e, lateral %.1e %.1e): curve %.4f, E_a %.4f, E_b",
+                  k * de, sigma / kSigma0, stress(1, 1) / kSigma0, stress(2, 2) / kSigma0,
+                  slope / kSigma0, axial_modulus(Ca) / kSigma0);
+      Matrix6 Cb = Matrix6::Zero();
+      double tb = 0;
+      for (double e : perturbations)
+      {
+        TangentSettings ts;
+        ts.strain = e;
+        ts.steps = std::max<std::uint64_t>(200, std::uint64_t(e / std::abs(de) * steps));
+        t0 = std::chrono::steady_clock::now();
+        const Matrix6 C = point.tangent(TangentMethod::perturbation, ts);
+        if (e == perturbations.front())
+        {
+          Cb = C;
+          tb = seconds_since(t0);
+        }
+        out << ',' << axial_modulus(C) / kSigma0;
+        std::printf(" %.4f", axial_modulus(C) / kSigma0);
+      }
+      out << ',' << (Ca - Cb).norm() / Cb.norm() << ',' << ta << ',' << tb << '\n';
+      std::printf(" (sigma0); %.2g s / %.2g s\n", ta, tb);
     }
   }
 
@@ -159,7 +181,8 @@ namespace
     const std::vector<double> sizes =
         quick ? std::vector<double>{1e-3, 4e-3} : std::vector<double>{2.5e-4, 1e-3, 4e-3};
     const std::vector<std::uint64_t> steps =
-        quick ? std::vector<std::uint64_t>{250, 1000} : std::vector<std::uint64_t>{125, 500, 2000};
+        quick ? std::vector<std::uint64_t>{250, 1000}
+              : std::vector<std::uint64_t>{125, 500, 2000, 8000};
     // the finest: the smallest increments, the most steps each (the slowest loading)
     const PathResult reference = load_path(s, strain, sizes.front(), steps.back());
     for (double de : sizes)
@@ -207,9 +230,9 @@ int main(int argc, char **argv)
   const std::string dir = argv[1];
   const bool quick = argc > 2 && std::string(argv[2]) == "--quick";
   std::filesystem::create_directories(dir);
+  sizes(dir, quick); // first: it times the preparation of every sample, cached for the rest
   const Sample s = prepared(216, 1, dir);
   tangents(s, dir, quick);
   increments(s, dir, quick);
-  sizes(dir, quick);
   return 0;
 }

@@ -23,21 +23,23 @@ def rows(out, name):
 
 def tangent_panel(ax, out):
     t = rows(out, "tangent.csv")
-    eps = [-r["strain"] for r in t]
+    eps = [abs(r["strain"]) for r in t]
     ax.plot(eps, [r["E_a_over_sigma0"] for r in t], "o-", label="(a) contact network")
-    ax.plot(eps, [r["E_b_over_sigma0"] for r in t], "s-", label="(b) perturbation")
+    for key in sorted(k for k in t[0] if k.startswith("E_b_")):
+        size = key[len("E_b_"):-len("_over_sigma0")]
+        ax.plot(eps, [r[key] for r in t], "s-", ms=3, label="(b) perturbation %s" % size)
     ax.plot(eps, [r["E_curve_over_sigma0"] for r in t], "^-", label="slope of the curve")
     ax.axhline(0, color="k", lw=0.5)
     ax.set_xlabel(r"tensile strain $|\varepsilon|$")
     ax.set_ylabel(r"uniaxial modulus $1/S_{11}$ / $\sigma_0$")
     ta = sum(r["seconds_a"] for r in t) / len(t)
     tb = sum(r["seconds_b"] for r in t) / len(t)
-    ax.set_title("tangent along uniaxial tension\n(a) %.1e s, (b) %.2f s per tangent" % (ta, tb),
+    ax.set_title("tangent along uniaxial tension\n(a) %.1e s, (b, 1e-05) %.2f s per tangent" % (ta, tb),
                  fontsize=9)
     s = ax.twinx()
-    s.plot(eps, [-r["stress_over_sigma0"] for r in t], "k:", lw=1)
+    s.plot(eps, [abs(r["stress_over_sigma0"]) for r in t], "k:", lw=1)
     s.set_ylabel(r"$|\sigma|/\sigma_0$ (dotted)")
-    ax.legend(fontsize=7)
+    ax.legend(fontsize=6, loc="center right")
 
 
 def increments_panel(ax, out):
@@ -47,11 +49,13 @@ def increments_panel(ax, out):
     for de, rs in sorted(by_size.items()):
         rs = [r for r in rs if r["relative_error"] > 0]
         if rs:
-            ax.loglog([r["steps_per_increment"] for r in rs], [r["relative_error"] for r in rs],
-                      "o-", label=r"$\Delta\varepsilon$ = %g" % de)
-    ax.set_xlabel("steps per increment")
+            ax.loglog([r["steps_per_increment"] / de for r in rs],
+                      [r["relative_error"] for r in rs], "o-",
+                      label=r"$\Delta\varepsilon$ = %g, 125 ... 8000 steps each" % de)
+    ax.set_xlabel(r"steps per unit strain (steps per increment / $\Delta\varepsilon$)")
     ax.set_ylabel(r"|$\sigma$ - $\sigma_{ref}$| / $|\sigma_{ref}|$ at $\varepsilon$ = 0.004")
-    ax.set_title("increment size and steps per increment\n(uniaxial compression)", fontsize=9)
+    ax.set_title("increment size and steps per increment: only the rate counts\n"
+                 "(uniaxial compression to 0.004; reference 2.5e-4 x 8000 steps)", fontsize=9)
     ax.legend(fontsize=7)
 
 
