@@ -3,10 +3,11 @@
 // of steps from it for several effect sets. A benchmark, not a test: it prints figures.
 //
 //   bench_a [--steps N] [--repeats R] [--state FILE] [--skin S]
-//           [--variants full,normal,rt,rt0,linear,energy]
+//           [--variants full,normal,rt,rt0,linear,energy,periodic]
 // Variants: full = Luding + viscosity + sliding friction (the bench-A law); normal = without
 // friction; rt0 = rolling/torsion springs given but mu_r = mu_o = 0; rt = mu_r = mu_o = 0.1;
-// linear = the peers' linear spring-dashpot + sliding; energy = full with the energy ledger.
+// linear = the peers' linear spring-dashpot + sliding; energy = full with the energy ledger;
+// periodic = full in a periodic cell of the dense box instead of its walls.
 // S: neighbour skin in units of the smallest radius (default 0.1).
 #include "dem/generate.h"
 #include "dem/io/state_file.h"
@@ -142,20 +143,77 @@ namespace
     return std::size_t(std::count(h.touching.begin(), h.touching.end(), 1));
   }
 
-  Timing time_window(const SystemState &dense, const std::string &variant, std::uint64_t steps,
-                     double skin)
+  std::string periodic_state_path = "bench_a_periodic.h5";
+
+  /// The periodic variant's state: the dense particles settled in their cell (the images across
+  /// the former walls push at first), held with background damping until nearly static as the
+  /// walled state was; cached beside the dense state.
+  SystemState settled_periodic(System system, const std::string &path)
+  {
+    if (std::filesystem::exists(path))
+      try
+      {
+        return io::load_state(path);
+      }
+      catch (const std::runtime_error &)
+      {
+      }
+    std::fprintf(stderr, "bench-A: settling the periodic state...\n");
+    SimulationSettings s = system.settings();
+    s.background_damping = 5e-7;
+    s.background_spin_damping = 2e-6;
+    System damped(system.particles(), system.cell(), system.pair_contact(), s);
+    for (std::uint64_t n = 0; n < 200000; ++n)
+    {
+      const bool check = n % 5000 == 4999;
+      damped.step(check);
+      if (check &&
+          [&]
+          {
+            const Observables o = observe(damped);
+            return o.kinetic + o.rotational < 1e-4 * o.stored_normal;
+          }())
+        break;
+    }
+    io::save_state(path, damped.state());
+    return damped.state();
+  }
+
+  /// The dense state with the variant's law, between its fixed walls; or, for `periodic`, its
+  /// particles in a periodic cell of the walls' box (the images across the faces touch as the
+  /// walls did), history starting afresh.
+  System dense_system(const SystemState &dense, const std::string &variant, double skin)
   {
     Box box = loose_box();
     Particles P = loose_particles(box); // same radii and order as the saved state
-    const ContactParameters p = law(variant);
+    const ContactParameters p = law(variant == "periodic" ? "full" : variant);
     SimulationSettings s;
     s.time_step = kDt;
     s.skin = skin * P.min_radius();
     s.track_energy = variant == "energy";
+    if (variant == "periodic")
+    {
+      // box_walls order: x-, x+, y-, y+, z-, z+
+      const Vec3 lower(dense.wall_position[0], dense.wall_position[2], dense.wall_position[4]);
+      const Vec3 upper(dense.wall_position[1], dense.wall_position[3], dense.wall_position[5]);
+      Particles Q = dense.particles;
+      for (Vec3 &x : Q.position)
+        x -= lower;
+      System periodic(std::move(Q), PeriodicCell::box(upper - lower), p, s);
+      periodic.restore(settled_periodic(periodic, periodic_state_path));
+      return periodic;
+    }
     System system(std::move(P), box, box_walls(p, box), p, s);
     system.restore(dense, /*adapt_effects=*/true);
     for (Wall &w : system.walls())
       w.programme.control = WallControl::fixed;
+    return system;
+  }
+
+  Timing time_window(const SystemState &dense, const std::string &variant, std::uint64_t steps,
+                     double skin)
+  {
+    System system = dense_system(dense, variant, skin);
     double contacts = 0, wall_contacts = 0;
     auto sample = [&]()
     {
@@ -182,7 +240,7 @@ int main(int argc, char **argv)
   std::uint64_t steps = 20000;
   int repeats = 3;
   std::string state_path = "bench_a_dense.h5";
-  std::string variants = "full,normal,rt0,rt,linear,energy";
+  std::string variants = "full,normal,rt0,rt,linear,energy,periodic";
   double skin = 0.1;
   for (int a = 1; a + 1 < argc; a += 2)
   {
@@ -192,7 +250,11 @@ int main(int argc, char **argv)
     else if (arg == "--repeats")
       repeats = std::stoi(argv[a + 1]);
     else if (arg == "--state")
+    {
       state_path = argv[a + 1];
+      periodic_state_path =
+          (std::filesystem::path(state_path).parent_path() / "bench_a_periodic.h5").string();
+    }
     else if (arg == "--variants")
       variants = argv[a + 1];
     else if (arg == "--skin")

@@ -16,7 +16,7 @@ namespace fe2dem::dem
                                     [[maybe_unused]] const PeriodicCell &cell)
       {
         if constexpr (periodic)
-          return v_i - v_j + cell.L * d;
+          return v_i - v_j + cell.L.lazyProduct(d); // lazy: inlined, not a product call
         else
           return v_i - v_j;
       }
@@ -42,7 +42,11 @@ namespace fe2dem::dem
           const std::uint32_t i = list.i[c], j = list.j[c];
           Vec3 d = x[i] - x[j];
           if constexpr (periodic)
-            d += cell.shift(list.image[c]);
+          {
+            const Image &s = list.image[c];
+            if (s[0] | s[1] | s[2]) // most pairs lie inside the cell
+              d += cell.shift(s);
+          }
           const double touch = a[i] + a[j];
           const double r_sq = d.squaredNorm();
           if (r_sq >= touch * touch)

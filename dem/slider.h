@@ -6,6 +6,11 @@
 
 #include <cmath>
 
+// The force loops are instantiated for every effect set (kernel_table.h); in so large a unit the
+// compiler stops inlining these small per-contact helpers on its own (a call per contact cost
+// 6 % of bench-A, docs/performance.md), so they are inlined by force.
+#define FE2DEM_ALWAYS_INLINE inline __attribute__((always_inline))
+
 namespace fe2dem::dem
 {
   inline double squared_norm(double x)
@@ -40,7 +45,7 @@ namespace fe2dem::dem
 
   /// Keeps a tangential spring in the contact plane of normal n without changing its length, so
   /// that a rigid rotation of the pair creates no force.
-  inline void project_spring(Vec3 &xi, const Vec3 &n)
+  FE2DEM_ALWAYS_INLINE void project_spring(Vec3 &xi, const Vec3 &n)
   {
     const double len_sq = xi.squaredNorm();
     if (len_sq == 0)

@@ -219,27 +219,25 @@ namespace fe2dem::dem
     // a stress-controlled cell reads the stress of every step
     measure =
         measure || settings_.track_energy || (periodic_ && cell_.control.any_stress_control());
-    if (periodic_)
-      cell_.update_velocity_gradient(stress(), dt, mean_radius_,
-                                     std::max(pair_contact_.k2_max, pair_contact_.kc),
-                                     contact_time_.tc);
+    if (periodic_) // the stress only matters to (and is only measured for) a servo
+      cell_.update_velocity_gradient(
+          cell_.control.any_stress_control() ? stress() : Mat3::Zero(), dt, mean_radius_,
+          std::max(pair_contact_.k2_max, pair_contact_.kc), contact_time_.tc);
 
     double max_speed_sq = 0;
     for (std::size_t i = 0; i < n; ++i)
     {
       P.velocity[i] += half * P.inv_mass[i] * P.force[i];
       P.spin[i] += half * P.inv_inertia[i] * P.torque[i];
+      if (!periodic_) // a periodic cell moves the particles with its deformation
+        P.position[i] += dt * P.velocity[i];
       max_speed_sq = std::max(max_speed_sq, P.velocity[i].squaredNorm());
     }
     const Mat3 moment_before = tally_.moment;
     if (periodic_)
       deform_cell(dt);
     else
-    {
-      for (std::size_t i = 0; i < n; ++i)
-        P.position[i] += dt * P.velocity[i];
       move_walls(walls_, box_, time_, dt, mean_radius_, contact_time_.tc);
-    }
 
     const double moved =
         periodic_ ? neighbours_.max_displacement(P, cell_) : neighbours_.max_displacement(P);
@@ -301,7 +299,10 @@ namespace fe2dem::dem
     const Mat3 F = Mat3::Identity() + dt * cell_.L;
     cell_.H = F * cell_.H;
     for (std::size_t i = 0; i < P.size(); ++i)
-      P.position[i] = F * P.position[i] + dt * P.velocity[i];
+    {
+      const Vec3 carried = F.lazyProduct(P.position[i]); // (not in place: lazy products alias)
+      P.position[i] = carried + dt * P.velocity[i];
+    }
   }
 
   void System::check_divergence(double moved)
