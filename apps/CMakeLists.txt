@@ -2,12 +2,6 @@
 # parameters and turns them into the config structs of the library it drives.
 set(_app_sources fe2dem.cc rve.cc prm_dem.cc prm_protocol.cc macro.cc
   curves.cc prm_curves.cc curve_path.cc curves_output.cc)
-foreach(_s ${_app_sources})
-  if(NOT EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${_s})
-    message(STATUS "apps/${_s} not written yet: the fe2dem command is not built")
-    return()
-  endif()
-endforeach()
 add_executable(fe2dem ${_app_sources})
 target_link_libraries(fe2dem fe2dem_dem fe2dem_fem)
 deal_ii_setup_target(fe2dem)
