@@ -132,7 +132,7 @@ namespace
       out << ",E_b_" << e << "_over_sigma0";
     out << ",relative_difference,seconds_a,seconds_b\n";
     MaterialPoint point(s.scene, s.relaxed);
-    const int increments = quick ? 16 : 80, every = 4;
+    const int increments = quick ? 16 : 240, every = quick ? 4 : 8; // to 0.06: past the peak
     double previous = 0;
     for (int k = 1; k <= increments; ++k)
     {
