@@ -6,7 +6,7 @@
 #       for preparation and loading together (dt_*), once for the loading of one sample prepared
 #       at tc/50 (dtload_*: separates the time step's effect from the sample's),
 #   (b) the loading period T: 1e-6 ... 4e-5 s (216 spheres, dt = tc/50),
-#   (c) the particle count: 216, 512, 1000 with seeds 1-3 (dt = tc/50, T = 4e-6 s),
+#   (c) the particle count: 216, 512, 1000, 1728, 8000 with seeds 1-3 (dt = tc/50, T = 4e-6 s),
 #   (d) the radius spread the paper leaves open: std 0.05 and 0.2 of the mean (512, seeds 1-3;
 #       0.1 is series (c)),
 # then tabulates and plots with scripts/plot_accuracy.py:
@@ -36,7 +36,7 @@ for T in 1e-6 2e-6 4e-6 1e-5 4e-5; do
   job "period_$T" chain.prm --set "Particles/Generate/Count=216" --set "Simulation/Time step fraction=0.02" \
     --set "Protocol/Uniaxial/Period=$T"
 done
-for n in 216 512 1000; do
+for n in 216 512 1000 1728 8000; do
   for seed in 1 2 3; do
     job "n_${n}_seed$seed" chain.prm --set "Particles/Generate/Count=$n" \
       --set "Simulation/Time step fraction=0.02" --set "Particles/Generate/Seed=$seed"
