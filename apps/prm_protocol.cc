@@ -164,6 +164,10 @@ namespace fe2dem::apps
     prm.declare_entry("Adhesion", "1e6", Double(0), "Particle kc [N/m] from now on.");
     prm.declare_entry("Ramp time", "2e-7", Double(0),
                       "Time [s] over which the wall stress is lowered linearly to p_r.");
+    prm.declare_entry("Sliding friction", "-1", Double(-1),
+                      "Particle sliding friction while relaxing, the scene's restored after it "
+                      "(-1: the scene's throughout). The paper states friction for sintering "
+                      "only; 0 keeps the contacts of the unloading sample (docs/validation.md).");
     declare_static(prm);
     prm.leave_subsection();
     prm.enter_subsection("Uniaxial");
@@ -235,6 +239,8 @@ namespace fe2dem::apps
     s.relax.pressure = prm.get_double("Pressure");
     s.relax.pair_kc = prm.get_double("Adhesion");
     s.relax.ramp_time = prm.get_double("Ramp time");
+    if (prm.get_double("Sliding friction") >= 0)
+      s.relax.sliding_friction = prm.get_double("Sliding friction");
     s.relax.until = parse_static(prm, s.relax.output_interval);
     prm.leave_subsection();
     prm.enter_subsection("Uniaxial");

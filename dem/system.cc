@@ -132,6 +132,15 @@ namespace fe2dem::dem
     update_contact_time();
   }
 
+  void System::set_pair_sliding_friction(double mu)
+  {
+    if (mu > 0 && !neighbours_.pairs.history.effects.sliding)
+      throw std::invalid_argument("sliding friction > 0 needs the sliding mode in the scene "
+                                  "(a sliding stiffness and friction > 0 in its contact law)");
+    pair_contact_.sliding.mu = mu;
+    pair_contact_.check("particle contact");
+  }
+
   std::size_t System::heal_pairs(double kc, const std::vector<std::uint8_t> &selected)
   {
     ContactHistory &h = neighbours_.pairs.history;

@@ -104,6 +104,9 @@ namespace fe2dem::dem
     /// where selected[c] (a flag per pair of neighbours().pairs), and its broken flag is reset.
     /// Returns the number of pairs changed.
     std::size_t heal_pairs(double kc, const std::vector<std::uint8_t> &selected);
+    /// Changes the particle-particle sliding friction mu (e.g. frictionless while a stage unloads);
+    /// mu > 0 needs the sliding mode in the scene (its kernel is chosen at construction).
+    void set_pair_sliding_friction(double mu);
     /// Changes the adhesion kc of wall w (e.g. the loading walls that pull the end layers in
     /// tension) for its existing and new contacts; the time-step check is redone.
     void set_wall_adhesion(std::size_t w, double kc);

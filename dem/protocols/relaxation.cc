@@ -15,6 +15,9 @@ namespace fe2dem::dem::protocols
     if (!(c.ramp_time >= 0))
       throw std::invalid_argument("the relaxation ramp time must be >= 0");
     system.set_pair_adhesion(c.pair_kc);
+    const double scene_friction = system.pair_contact().sliding.mu;
+    if (!std::isnan(c.sliding_friction))
+      system.set_pair_sliding_friction(c.sliding_friction);
     std::vector<double> start;
     for (const Wall &w : system.walls())
       start.push_back(w.programme.control == WallControl::stress ? w.programme.target_stress
@@ -41,8 +44,10 @@ namespace fe2dem::dem::protocols
     }
     for (Wall &w : system.walls())
       w.programme.target_stress = c.pressure;
-    StageOutcome out = run_until_static(system, c.until, {"relax", NAN, c.pair_kc}, c.output_interval, recorder);
+    StageOutcome out =
+        run_until_static(system, c.until, {"relax", NAN, c.pair_kc}, c.output_interval, recorder);
     out.steps += n;
+    system.set_pair_sliding_friction(scene_friction);
     return out;
   }
 } // namespace fe2dem::dem::protocols

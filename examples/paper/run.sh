@@ -1,8 +1,10 @@
 #!/usr/bin/env bash
 # Reproduces the self-healing study (shared/spec/paper.md, Figs. 2-4) and the healing strategies
 # beyond it, then plots them:
-#   examples/paper/run.sh [--quick] [--jobs N] [--out DIR] [--fe2dem PATH]
+#   examples/paper/run.sh [--quick] [--relax-friction MU] [--jobs N] [--out DIR] [--fe2dem PATH]
 # --quick: 216 spheres at dt = tc/50 (a smoke run of a few minutes); default: 1728 at tc/200.
+# --relax-friction MU: particle sliding friction while the sample relaxes (the paper states
+# friction for sintering only; default: the material's mu = 1 throughout; docs/validation.md).
 # Steps: (1) one prepared sample (sinter + relax, reused when DIR/prepared exists); (2) the
 # loading curves of Fig. 2 from it, the weak ones saving their state at the healing strains;
 # (3) the healing branches of Figs. 3-4 and the strategies, each resumed from the weak run's
@@ -10,14 +12,15 @@
 set -euo pipefail
 here=$(cd "$(dirname "$0")" && pwd)
 root=$(cd "$here/../.." && pwd)
-quick=0 jobs=$(nproc) out="" fe2dem="$root/build/fe2dem"
+quick=0 jobs=$(nproc) out="" fe2dem="$root/build/fe2dem" relax=()
 while [ $# -gt 0 ]; do
   case $1 in
     --quick) quick=1 ;;
+    --relax-friction) relax=(--set "Protocol/Relaxation/Sliding friction=$2"); shift ;;
     --jobs) jobs=$2; shift ;;
     --out) out=$2; shift ;;
     --fe2dem) fe2dem=$2; shift ;;
-    *) echo "usage: $0 [--quick] [--jobs N] [--out DIR] [--fe2dem PATH]" >&2; exit 2 ;;
+    *) echo "usage: $0 [--quick] [--relax-friction MU] [--jobs N] [--out DIR] [--fe2dem PATH]" >&2; exit 2 ;;
   esac
   shift
 done
@@ -35,7 +38,7 @@ log() { echo "[run.sh $(date +%H:%M:%S)] $*" >&2; }
 # (1) the prepared sample
 if [ ! -f "$out/prepared/state_after_relax.h5" ]; then
   log "preparing the sample -> $out/prepared"
-  "$fe2dem" rve "$here/prepare.prm" "${size[@]}" --output "$out/prepared" 2> "$out/prepared.log" \
+  "$fe2dem" rve "$here/prepare.prm" "${size[@]}" "${relax[@]}" --output "$out/prepared" 2> "$out/prepared.log" \
     || { cat "$out/prepared.log" >&2; exit 1; }
 fi
 # every loading run uses the prepared run's time step (a scene with other friction modes would

@@ -206,3 +206,35 @@ TEST(Slider, SlidingSphereDeceleratesAtMuG)
   EXPECT_NEAR(P2.velocity[0][0], 5.0 / 7.0 * v0, bound) << "rolling speed 5/7 v0";
   EXPECT_NEAR(P2.velocity[0][0] - P2.spin[0][1] * kRadius, 0, bound);
 }
+
+TEST(Slider, PairFrictionSetToZeroLeavesOnlyTheNormalForceAndNeedsTheModeToBeRaised)
+{
+  // Two overlapping spheres on the x axis, sliding past each other along y.
+  const double k = 1e4;
+  ContactParameters p = linear_law(k);
+  p.sliding = {2 * k / 7, 0, 0.5};
+  Particles P;
+  P.add(Vec3(-0.99 * kRadius, 0, 0), kRadius, kDensity, Vec3(0, 0.01, 0));
+  P.add(Vec3(0.99 * kRadius, 0, 0), kRadius, kDensity, Vec3(0, -0.01, 0));
+  Box box;
+  box.lower = Vec3::Constant(-10 * kRadius);
+  box.upper = Vec3::Constant(10 * kRadius);
+  System sys(std::move(P), box, {}, p, settings(1e-6));
+  for (int n = 0; n < 20; ++n)
+    sys.step(false);
+  const Vec3 &f = sys.particles().force[0];
+  EXPECT_GT(std::abs(f[1]), 1e-3 * std::abs(f[0])) << "sliding friction acts";
+  sys.set_pair_sliding_friction(0);
+  sys.step(false);
+  const Vec3 &g = sys.particles().force[0];
+  const Vec3 n = (sys.particles().position[0] - sys.particles().position[1]).normalized();
+  EXPECT_LT((g - g.dot(n) * n).norm(), 1e-12 * g.norm()) << "only the normal force is left";
+  EXPECT_EQ(sys.pair_contact().sliding.mu, 0.0);
+
+  ContactParameters frictionless = linear_law(k);
+  Particles Q;
+  Q.add(Vec3(0, 0, 0), kRadius, kDensity);
+  System plain(std::move(Q), box, {}, frictionless, settings(1e-6));
+  EXPECT_NO_THROW(plain.set_pair_sliding_friction(0));
+  EXPECT_THROW(plain.set_pair_sliding_friction(0.5), std::invalid_argument);
+}

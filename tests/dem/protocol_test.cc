@@ -112,6 +112,30 @@ TEST(Relaxation, AdhesionKeepsTheSampleStandingAtLowPressure)
   EXPECT_EQ(s.pair_contact().kc, paper::kWeakKc);
 }
 
+TEST(Relaxation, FrictionlessUnloadingKeepsTheContactsAndRestoresTheScenesFriction)
+{
+  // The same sintered sample relaxed with the particles' sliding friction off: it keeps far more
+  // contacts (216 spheres: C 5.9 against 4.3 with mu = 1; docs/validation.md)
+  const PreparedSample &p = prepared_sample();
+  System s = study_system(216, 0.02);
+  s.restore(p.sintered);
+  RelaxationConfig rc;
+  rc.pressure = paper::kRelaxedPressure;
+  rc.pair_kc = paper::kWeakKc;
+  rc.ramp_time = 2e-7;
+  rc.until = study_static();
+  rc.sliding_friction = 0;
+  const StageOutcome o = relax(s, rc);
+  ASSERT_TRUE(o.converged);
+  EXPECT_EQ(s.pair_contact().sliding.mu, paper::pair_law().sliding.mu);
+  std::printf("relaxed with mu %g: nu %.4f C %.3f; frictionless: nu %.4f C %.3f\n",
+              paper::pair_law().sliding.mu, p.relax.last.solid_fraction,
+              p.relax.last.coordination, o.last.solid_fraction, o.last.coordination);
+  EXPECT_GT(o.last.coordination, p.relax.last.coordination + 1.0);
+  EXPECT_GT(o.last.solid_fraction, p.relax.last.solid_fraction + 0.03);
+  EXPECT_LT(o.last.solid_fraction, p.sinter.last.solid_fraction);
+}
+
 TEST(Uniaxial, WallFollowsTheCosineProgrammeAndStrainIsMeasuredBetweenTheWalls)
 {
   System s = relaxed_copy();
