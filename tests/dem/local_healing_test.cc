@@ -17,17 +17,11 @@ namespace
   /// adhesion.
   System adhesive_pair(double kc, bool local, double v)
   {
-    Particles P;
-    P.add(Vec3(-kRadius, 0, 0), kRadius, kDensity, Vec3(0.5 * v, 0, 0));
-    P.add(Vec3(kRadius, 0, 0), kRadius, kDensity, Vec3(-0.5 * v, 0, 0));
-    Box box;
-    box.lower = Vec3::Constant(-10 * kRadius);
-    box.upper = Vec3::Constant(10 * kRadius);
     ContactParameters law = luding_law(1e4, 0.5, kc, 0.05);
     law.sliding = {2e3, 0, 0.5};
     SimulationSettings s = settings(1e-6);
     s.local_adhesion = local;
-    return System(std::move(P), box, {}, law, s);
+    return head_on_pair(law, v, s);
   }
 
   /// The prepared study sample with a kc per contact (the saved state is adapted to it).

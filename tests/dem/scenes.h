@@ -43,7 +43,7 @@ namespace fe2dem::dem::test
   }
 
   /// Two equal spheres on the x axis, just touching, approaching head-on at relative speed v.
-  inline System head_on_pair(const ContactParameters &p, double v, double dt)
+  inline System head_on_pair(const ContactParameters &p, double v, const SimulationSettings &s)
   {
     Particles P;
     P.add(Vec3(-kRadius, 0, 0), kRadius, kDensity, Vec3(0.5 * v, 0, 0));
@@ -51,7 +51,11 @@ namespace fe2dem::dem::test
     Box box;
     box.lower = Vec3::Constant(-10 * kRadius);
     box.upper = Vec3::Constant(10 * kRadius);
-    return System(std::move(P), box, {}, p, settings(dt));
+    return System(std::move(P), box, {}, p, s);
+  }
+  inline System head_on_pair(const ContactParameters &p, double v, double dt)
+  {
+    return head_on_pair(p, v, settings(dt));
   }
 
   /// A floor wall at z = 0 with the given law.
