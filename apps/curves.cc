@@ -71,8 +71,8 @@ namespace fe2dem::apps
       std::ostringstream text;
       text.precision(17);
       text << dem::rve::kPreparationVersion << ' ' << count << ' ' << seed << ' '
-           << s.packing.radii.mean << ' ' << s.packing.radii.std
-           << ' ' << s.packing.radii.truncation << ' ' << s.packing.density << ' '
+           << s.packing.radii.mean << ' ' << s.packing.radii.std << ' '
+           << s.packing.radii.truncation << ' ' << s.packing.density << ' '
            << s.packing.solid_fraction << ' ' << c.k1 << ' ' << c.k2_max << ' ' << c.kc << ' '
            << c.phi_f << ' ' << c.gamma;
       for (const dem::SliderParameters &m : {c.sliding, c.rolling, c.torsion})
@@ -81,8 +81,8 @@ namespace fe2dem::apps
            << t.track_energy << ' ' << t.background_damping << ' ' << t.background_spin_damping
            << ' ' << p.precompression_rate << ' ' << p.sintering_pressure << ' ' << p.sintering_kc
            << ' ' << p.relaxed_pressure << ' ' << p.relaxed_kc << ' ' << p.ramp_time << ' '
-           << p.until.energy_ratio << ' ' << p.until.stress_tolerance << ' '
-           << p.until.check_interval << ' ' << p.until.max_steps;
+           << p.relaxed_sliding_friction << ' ' << p.until.energy_ratio << ' '
+           << p.until.stress_tolerance << ' ' << p.until.check_interval << ' ' << p.until.max_steps;
       std::uint64_t h = 1469598103934665603ull;
       for (const unsigned char ch : text.str())
         h = (h ^ ch) * 1099511628211ull;

@@ -177,6 +177,10 @@ namespace fe2dem::apps
                       "Particle kc [N/m] of the relaxed sample (paper: k2/5).");
     prm.declare_entry("Ramp time", "2e-7", Double(0),
                       "Time [s] over which the pressure falls linearly from p_s to p_r.");
+    prm.declare_entry("Sliding friction", "-1", Double(-1),
+                      "Particle sliding friction while relaxing, the contact law's restored "
+                      "for the relaxed sample (-1: the law's throughout; 0: frictionless "
+                      "unloading, docs/validation.md).");
     declare_static_criterion(prm);
     prm.leave_subsection();
     prm.leave_subsection();
@@ -252,6 +256,8 @@ namespace fe2dem::apps
     p.relaxed_pressure = prm.get_double("Relaxed pressure");
     p.relaxed_kc = prm.get_double("Adhesion");
     p.ramp_time = prm.get_double("Ramp time");
+    if (prm.get_double("Sliding friction") >= 0)
+      p.relaxed_sliding_friction = prm.get_double("Sliding friction");
     p.until = parse_static_criterion(prm);
     prm.leave_subsection();
     prm.leave_subsection();

@@ -61,6 +61,9 @@ namespace fe2dem::dem::rve
     out.sintered = system.state();
 
     system.set_pair_adhesion(s.relaxed_kc);
+    const double scene_friction = system.pair_contact().sliding.mu;
+    if (!std::isnan(s.relaxed_sliding_friction))
+      system.set_pair_sliding_friction(s.relaxed_sliding_friction);
     const double dt = system.settings().time_step, t0 = system.time();
     while (system.time() - t0 < s.ramp_time - 0.5 * dt)
     {
@@ -75,6 +78,7 @@ namespace fe2dem::dem::rve
     out.relax =
         protocols::run_until_static(system, s.until, {"relax", NAN, s.relaxed_kc}, 0, recorder);
     out.relax.steps += ramp_steps;
+    system.set_pair_sliding_friction(scene_friction);
     out.relaxed = system.state();
     return out;
   }

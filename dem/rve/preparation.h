@@ -9,6 +9,8 @@
 #include "../protocols/stage.h"
 #include "../system.h"
 
+#include <limits>
+
 namespace fe2dem::dem::rve
 {
   /// Changes whenever the preparation's algorithm does (caches of prepared samples key on it).
@@ -28,6 +30,9 @@ namespace fe2dem::dem::rve
     double relaxed_pressure = 0;   ///< p_r [Pa], > 0
     double relaxed_kc = 0;         ///< particle adhesion of the relaxed sample [N/m]
     double ramp_time = 0;          ///< [s] p_s -> p_r linearly; 0: at once
+    /// Particle sliding friction while relaxing (NaN: the scene's); the scene's is restored for
+    /// the relaxed sample (as protocols::RelaxationConfig::sliding_friction).
+    double relaxed_sliding_friction = std::numeric_limits<double>::quiet_NaN();
     protocols::StaticCriterion until;
   };
 

@@ -187,6 +187,33 @@ TEST(RveGenerate, PeriodicPackingHasNoOverlapAcrossTheBoundary)
   EXPECT_GT(near_boundary, 0u); // spheres do cross the faces: the images were needed
 }
 
+TEST(RvePreparation, FrictionlessUnloadingKeepsTheContactsAndRestoresTheLawsFriction)
+{
+  System system = periodic_gas();
+  PreparationSettings p = study_preparation();
+  p.relaxed_sliding_friction = 0;
+  const PreparationOutcome o = prepare_periodic_sample(system, p);
+  ASSERT_TRUE(o.relax.converged);
+  EXPECT_EQ(system.pair_contact().sliding.mu, paper::pair_law().sliding.mu);
+  const Observables &with_friction = prepared_rve().after_relaxation;
+  std::printf("periodic relaxed: mu 1 nu %.4f C %.3f; frictionless unloading nu %.4f C %.3f\n",
+              with_friction.solid_fraction, with_friction.coordination, o.relax.last.solid_fraction,
+              o.relax.last.coordination);
+  EXPECT_GT(o.relax.last.coordination, with_friction.coordination + 1.0);
+  EXPECT_GT(o.relax.last.solid_fraction, with_friction.solid_fraction + 0.02);
+  // ... and this sample has the paper's initial slope: uniaxial stress, one increment of 2e-4
+  // in compression at the study's rate, the servo given time to catch up
+  MaterialPoint point(RveScene::of(system), o.relaxed);
+  const double start = point.stress()(0, 0), increment = -2e-4;
+  Mat3 dG = Mat3::Zero();
+  dG(0, 0) = increment;
+  const double C1 =
+      (point.apply(dG, uniaxial_stress(400, 400))(0, 0) - start) / increment / paper::kSigma0;
+  std::printf("frictionless unloading: C1/sigma0 = %.4f (paper 0.26)\n", C1);
+  EXPECT_GT(C1, 0.18);
+  EXPECT_LT(C1, 0.40);
+}
+
 TEST(RvePreparation, SinteredAndRelaxedSamplesAreStaticAtTheirPressures)
 {
   const PreparedRve &p = prepared_rve();
@@ -496,9 +523,10 @@ TEST(RveMaterialPoint, ServoHoldsTheLateralStressAndTheInitialSlopeIsThePapersOr
   std::printf("C1/sigma0 = %.4f (paper 0.26); secant over 1e-3: %.4f; E of the perturbed "
               "tangent %.4f\n",
               C1, (axial[4] - start) / (5 * increment) / paper::kSigma0, E);
-  // The paper's 0.26 is not reached: like the walled study sample (0.048, docs/validation.md)
-  // the relaxed periodic packing is loose and near-isostatic (nu 0.56, C 4.3). Asserted: the
-  // paper's order (within a factor 13 below), and agreement with the tangent's modulus.
+  // The paper's 0.26 is not reached with friction during the unloading: like the walled study
+  // sample (0.048, docs/validation.md) this relaxed packing is loose and near-isostatic (nu 0.56,
+  // C 4.3); frictionless unloading reaches it (RvePreparation.FrictionlessUnloading...).
+  // Asserted here: the order, and agreement with the tangent's modulus.
   EXPECT_GT(C1, 0.02);
   EXPECT_LT(C1, 0.6);
   EXPECT_NEAR(C1 / E, 1, 0.25);
