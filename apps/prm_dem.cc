@@ -133,6 +133,11 @@ namespace fe2dem::apps
   {
     prm.enter_subsection("Simulation");
     declare_step_parameters(prm);
+    prm.declare_entry("Time step contacts", "all", Selection("all|particle pairs"),
+                      "The contacts whose shortest contact time tc the Time step fraction "
+                      "refers to: all (particle pairs and walls) or particle pairs only (the "
+                      "study's choice: its axial walls' kc = 20 k2 would shorten dt by 3.2). The "
+                      "stability check always takes all contacts.");
     prm.declare_entry("Number of steps", "1000", Integer(0), "Steps to run (if End time = 0).");
     prm.declare_entry("End time", "0", Double(0),
                       "Simulated time [s] to reach; > 0 overrides Number of steps.");
@@ -207,6 +212,10 @@ namespace fe2dem::apps
       prm.declare_entry("Contact law", "walls", Selection("walls|particles|own"),
                         "walls: the top-level Wall contact law; particles: the particle-particle "
                         "law; own: the Contact subsection of this wall.");
+      prm.declare_entry("Adhesion", "-1", Double(-1),
+                        "kc [N/m] of this wall's contacts, replacing its contact law's; -1: the "
+                        "law's. (The study: 20 k2 on the two axial walls from the sintering on, "
+                        "so that the end layers stay on them.)");
       prm.enter_subsection("Contact");
       declare_contact_parameters(prm);
       prm.leave_subsection();
@@ -220,6 +229,7 @@ namespace fe2dem::apps
     RveScene s;
     prm.enter_subsection("Simulation");
     s.plan.progress = parse_step_parameters(prm, s.settings, s.time_step_fraction, s.skin_in_radii);
+    s.time_step_of_pairs = prm.get("Time step contacts") == "particle pairs";
     s.steps = prm.get_integer("Number of steps");
     s.end_time = prm.get_double("End time");
     s.plan.output_interval = prm.get_integer("Output interval");
@@ -293,6 +303,8 @@ namespace fe2dem::apps
                     : law == "walls" ? wall_law
                                      : s.contact;
         prm.leave_subsection();
+        if (const double kc = prm.get_double("Adhesion"); kc >= 0)
+          w.contact.kc = kc;
         s.walls.push_back(w);
       }
       prm.leave_subsection();

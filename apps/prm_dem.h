@@ -25,7 +25,8 @@ namespace fe2dem::apps
     std::vector<dem::Wall> walls;
     dem::ContactParameters contact;
     dem::SimulationSettings settings;
-    double time_step_fraction = 0; ///< of tc, used when settings.time_step == 0
+    double time_step_fraction = 0;   ///< of tc, used when settings.time_step == 0
+    bool time_step_of_pairs = false; ///< that tc of the particle pairs only (else walls too)
     double skin_in_radii = 0;
     double end_time = 0;
     std::uint64_t steps = 0;

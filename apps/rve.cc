@@ -66,8 +66,11 @@ namespace fe2dem::apps
     {
       if (scene.settings.time_step > 0)
         return scene.settings.time_step;
+      const std::vector<dem::Wall> none;
       return scene.time_step_fraction *
-             dem::shortest_contact_time(P, scene.contact, scene.walls).tc;
+             dem::shortest_contact_time(P, scene.contact,
+                                        scene.time_step_of_pairs ? none : scene.walls)
+                 .tc;
     }
   } // namespace
 

@@ -20,6 +20,8 @@ namespace fe2dem::dem
     require(k1 > 0 && k1 <= k2_max, where,
             "the loading stiffness k1 must satisfy 0 < k1 <= k2 (k1 = k2 gives a linear spring)");
     require(kc >= 0 && phi_f >= 0 && gamma >= 0, where, "kc, phi_f and gamma must be >= 0");
+    require(kc == 0 || plastic(), where,
+            "adhesion kc > 0 needs the plastic normal law (k1 < k2 and phi_f > 0)");
     const SliderParameters *modes[] = {&sliding, &rolling, &torsion};
     const char *names[] = {"sliding", "rolling", "torsion"};
     for (int m = 0; m < 3; ++m)

@@ -77,9 +77,10 @@ namespace fe2dem::dem
         << " s. Use a smaller 'Time step' or 'Time step fraction' (recommended: tc/50 or less)";
       throw std::invalid_argument(s.str());
     }
-    if (dt > tc.tc / 50)
-      return "warning: " + s.str() + "; above tc/50 = " + std::to_string(tc.tc / 50) +
-             " s contacts are resolved by fewer than 50 steps and results depend on dt";
-    return {};
+    if (dt <= tc.tc / 50)
+      return {};
+    s << "; above tc/50 = " << tc.tc / 50
+      << " s contacts are resolved by fewer than 50 steps and results depend on dt";
+    return "warning: " + s.str();
   }
 } // namespace fe2dem::dem

@@ -121,11 +121,10 @@ namespace fe2dem::dem
 
   void System::set_pair_adhesion(double kc)
   {
-    if (kc > 0 && !pair_contact_.plastic())
-      throw std::invalid_argument(
-          "adhesion needs the plastic normal law (k1 < k2 and phi_f > 0) in the scene");
-    pair_contact_.kc = kc;
-    pair_contact_.check("particle contact");
+    ContactParameters law = pair_contact_;
+    law.kc = kc;
+    law.check("particle contact");
+    pair_contact_ = law;
     ContactHistory &h = neighbours_.pairs.history;
     h.new_kc = kc;
     std::fill(h.kc.begin(), h.kc.end(), kc);
@@ -176,11 +175,10 @@ namespace fe2dem::dem
   void System::set_wall_adhesion(std::size_t w, double kc)
   {
     Wall &wall = walls_.at(w);
-    if (kc > 0 && !wall.contact.plastic())
-      throw std::invalid_argument("adhesion on wall " + wall.name() +
-                                  " needs its plastic normal law (k1 < k2 and phi_f > 0)");
-    wall.contact.kc = kc;
-    wall.contact.check(("wall " + wall.name()).c_str());
+    ContactParameters law = wall.contact;
+    law.kc = kc;
+    law.check(("wall " + wall.name()).c_str());
+    wall.contact = law;
     update_contact_time();
   }
 

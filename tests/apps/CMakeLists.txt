@@ -30,6 +30,12 @@ add_test(NAME cli.rve.error.out_of_range
 add_test(NAME cli.rve.error.unstable_time_step
          COMMAND ${ERR} "tc/10" ${FE2DEM} rve ${EX}/random_packing.prm
                  --set "Simulation/Time step=1e-10")
+add_test(NAME cli.rve.error.adhesive_linear_wall
+         COMMAND ${ERR} "wall z-: adhesion kc > 0 needs the plastic normal law" ${FE2DEM} rve
+                 ${EX}/random_packing.prm --set "Wall contact/k1=5e6" --set "Walls/z-/Adhesion=1e6")
+add_test(NAME cli.rve.time_step_of_particle_pairs
+         COMMAND ${HERE}/time_step_contacts.sh ${FE2DEM} ${EX}/random_packing.prm
+                 ${CMAKE_CURRENT_BINARY_DIR}/time_step_contacts)
 add_test(NAME cli.rve.error.overlapping_particles
          COMMAND ${ERR} "particles 0 and 1 overlap.*Allow initial overlaps" ${FE2DEM} rve
                  ${EX}/two_particle_collision.prm --set "Particles/File=${HERE}/overlapping.csv")

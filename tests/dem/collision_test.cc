@@ -5,6 +5,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <stdexcept>
+#include <string>
 
 using namespace fe2dem::dem;
 using namespace fe2dem::dem::test;
@@ -110,4 +112,33 @@ TEST(WallImpact, LinearRestitutionUsesParticleMass)
     s.step(false);
   EXPECT_NEAR(n * s.settings().time_step, tc, 2 * s.settings().time_step);
   EXPECT_NEAR(s.particles().velocity[0][2] / v, std::exp(-eta * tc), 2e-4);
+}
+
+TEST(ContactParameters, AdhesionNeedsThePlasticLawAndARefusedChangeLeavesTheWall)
+{
+  // a linear spring (k1 = k2) has no delta_max to measure the adhesive branch from: kc > 0 there
+  // would be ignored silently, so scenes and later changes are refused with the cause
+  ContactParameters linear = linear_law(1e3);
+  linear.kc = 10;
+  EXPECT_THROW(linear.check("test"), std::invalid_argument);
+  try
+  {
+    linear.check("wall z-");
+  }
+  catch (const std::invalid_argument &e)
+  {
+    EXPECT_NE(std::string(e.what()).find("wall z-: adhesion kc > 0 needs the plastic normal law"),
+              std::string::npos)
+        << e.what();
+  }
+  Particles P;
+  P.add(Vec3(0, 0, 2 * kRadius), kRadius, kDensity);
+  Box box;
+  box.upper = Vec3::Constant(1);
+  System s(std::move(P), box, {floor_wall(linear_law(1e3))}, luding_law(1e3, 0.5, 0, 0.05),
+           settings(1e-9));
+  EXPECT_THROW(s.set_wall_adhesion(0, 10), std::invalid_argument);
+  EXPECT_EQ(s.walls()[0].contact.kc, 0);
+  s.set_pair_adhesion(10); // the pairs' law is plastic
+  EXPECT_EQ(s.pair_contact().kc, 10);
 }
