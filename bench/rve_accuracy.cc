@@ -50,7 +50,7 @@ namespace
     PeriodicCell cell;
     Particles P = generate_periodic_packing(paper::loose_packing(n, seed), cell);
     const ContactParameters law = paper::pair_law();
-    const SimulationSettings s = paper::settings(P, law, {}, 0.02);
+    const SimulationSettings s = paper::settings(P, law, 0.02);
     System system(std::move(P), cell, law, s);
     Sample out;
     const std::string file =

@@ -1,10 +1,10 @@
 #!/usr/bin/env bash
 # Reproduces the self-healing study (shared/spec/paper.md, Figs. 2-4) and the healing strategies
 # beyond it, then plots them:
-#   examples/paper/run.sh [--quick] [--relax-friction MU] [--jobs N] [--out DIR] [--fe2dem PATH]
+#   examples/paper/run.sh [--quick] [--set KEY=VALUE]... [--jobs N] [--out DIR] [--fe2dem PATH]
 # --quick: 216 spheres at dt = tc/50 (a smoke run of a few minutes); default: 1728 at tc/200.
-# --relax-friction MU: particle sliding friction while the sample relaxes (the paper states
-# friction for sintering only; default: the material's mu = 1 throughout; docs/validation.md).
+# --set KEY=VALUE: a parameter for every run (preparation and loading), e.g. the variants of
+# docs/validation.md: "Protocol/Relaxation/Sliding friction=1" (friction while unloading).
 # Steps: (1) one prepared sample (sinter + relax, reused when DIR/prepared exists); (2) the
 # loading curves of Fig. 2 from it, the weak ones saving their state at the healing strains;
 # (3) the healing branches of Figs. 3-4 and the strategies, each resumed from the weak run's
@@ -12,15 +12,15 @@
 set -euo pipefail
 here=$(cd "$(dirname "$0")" && pwd)
 root=$(cd "$here/../.." && pwd)
-quick=0 jobs=$(nproc) out="" fe2dem="$root/build/fe2dem" relax=()
+quick=0 jobs=$(nproc) out="" fe2dem="$root/build/fe2dem" sets=()
 while [ $# -gt 0 ]; do
   case $1 in
     --quick) quick=1 ;;
-    --relax-friction) relax=(--set "Protocol/Relaxation/Sliding friction=$2"); shift ;;
+    --set) sets+=(--set "$2"); shift ;;
     --jobs) jobs=$2; shift ;;
     --out) out=$2; shift ;;
     --fe2dem) fe2dem=$2; shift ;;
-    *) echo "usage: $0 [--quick] [--relax-friction MU] [--jobs N] [--out DIR] [--fe2dem PATH]" >&2; exit 2 ;;
+    *) echo "usage: $0 [--quick] [--set KEY=VALUE]... [--jobs N] [--out DIR] [--fe2dem PATH]" >&2; exit 2 ;;
   esac
   shift
 done
@@ -38,24 +38,24 @@ log() { echo "[run.sh $(date +%H:%M:%S)] $*" >&2; }
 # (1) the prepared sample
 if [ ! -f "$out/prepared/state_after_relax.h5" ]; then
   log "preparing the sample -> $out/prepared"
-  "$fe2dem" rve "$here/prepare.prm" "${size[@]}" "${relax[@]}" --output "$out/prepared" 2> "$out/prepared.log" \
+  "$fe2dem" rve "$here/prepare.prm" "${size[@]}" "${sets[@]}" --output "$out/prepared" 2> "$out/prepared.log" \
     || { cat "$out/prepared.log" >&2; exit 1; }
 fi
 # every loading run uses the prepared run's time step (a scene with other friction modes would
 # otherwise take another tc)
 dt=$(sed -n 's/.*dt = \([0-9.e+-]*\) s.*/\1/p' "$out/prepared.log" | head -1)
 [ -n "$dt" ] || { echo "cannot read the time step from $out/prepared.log" >&2; exit 1; }
-base=("${size[@]}" --set "Simulation/Time step=$dt"
+base=("${size[@]}" "${sets[@]}" --set "Simulation/Time step=$dt"
       --set "Simulation/Restart file=$out/prepared/state_after_relax.h5")
 
-# Loading: compression to 5 %, tension to 3 %, both reaching the end at T/2 with the same
-# peak wall speed per strain (T proportional to the end strain).
-comp=(--set "Protocol/Uniaxial/Direction=compression" --set "Protocol/Uniaxial/End strain=0.05"
-      --set "Protocol/Uniaxial/Period=4e-6")
+# Loading: compression to 15 % (the paper heals up to 12 %), tension to 3 %, both reaching the
+# end at T/2 with the same peak wall speed per strain (T proportional to the end strain).
+comp=(--set "Protocol/Uniaxial/Direction=compression" --set "Protocol/Uniaxial/End strain=0.15"
+      --set "Protocol/Uniaxial/Period=1.2e-5")
 tens=(--set "Protocol/Uniaxial/Direction=tension" --set "Protocol/Uniaxial/End strain=0.03"
       --set "Protocol/Uniaxial/Period=2.4e-6")
 k2=5e6
-comp_heal="0.016 0.019 0.022 0.026 0.035 0.045"
+comp_heal="0.016 0.019 0.022 0.026 0.035 0.045 0.12"
 tens_heal="0.005 0.006 0.007 0.009"
 join() { local IFS=,; echo "$*"; }
 
@@ -81,7 +81,7 @@ for kc in 0.2 1 20; do
   extra_c=() extra_t=()
   if [ $kc = 0.2 ]; then
     extra_c=(--set "Protocol/Uniaxial/Save strains=$(join $comp_heal)"
-             --set "Protocol/Uniaxial/Snapshot strains=0.02,0.05")
+             --set "Protocol/Uniaxial/Snapshot strains=0.02,0.05,0.15")
     extra_t=(--set "Protocol/Uniaxial/Save strains=$(join $tens_heal)"
              --set "Protocol/Uniaxial/Snapshot strains=0.01,0.03")
   fi

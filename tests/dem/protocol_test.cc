@@ -9,6 +9,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <limits>
 
 using namespace fe2dem::dem;
 using namespace fe2dem::dem::protocols;
@@ -78,8 +79,19 @@ TEST(Sintering, ReachesThePressureStaticWithLoveWeberEqualToWallStress)
   for (const Wall &w : s.walls())
   {
     EXPECT_NEAR(wall_stress(s, w) / kSinterPressure, 1.0, 0.02) << w.name();
-    // static: the volume average equals the wall reading (walls nearly frictionless, mu 0.01)
-    EXPECT_NEAR(o.stress(w.axis, w.axis) / wall_stress(s, w), 1.0, 0.02) << w.name();
+    // static: the volume average equals the tractions on the box. Along z those are the axial
+    // walls' normal forces (the lateral walls are nearly frictionless, mu 0.01); across, the
+    // adhesive axial walls also grip the end layers (Coulomb limit mu (f_n + kc delta) with
+    // kc = 20 k^_2) and carry part of the lateral load, so Love-Weber reads less than the
+    // lateral walls (216 spheres: 7-9 %; with wall friction 0 both agree to 1e-4)
+    const double ratio = o.stress(w.axis, w.axis) / wall_stress(s, w);
+    if (w.axis == 2)
+      EXPECT_NEAR(ratio, 1.0, 0.02) << w.name();
+    else
+    {
+      EXPECT_LT(ratio, 1.0) << w.name();
+      EXPECT_GT(ratio, 0.85) << w.name();
+    }
   }
   // bands for 216 spheres with walls (the paper's 1728: nu 0.676, C 7.17; a small sample has a
   // larger share of loose wall layers): see docs/validation.md for the measured values
@@ -114,26 +126,22 @@ TEST(Relaxation, AdhesionKeepsTheSampleStandingAtLowPressure)
 
 TEST(Relaxation, FrictionlessUnloadingKeepsTheContactsAndRestoresTheScenesFriction)
 {
-  // The same sintered sample relaxed with the particles' sliding friction off: it keeps far more
-  // contacts (216 spheres: C 5.9 against 4.3 with mu = 1; docs/validation.md)
+  // The study relaxes with the particles' sliding friction off (restored afterwards); the same
+  // sintered sample relaxed with its friction (mu = 1) loses far more contacts (216 spheres:
+  // C 5.9 against 4.3; docs/validation.md)
   const PreparedSample &p = prepared_sample();
+  EXPECT_EQ(p.system->pair_contact().sliding.mu, paper::pair_law().sliding.mu);
   System s = study_system(216, 0.02);
   s.restore(p.sintered);
-  RelaxationConfig rc;
-  rc.pressure = paper::kRelaxedPressure;
-  rc.pair_kc = paper::kWeakKc;
-  rc.ramp_time = 2e-7;
-  rc.until = study_static();
-  rc.sliding_friction = 0;
+  RelaxationConfig rc = study_relaxation();
+  rc.sliding_friction = std::numeric_limits<double>::quiet_NaN();
   const StageOutcome o = relax(s, rc);
   ASSERT_TRUE(o.converged);
-  EXPECT_EQ(s.pair_contact().sliding.mu, paper::pair_law().sliding.mu);
-  std::printf("relaxed with mu %g: nu %.4f C %.3f; frictionless: nu %.4f C %.3f\n",
-              paper::pair_law().sliding.mu, p.relax.last.solid_fraction,
-              p.relax.last.coordination, o.last.solid_fraction, o.last.coordination);
-  EXPECT_GT(o.last.coordination, p.relax.last.coordination + 1.0);
-  EXPECT_GT(o.last.solid_fraction, p.relax.last.solid_fraction + 0.03);
-  EXPECT_LT(o.last.solid_fraction, p.sinter.last.solid_fraction);
+  std::printf("relaxed frictionless: nu %.4f C %.3f; with mu %g: nu %.4f C %.3f\n",
+              p.relax.last.solid_fraction, p.relax.last.coordination, paper::pair_law().sliding.mu,
+              o.last.solid_fraction, o.last.coordination);
+  EXPECT_GT(p.relax.last.coordination, o.last.coordination + 1.0);
+  EXPECT_GT(p.relax.last.solid_fraction, o.last.solid_fraction + 0.03);
 }
 
 TEST(Uniaxial, WallFollowsTheCosineProgrammeAndStrainIsMeasuredBetweenTheWalls)
@@ -155,7 +163,7 @@ TEST(Uniaxial, WallFollowsTheCosineProgrammeAndStrainIsMeasuredBetweenTheWalls)
   EXPECT_EQ(s.walls()[4].position, s.walls()[4].start_position);
   EXPECT_EQ(s.walls()[0].programme.control, WallControl::stress);
   EXPECT_EQ(s.walls()[0].programme.target_stress, paper::kRelaxedPressure);
-  EXPECT_EQ(s.walls()[4].contact.kc, 1e8);
+  EXPECT_EQ(s.walls()[4].contact.kc, paper::kAxialWallKc);
   EXPECT_GT(L0, 0);
 }
 

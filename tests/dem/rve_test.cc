@@ -30,7 +30,7 @@ namespace
   SimulationSettings study_settings(const Particles &P, const ContactParameters &law,
                                     bool track_energy = false)
   {
-    SimulationSettings s = paper::settings(P, law, {}, 0.02);
+    SimulationSettings s = paper::settings(P, law, 0.02);
     s.track_energy = track_energy;
     return s;
   }

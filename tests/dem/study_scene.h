@@ -21,16 +21,15 @@ namespace fe2dem::dem::test
   namespace paper = protocols::paper;
   inline constexpr double kSinterPressure = 2e-2 * paper::kSigma0; // tuned: nu = 0.676 (walls)
 
-  /// n loose spheres (solid fraction 0.3) in six walls; dt = dt_fraction * tc.
+  /// n loose spheres (solid fraction 0.3) in the study's six walls; dt = dt_fraction * tc.
   inline System study_system(std::size_t n, double dt_fraction, std::uint64_t seed = 1,
                              const ContactParameters &pair = paper::pair_law())
   {
     Box box;
     box.upper = Vec3::Constant(1e-4);
     Particles P = generate_random_packing(paper::loose_packing(n, seed), box);
-    std::vector<Wall> walls = box_walls(paper::wall_law(), box);
-    const SimulationSettings s = paper::settings(P, pair, walls, dt_fraction);
-    return System(std::move(P), box, walls, pair, s);
+    const SimulationSettings s = paper::settings(P, pair, dt_fraction);
+    return System(std::move(P), box, paper::walls(box), pair, s);
   }
 
   inline protocols::StaticCriterion study_static()
@@ -48,10 +47,23 @@ namespace fe2dem::dem::test
     protocols::StageOutcome sinter, relax;
   };
 
-  /// 216 spheres at dt = tc/50, sintered at 2e-2 sigma0 and relaxed to 1e-5 sigma0 with
-  /// kc = k^_2/5. Made once and saved (HDF5) in the test temporary folder, from where the other
-  /// test processes load it (gtest_discover_tests runs each test in its own process). The tests
-  /// of the preparation itself ask for a `fresh` one (never a stale file from another build).
+  /// The study's relaxation: kc = k^_2/5, the wall stress lowered over 2e-7 s to 1e-5 sigma0,
+  /// particles frictionless while unloading (examples/paper/prepare.prm), until static.
+  inline protocols::RelaxationConfig study_relaxation()
+  {
+    protocols::RelaxationConfig rc;
+    rc.pressure = paper::kRelaxedPressure;
+    rc.pair_kc = paper::kWeakKc;
+    rc.ramp_time = 2e-7;
+    rc.sliding_friction = 0;
+    rc.until = study_static();
+    return rc;
+  }
+
+  /// 216 spheres at dt = tc/50, sintered at 2e-2 sigma0 and relaxed by study_relaxation(). Made
+  /// once and saved (HDF5) in the test temporary folder, from where the other test processes load
+  /// it (gtest_discover_tests runs each test in its own process). The tests of the preparation
+  /// itself ask for a `fresh` one (never a stale file from another build).
   inline const PreparedSample &prepared_sample(bool fresh = false)
   {
     static PreparedSample p = [fresh]
@@ -82,12 +94,7 @@ namespace fe2dem::dem::test
       sc.until = study_static();
       s.sinter = protocols::sinter(*s.system, sc);
       s.sintered = s.system->state();
-      protocols::RelaxationConfig rc;
-      rc.pressure = paper::kRelaxedPressure;
-      rc.pair_kc = paper::kWeakKc;
-      rc.ramp_time = 2e-7;
-      rc.until = study_static();
-      s.relax = protocols::relax(*s.system, rc);
+      s.relax = protocols::relax(*s.system, study_relaxation());
       s.relaxed = s.system->state();
       if (s.sinter.converged && s.relax.converged)
         try // a cache only: parallel test processes may write it at once, each under its own
@@ -128,7 +135,6 @@ namespace fe2dem::dem::test
     u.period = 4e-6 * end_strain / 0.05;
     u.lateral_stress = paper::kRelaxedPressure;
     u.pair_kc = paper::kWeakKc;
-    u.axial_wall_kc = 20 * 5e6;
     return u;
   }
 } // namespace fe2dem::dem::test
