@@ -6,13 +6,16 @@ positive, tension negative) from the runs of examples/paper/run.sh:
 
 writes OUTDIR/fig2.png (compression and tension for several kc), fig3.png (healing in
 compression), fig4.png (healing in tension), fig_beyond.png (healing strategies), fig_localisation.png
-(where contacts were lost in tension) and summary.csv (peak, peak strain, C1 of every run)."""
+(where contacts were lost in tension, and the touching contacts across each plane normal to
+the axis before and after) and summary.csv (peak, peak strain, C1 of every run)."""
 import csv
 import math
 import os
 import sys
 
+import h5py
 import matplotlib
+import numpy as np
 
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
@@ -110,8 +113,21 @@ def beyond(out):
     fig.savefig(os.path.join(out, "fig_beyond.png"), dpi=130)
 
 
+def crossing_profile(state, planes=24, axis=2):
+    """Touching particle pairs whose centre-to-centre segment crosses each of `planes` planes
+    normal to `axis`, evenly spaced between that axis' walls (walls x-, x+, y-, y+, z-, z+)."""
+    with h5py.File(state) as f:
+        x = f["particles/position"][:, axis]
+        lo, hi = f["walls/position"][2 * axis : 2 * axis + 2]
+        touching = f["neighbours/pair_history/touching"][:].astype(bool)
+        i, j = f["neighbours/pair_i"][:][touching], f["neighbours/pair_j"][:][touching]
+    a, b = np.minimum(x[i], x[j]), np.maximum(x[i], x[j])
+    z = lo + (np.arange(planes) + 0.5) / planes * (hi - lo)
+    return (z - lo) / (hi - lo), [int(np.sum((a < p) & (b > p))) for p in z]
+
+
 def localisation(out):
-    fig, ax = plt.subplots(figsize=(6.5, 4.5))
+    fig, (ax, ax2) = plt.subplots(1, 2, figsize=(11, 4.5))
     for name in runs(out, "tens_kc"):
         path = os.path.join(out, name, "lost_contacts.csv")
         if not os.path.exists(path):
@@ -126,6 +142,15 @@ def localisation(out):
     ax.set_ylabel("axial position / length\n(0: fixed wall, 1: moving wall)")
     ax.set_title("where the tensile failure localises", fontsize=10)
     ax.legend(fontsize=7)
+    for label, state in (("prepared", os.path.join(out, "prepared", "state_after_relax.h5")),
+                         (r"after tension, $k_c/\hat k_2$ = 0.2", os.path.join(out, "tens_kc0.2", "state_after_uniaxial.h5"))):
+        if os.path.exists(state):
+            z, n = crossing_profile(state)
+            ax2.plot(n, z, "o-", label=label)
+    ax2.set_xlabel("touching contacts across the plane")
+    ax2.set_ylabel("plane position / length")
+    ax2.set_title("contacts across planes normal to the axis", fontsize=10)
+    ax2.legend(fontsize=7)
     fig.tight_layout()
     fig.savefig(os.path.join(out, "fig_localisation.png"), dpi=130)
 
