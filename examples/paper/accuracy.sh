@@ -1,8 +1,9 @@
 #!/usr/bin/env bash
 # Accuracy against cost for the study (docs/accuracy-cost.md): the weak sample (kc = k2/5) in
 # uniaxial compression to 5 %, prepared and loaded in one run (chain.prm), varying
-#   (a) the time step: tc/50 ... tc/400 (216 spheres, T = 4e-6 s; tc/25 is refused in loading,
-#       where the axial walls' kc = 20 k2 shortens tc by sqrt(20): tc/25 becomes tc/7.9), once
+#   (a) the time step: tc/50 ... tc/400 of the particle pairs (216 spheres, T = 4e-6 s; tc/25 is
+#       refused: the axial walls' kc = 20 k2 on a particle's full mass shortens tc by sqrt(10),
+#       so tc/25 of the pairs is tc/7.9 of the walls, above the tc/10 limit), once
 #       for preparation and loading together (dt_*), once for the loading of one sample prepared
 #       at tc/50 (dtload_*: separates the time step's effect from the sample's),
 #   (b) the loading period T: 1e-6 ... 4e-5 s (216 spheres, dt = tc/50),

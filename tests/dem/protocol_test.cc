@@ -6,6 +6,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -122,6 +123,32 @@ TEST(Relaxation, AdhesionKeepsTheSampleStandingAtLowPressure)
                 o.stress(w.axis, w.axis));
   }
   EXPECT_EQ(s.pair_contact().kc, paper::kWeakKc);
+}
+
+TEST(Relaxation, AdhesiveAxialWallsKeepTheEndLayers)
+{
+  // kc = 20 k^_2 on the two axial walls from the sintering on: their particles stay on them while
+  // the sample unloads, where the non-adhesive lateral walls lose most of theirs (1728 spheres:
+  // 116-119 -> 126-128 on the axial walls, 119-124 -> 20-27 on the lateral ones)
+  const PreparedSample &p = prepared_sample();
+  System s = study_system(216, 0.02);
+  auto touching = [&s](const SystemState &state, std::size_t w)
+  {
+    s.restore(state);
+    const auto &t = s.neighbours().walls[w].history.touching;
+    return double(std::count(t.begin(), t.end(), true));
+  };
+  for (std::size_t w = 0; w < 6; ++w)
+  {
+    const double sintered = touching(p.sintered, w), relaxed = touching(p.relaxed, w);
+    std::printf("wall %s: %g particles after sintering, %g after relaxation\n",
+                s.walls()[w].name().c_str(), sintered, relaxed);
+    ASSERT_GT(sintered, 0);
+    if (s.walls()[w].axis == 2)
+      EXPECT_GT(relaxed / sintered, 0.8) << s.walls()[w].name();
+    else
+      EXPECT_LT(relaxed / sintered, 0.5) << s.walls()[w].name();
+  }
 }
 
 TEST(Relaxation, FrictionlessUnloadingKeepsTheContactsAndRestoresTheScenesFriction)
