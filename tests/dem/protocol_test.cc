@@ -108,10 +108,11 @@ TEST(Relaxation, AdhesionKeepsTheSampleStandingAtLowPressure)
   ASSERT_TRUE(p.relax.converged);
   const double nu_s = p.sinter.last.solid_fraction, nu_r = p.relax.last.solid_fraction;
   // Unloading gives back the elastic part of the overlaps (normal and tangential springs): the
-  // sample expands and loses contacts, but stays a solid (bands measured, docs/validation.md)
+  // sample expands and loses contacts, but stays a solid (the paper's 1728: nu 0.63, C 6.09;
+  // measured here 0.594, 5.86; 1728 spheres 0.638, 6.21: docs/validation.md)
   EXPECT_LT(nu_r, nu_s);
-  EXPECT_GT(nu_r, 0.75 * nu_s);
-  EXPECT_GT(p.relax.last.coordination, 4.0);
+  EXPECT_GT(nu_r, 0.55);
+  EXPECT_GT(p.relax.last.coordination, 5.0);
   EXPECT_LT(p.relax.last.coordination, p.sinter.last.coordination);
   System s = relaxed_copy();
   s.evaluate_forces(true);
@@ -209,15 +210,17 @@ TEST(Uniaxial, CompressionAndTensionShareTheInitialStiffnessAndCompressionIsStro
   ASSERT_TRUE(ot.converged);
   // the same sample on the same k2 lines: C1 equal in tension and compression (paper: 0.26
   // sigma0 for every kc, within the scatter of the small sample)
-  EXPECT_GT(oc.initial_stiffness, 0);
+  EXPECT_GT(oc.initial_stiffness / paper::kSigma0, 0.18); // measured 0.243 (1728: 0.261)
+  EXPECT_LT(oc.initial_stiffness / paper::kSigma0, 0.35);
   EXPECT_NEAR(ot.initial_stiffness / oc.initial_stiffness, 1.0, 0.25);
   // signs: compression positive, tension negative; a peak inside the range, then softening
   EXPECT_GT(oc.peak_stress, 0);
   EXPECT_LT(ot.peak_stress, 0);
   EXPECT_LT(std::abs(ot.peak_strain), 0.03 - 3e-3);
   EXPECT_LT(std::abs(rt.stress.back()), 0.9 * std::abs(ot.peak_stress));
-  // compressive peak several times the tensile one (paper: about 5)
-  EXPECT_GT(oc.peak_stress / -ot.peak_stress, 2.0);
+  // compressive peak about 5 times the tensile one (paper; measured 4.6, 1728 spheres: 4.9)
+  EXPECT_GT(oc.peak_stress / -ot.peak_stress, 3.0);
+  EXPECT_LT(oc.peak_stress / -ot.peak_stress, 8.0);
 }
 
 TEST(Healing, ChangesKcOfAllContactsAtTheStrainAndKeepsTheHistory)
