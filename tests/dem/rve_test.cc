@@ -73,9 +73,7 @@ namespace
     {
       PreparedRve r;
       System system = periodic_gas();
-      const auto built = std::filesystem::last_write_time("/proc/self/exe").time_since_epoch();
-      const std::string dir =
-          ::testing::TempDir() + "fe2dem_rve_sample_" + std::to_string(built.count()) + "/";
+      const std::string dir = test::sample_cache_dir("fe2dem_rve_sample");
       const auto measured = [&system](const SystemState &s)
       {
         system.restore(s);
@@ -97,20 +95,7 @@ namespace
         std::printf("preparation: sintering %llu steps, relaxation %llu steps\n",
                     (unsigned long long)o.sinter.steps, (unsigned long long)o.relax.steps);
         if (r.converged)
-          try // a cache only; each process writes under its own name, renamed into place
-          {
-            std::filesystem::create_directories(dir);
-            const std::string tag = "." + std::to_string(::getpid());
-            for (auto [name, state] :
-                 {std::pair{"sintered.h5", &r.sintered}, {"relaxed.h5", &r.relaxed}})
-            {
-              io::save_state(dir + name + tag, *state);
-              std::filesystem::rename(dir + name + tag, dir + name);
-            }
-          }
-          catch (const std::exception &)
-          {
-          }
+          test::cache_sample(dir, r.sintered, r.relaxed);
       }
       r.after_sintering = measured(r.sintered);
       system.set_pair_adhesion(paper::kWeakKc);

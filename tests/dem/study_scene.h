@@ -60,6 +60,35 @@ namespace fe2dem::dem::test
     return rc;
   }
 
+  /// The folder of the sample cache `name` in the test temporary folder. It belongs to this build
+  /// of the test binary: a file left by another build (other code, other format) is never read.
+  inline std::string sample_cache_dir(const std::string &name)
+  {
+    const auto built = std::filesystem::last_write_time("/proc/self/exe").time_since_epoch();
+    return ::testing::TempDir() + name + "_" + std::to_string(built.count()) + "/";
+  }
+
+  /// Saves a converged sample to `dir` (sintered.h5, relaxed.h5). A cache only: parallel test
+  /// processes may write it at once, each under its own temporary name renamed into place
+  /// (atomic), relaxed.h5 last; a failure leaves the next process to prepare its own.
+  inline void cache_sample(const std::string &dir, const SystemState &sintered,
+                           const SystemState &relaxed)
+  {
+    try
+    {
+      std::filesystem::create_directories(dir);
+      const std::string tag = "." + std::to_string(::getpid());
+      for (auto [name, state] : {std::pair{"sintered.h5", &sintered}, {"relaxed.h5", &relaxed}})
+      {
+        io::save_state(dir + name + tag, *state);
+        std::filesystem::rename(dir + name + tag, dir + name);
+      }
+    }
+    catch (const std::exception &)
+    {
+    }
+  }
+
   /// 216 spheres at dt = tc/50, sintered at 2e-2 sigma0 and relaxed by study_relaxation(). Made
   /// once and saved (HDF5) in the test temporary folder, from where the other test processes load
   /// it (gtest_discover_tests runs each test in its own process). The tests of the preparation
@@ -70,11 +99,7 @@ namespace fe2dem::dem::test
     {
       PreparedSample s;
       s.system = std::make_unique<System>(study_system(216, 0.02));
-      // The cache belongs to this build of the test binary: a file left by another build (other
-      // code, other format) is never read.
-      const auto built = std::filesystem::last_write_time("/proc/self/exe").time_since_epoch();
-      const std::string dir =
-          ::testing::TempDir() + "fe2dem_study_sample_" + std::to_string(built.count()) + "/";
+      const std::string dir = sample_cache_dir("fe2dem_study_sample");
       if (!fresh && std::filesystem::exists(dir + "relaxed.h5"))
       {
         s.sintered = io::load_state(dir + "sintered.h5");
@@ -97,20 +122,7 @@ namespace fe2dem::dem::test
       s.relax = protocols::relax(*s.system, study_relaxation());
       s.relaxed = s.system->state();
       if (s.sinter.converged && s.relax.converged)
-        try // a cache only: parallel test processes may write it at once, each under its own
-        {   // temporary name renamed into place (atomic), relaxed.h5 last
-          std::filesystem::create_directories(dir);
-          const std::string tag = "." + std::to_string(::getpid());
-          for (auto [name, state] :
-               {std::pair{"sintered.h5", &s.sintered}, {"relaxed.h5", &s.relaxed}})
-          {
-            io::save_state(dir + name + tag, *state);
-            std::filesystem::rename(dir + name + tag, dir + name);
-          }
-        }
-        catch (const std::exception &)
-        {
-        }
+        cache_sample(dir, s.sintered, s.relaxed);
       return s;
     }();
     return p;
