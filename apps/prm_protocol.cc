@@ -182,8 +182,10 @@ namespace fe2dem::apps
                       "Particle kc [N/m] at the start; -1: keep the sample's (after relaxation, "
                       "or the Relaxation/Adhesion when starting from a saved state).");
     prm.declare_entry("Axial wall adhesion", "1e8", Double(-1),
-                      "kc [N/m] of the two axial walls (paper: 20 k2, so that the end layers "
-                      "follow the loading wall in tension); -1: keep the wall law's.");
+                      "kc [N/m] the two axial walls get at the start of loading (paper: 20 k2, "
+                      "so that the end layers follow the loading wall in tension); -1: keep the "
+                      "walls' (examples/paper gives it them from the sintering on, "
+                      "Walls/z-/Adhesion).");
     prm.declare_entry("Resume", "false", Bool(),
                       "Continue a uniaxial stage from a state it saved (Simulation/Restart file "
                       "= state_strain_<eps>.h5): same L0, programme and time origin.");
