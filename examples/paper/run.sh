@@ -127,14 +127,18 @@ job "beyond_broken_rate" "${base[@]}" "${tens[@]}" \
   --set "Protocol/Uniaxial/Healing/Trigger=broken rate" --set "Protocol/Uniaxial/Healing/At=10" \
   --set "Protocol/Uniaxial/Healing/Adhesion=5e6"
 # local healing at 0.005: only the damaged contacts (broken since the start or pulling on the
-# tensile branch), or only the pairs in the middle slab of the sample (from the prepared sample,
-# so that "broken" counts from the start of loading)
-for where in damaged region; do
-  job "beyond_${where}_at0.005" "${base[@]}" "${tens[@]}" \
+# tensile branch), or only the pairs in a slab of the sample: the middle one, or the one next to
+# the fixed wall (where the study's sample cracks; docs/validation.md). From the prepared sample,
+# so that "broken" counts from the start of loading.
+local_heal() { # NAME WHERE FROM TO
+  job "$1" "${base[@]}" "${tens[@]}" \
     --set "Protocol/Uniaxial/Healing/Trigger=strain" --set "Protocol/Uniaxial/Healing/At=0.005" \
-    --set "Protocol/Uniaxial/Healing/Adhesion=5e6" --set "Protocol/Uniaxial/Healing/Where=$where" \
-    --set "Protocol/Uniaxial/Healing/Region from=0.3" --set "Protocol/Uniaxial/Healing/Region to=0.7"
-done
+    --set "Protocol/Uniaxial/Healing/Adhesion=5e6" --set "Protocol/Uniaxial/Healing/Where=$2" \
+    --set "Protocol/Uniaxial/Healing/Region from=$3" --set "Protocol/Uniaxial/Healing/Region to=$4"
+}
+local_heal beyond_damaged_at0.005 damaged 0 1
+local_heal beyond_region_at0.005 region 0.3 0.7
+local_heal beyond_region_fixed_end_at0.005 region 0 0.3
 log "healing branches: $(wc -l < "$jobfile") runs, $jobs at a time"
 run_jobs
 
