@@ -47,4 +47,20 @@ assert float(end[1]["kc_over_k2"]) == 0.2, end[1]["kc_over_k2"]
 assert weak < local < healed, (weak, local, healed)
 print("local healing: end stress", local, "between weak", weak, "and healed", healed)
 PY
+# the prepared sample mirrored along z (scripts/mirror_state.py) is the same sample: loaded
+# from the other end it has the same initial stiffness and the same end stress
+/usr/bin/python3 "$ex/../../scripts/mirror_state.py" "$work/prepared/state_after_relax.h5" \
+  "$work/prepared/mirrored.h5"
+"$fe2dem" rve "$ex/uniaxial.prm" "${load[@]}" \
+  --set "Simulation/Restart file=$work/prepared/mirrored.h5" --output "$work/mirrored"
+/usr/bin/python3 - "$work/weak" "$work/mirrored" <<'PY'
+import csv, sys
+stage = [list(csv.DictReader(open(d + "/stages.csv")))[-1] for d in sys.argv[1:]]
+end = [list(csv.DictReader(open(d + "/curve.csv")))[-1] for d in sys.argv[1:]]
+c1 = [float(s["initial_stiffness_over_sigma0"]) for s in stage]
+sig = [float(e["axial_stress_over_sigma0"]) for e in end]
+assert abs(c1[1] / c1[0] - 1) < 1e-3, c1  # measured 5e-6 (round-off)
+assert abs(sig[1] / sig[0] - 1) < 1e-3, sig  # measured 1e-5
+print("mirrored sample: C1", c1, "end stress", sig)
+PY
 echo "protocol chain ran"
