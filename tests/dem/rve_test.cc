@@ -435,18 +435,18 @@ TEST(RveTangent, ContactNetworkBoundsThePerturbedStiffnessOfTheRelaxedSample)
   t.strain = 1e-5;
   t.steps = 1000;
   const Matrix6 perturbed = point.tangent(TangentMethod::perturbation, t);
-  std::printf("affine tangent / sigma0:\n");
-  for (int I = 0; I < 6; ++I)
-    std::printf("  %9.5f %9.5f %9.5f %9.5f %9.5f %9.5f\n", affine(I, 0) / paper::kSigma0,
-                affine(I, 1) / paper::kSigma0, affine(I, 2) / paper::kSigma0,
-                affine(I, 3) / paper::kSigma0, affine(I, 4) / paper::kSigma0,
-                affine(I, 5) / paper::kSigma0);
-  std::printf("perturbed tangent / sigma0:\n");
-  for (int I = 0; I < 6; ++I)
-    std::printf("  %9.5f %9.5f %9.5f %9.5f %9.5f %9.5f\n", perturbed(I, 0) / paper::kSigma0,
-                perturbed(I, 1) / paper::kSigma0, perturbed(I, 2) / paper::kSigma0,
-                perturbed(I, 3) / paper::kSigma0, perturbed(I, 4) / paper::kSigma0,
-                perturbed(I, 5) / paper::kSigma0);
+  const auto print = [](const char *name, const Matrix6 &C)
+  {
+    std::printf("%s tangent / sigma0:\n", name);
+    for (int I = 0; I < 6; ++I)
+    {
+      for (int J = 0; J < 6; ++J)
+        std::printf(" %9.5f", C(I, J) / paper::kSigma0);
+      std::printf("\n");
+    }
+  };
+  print("affine", affine);
+  print("perturbed", perturbed);
   // Measured (216 spheres): (a)/(b) 2.7-3.0 on the normal diagonal, 3.7-4.4 on the shear one,
   // 1.3 off the diagonal: the affine network is stiffer, most of all in shear, where the
   // particles of a near-isostatic packing relax most. A factor 2 in either (tensor against
