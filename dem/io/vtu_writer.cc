@@ -2,65 +2,92 @@
 
 #include "atomic_write.h"
 
+#include <algorithm>
 #include <fstream>
 #include <iomanip>
+#include <numeric>
 #include <stdexcept>
 
 namespace fe2dem::dem::io
 {
   namespace
   {
-    void write_vectors(std::ostream &out, const char *name, const std::vector<Vec3> &v)
+    // The arrays are copied to the file as they lie in memory.
+    static_assert(__BYTE_ORDER__ == __ORDER_LITTLE_ENDIAN__,
+                  "snapshots declare byte_order=\"LittleEndian\"");
+    static_assert(sizeof(Vec3) == 3 * sizeof(double), "a Vec3 array is its doubles in a row");
+
+    /// One DataArray: how it is declared and the bytes of its block (owned by the caller).
+    struct Array
     {
-      out << "<DataArray type=\"Float64\" Name=\"" << name
-          << "\" NumberOfComponents=\"3\" format=\"ascii\">\n";
-      for (const Vec3 &x : v)
-        out << x[0] << ' ' << x[1] << ' ' << x[2] << '\n';
-      out << "</DataArray>\n";
+      const char *type, *name;
+      int components;
+      const char *data;
+      std::uint64_t bytes;
+    };
+
+    template <class T>
+    Array array(const char *type, const char *name, const std::vector<T> &v, int components = 1)
+    {
+      return {type, name, components, reinterpret_cast<const char *>(v.data()),
+              v.size() * sizeof(T)};
     }
   } // namespace
 
+  // Raw appended data rather than inline base64: the arrays go to the file as they lie in
+  // memory, without an encoding pass and without base64's third more bytes; ParaView reads both.
   void write_particles_vtu(const std::string &path, const Particles &P,
                            const std::vector<std::uint32_t> &contacts)
   {
+    const std::size_t n = P.size();
+    std::vector<std::uint32_t> contact_count(n, 0); // the list may be shorter: none counted yet
+    std::copy_n(contacts.begin(), std::min(n, contacts.size()), contact_count.begin());
+    std::vector<std::int64_t> connectivity(n), offsets(n);
+    std::iota(connectivity.begin(), connectivity.end(), 0);
+    std::iota(offsets.begin(), offsets.end(), 1);
+    const std::vector<std::uint8_t> types(n, 1); // VTK_VERTEX
     write_atomically(
         path,
         [&](const std::string &tmp)
         {
-          std::ofstream out(tmp);
+          std::ofstream out(tmp, std::ios::binary);
           if (!out)
             throw std::runtime_error("cannot write '" + tmp + "'");
-          const std::size_t n = P.size();
-          out << std::setprecision(10)
-              << "<?xml version=\"1.0\"?>\n<VTKFile type=\"UnstructuredGrid\" version=\"0.1\" "
-                 "byte_order=\"LittleEndian\">\n<UnstructuredGrid>\n<Piece NumberOfPoints=\""
+          // Each block is a UInt64 byte count and the bytes (VTK's file version 1.0 for UInt64
+          // headers); `offset` counts from the '_'.
+          std::vector<Array> blocks;
+          std::uint64_t offset = 0;
+          auto declare = [&](const Array &a)
+          {
+            out << "<DataArray type=\"" << a.type << "\" Name=\"" << a.name
+                << "\" NumberOfComponents=\"" << a.components << "\" format=\"appended\" offset=\""
+                << offset << "\"/>\n";
+            offset += sizeof a.bytes + a.bytes;
+            blocks.push_back(a);
+          };
+          out << "<?xml version=\"1.0\"?>\n<VTKFile type=\"UnstructuredGrid\" version=\"1.0\" "
+                 "byte_order=\"LittleEndian\" header_type=\"UInt64\">\n<UnstructuredGrid>\n"
+                 "<Piece NumberOfPoints=\""
               << n << "\" NumberOfCells=\"" << n << "\">\n<PointData Scalars=\"radius\">\n";
-          out << "<DataArray type=\"Float64\" Name=\"radius\" format=\"ascii\">\n";
-          for (double a : P.radius)
-            out << a << '\n';
-          out << "</DataArray>\n<DataArray type=\"UInt32\" Name=\"contacts\" format=\"ascii\">\n";
-          for (std::size_t i = 0; i < n; ++i)
-            out << (i < contacts.size() ? contacts[i] : 0) << '\n';
-          out << "</DataArray>\n<DataArray type=\"UInt8\" Name=\"material\" format=\"ascii\">\n";
-          for (std::uint8_t m : P.material)
-            out << int(m) << '\n';
-          out << "</DataArray>\n";
-          write_vectors(out, "velocity", P.velocity);
-          write_vectors(out, "spin", P.spin);
-          write_vectors(out, "force", P.force);
+          declare(array("Float64", "radius", P.radius));
+          declare(array("UInt32", "contacts", contact_count));
+          declare(array("UInt8", "material", P.material));
+          declare(array("Float64", "velocity", P.velocity, 3));
+          declare(array("Float64", "spin", P.spin, 3));
+          declare(array("Float64", "force", P.force, 3));
           out << "</PointData>\n<Points>\n";
-          write_vectors(out, "position", P.position);
-          out << "</Points>\n<Cells>\n<DataArray type=\"Int64\" Name=\"connectivity\" "
-                 "format=\"ascii\">\n";
-          for (std::size_t i = 0; i < n; ++i)
-            out << i << '\n';
-          out << "</DataArray>\n<DataArray type=\"Int64\" Name=\"offsets\" format=\"ascii\">\n";
-          for (std::size_t i = 0; i < n; ++i)
-            out << i + 1 << '\n';
-          out << "</DataArray>\n<DataArray type=\"UInt8\" Name=\"types\" format=\"ascii\">\n";
-          for (std::size_t i = 0; i < n; ++i)
-            out << "1\n"; // VTK_VERTEX
-          out << "</DataArray>\n</Cells>\n</Piece>\n</UnstructuredGrid>\n</VTKFile>\n";
+          declare(array("Float64", "position", P.position, 3));
+          out << "</Points>\n<Cells>\n";
+          declare(array("Int64", "connectivity", connectivity));
+          declare(array("Int64", "offsets", offsets));
+          declare(array("UInt8", "types", types));
+          out << "</Cells>\n</Piece>\n</UnstructuredGrid>\n<AppendedData encoding=\"raw\">\n_";
+          for (const Array &a : blocks)
+          {
+            out.write(reinterpret_cast<const char *>(&a.bytes), sizeof a.bytes);
+            out.write(a.data, std::streamsize(a.bytes));
+          }
+          out << "\n</AppendedData>\n</VTKFile>\n";
         });
   }
 

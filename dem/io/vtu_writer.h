@@ -1,6 +1,6 @@
 #pragma once
-// Particle snapshots for ParaView: one VTU (points with radius, material, velocity, spin, force
-// and contact count) per snapshot and a PVD collection that lists them with their times.
+// Particle snapshots for ParaView: one binary VTU (points with radius, material, velocity, spin,
+// force and contact count) per snapshot and a PVD collection that lists them with their times.
 #include "../particles.h"
 
 #include <cstdint>
