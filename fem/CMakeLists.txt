@@ -1,12 +1,14 @@
 # fe2dem_fem: deal.II macro solver (see issue 5 and docs/fem.md). Never includes dem/ headers.
 # The heavy deal.II templates live in solid.cc, output.cc and checkpoint.cc (dim = 2, 3).
-add_library(fe2dem_fem
+# An OBJECT library: the material models register themselves at static initialisation, which
+# an archive would drop (nothing refers to their object files by name).
+add_library(fe2dem_fem OBJECT
   loads.cc
   parameters.cc
   mesh.cc
   materials/elastic.cc
   materials/damage.cc
-  materials/factory.cc
+  materials/registry.cc
   solid.cc
   output.cc
   checkpoint.cc)

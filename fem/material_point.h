@@ -124,6 +124,10 @@ namespace fe2dem::fem
     /// Names of the values returned by MaterialPoint::internal_variables() (for output).
     virtual std::vector<std::string> internal_variable_names() const = 0;
 
+    /// A line for the end of the run's log (e.g. the work an expensive material did on this
+    /// rank); empty: nothing to say.
+    virtual std::string summary() const { return {}; }
+
     /// Evaluate every point of this rank for one Newton iterate. The default evaluates them one by
     /// one; a material with expensive points overrides this to run them concurrently.
     virtual BatchStatus evaluate(const EvaluationContext &context,

@@ -106,40 +106,17 @@ namespace fe2dem::fem
   void MaterialParameters::declare(ParameterHandler &prm)
   {
     prm.enter_subsection("Material");
+    std::string names;
+    for (const MaterialModel &m : material_models())
+      names += "\n  " + m.name + ": " + m.description;
     prm.declare_entry("Model", "elastic", dealii::Patterns::Anything(),
-                      "Constitutive model of every material point: elastic | damage.");
-    prm.declare_entry("Young's modulus", "1e9", positive, "E (stress units).");
-    prm.declare_entry("Poisson's ratio", "0.25", Double(-0.99, 0.49), "nu (2D: plane strain).");
-    prm.enter_subsection("Damage");
-    prm.declare_entry("Threshold strain", "1e-4", positive,
-                      "k0: equivalent strain where damage starts (end of the linear range).");
-    prm.declare_entry("Peak strain", "1e-3", positive,
-                      "kp > k0: strain at the peak of the uniaxial stress-strain curve.");
-    prm.declare_entry("Softening strain", "1e-3", positive,
-                      "ks: past the peak the uniaxial stress decays as exp(-(eps - kp)/ks); "
-                      "larger is more ductile.");
-    prm.declare_entry("Maximum damage", "0.99", Double(0.0, 0.9999),
-                      "Cap on damage (keeps a residual stiffness).");
-    prm.declare_entry("Crack band length", "0", non_negative,
-                      "l > 0: crack-band regularisation, the softening strain becomes ks l / h "
-                      "in a cell of size h (mesh-independent dissipation, as if the damage band "
-                      "were l wide); 0: none (softening is mesh dependent).");
-    prm.declare_entry("Tangent", "consistent", Selection("consistent|secant|elastic"),
-                      "Tangent returned to Newton: consistent (quadratic convergence), secant "
-                      "(1-d)C or elastic C (both linear convergence; stand-ins for an RVE whose "
-                      "tangent is approximate).");
-    prm.declare_entry("Healing trigger", "none", Selection("none|time|damage level"),
-                      "none; time: every point heals at 'Healing time'; damage level: each point "
-                      "heals once its committed damage reaches 'Healing level'.");
-    prm.declare_entry("Healing time", "1", non_negative, "Pseudo-time of healing (trigger time).");
-    prm.declare_entry("Healing level", "0.5", Double(0.0, 1.0),
-                      "Damage that triggers healing (trigger damage level).");
-    prm.declare_entry("Healing fraction", "1", Double(0.0, 1.0),
-                      "eta: fraction of the damage removed by healing.");
-    prm.declare_entry("Healed threshold strain", "1e-4", positive, "k0 after healing.");
-    prm.declare_entry("Healed peak strain", "1e-3", positive, "kp after healing.");
-    prm.declare_entry("Healed softening strain", "1e-3", positive, "ks after healing.");
-    prm.leave_subsection();
+                      "Constitutive model of every material point, one of:" + names);
+    prm.declare_entry("Young's modulus", "1e9", positive,
+                      "E (stress units) of the continuum models (elastic, damage).");
+    prm.declare_entry("Poisson's ratio", "0.25", Double(-0.99, 0.49),
+                      "nu of the continuum models (2D: plane strain).");
+    for (const MaterialModel &m : material_models())
+      m.declare(prm);
     prm.leave_subsection();
   }
 
@@ -147,31 +124,15 @@ namespace fe2dem::fem
   {
     prm.enter_subsection("Material");
     model = prm.get("Model");
-    elastic.youngs_modulus = prm.get_double("Young's modulus");
-    elastic.poisson_ratio = prm.get_double("Poisson's ratio");
-    damage.youngs_modulus = elastic.youngs_modulus;
-    damage.poisson_ratio = elastic.poisson_ratio;
-    prm.enter_subsection("Damage");
-    damage.virgin.threshold_strain = prm.get_double("Threshold strain");
-    damage.virgin.peak_strain = prm.get_double("Peak strain");
-    damage.virgin.softening_strain = prm.get_double("Softening strain");
-    damage.max_damage = prm.get_double("Maximum damage");
-    damage.crack_band_length = prm.get_double("Crack band length");
-    const std::string tangent = prm.get("Tangent");
-    damage.tangent = tangent == "consistent" ? TangentKind::consistent
-                     : tangent == "secant"   ? TangentKind::secant
-                                             : TangentKind::elastic;
-    const std::string trigger = prm.get("Healing trigger");
-    damage.healing_trigger = trigger == "none"   ? HealingTrigger::none
-                             : trigger == "time" ? HealingTrigger::time
-                                                 : HealingTrigger::damage_level;
-    damage.healing_time = prm.get_double("Healing time");
-    damage.healing_level = prm.get_double("Healing level");
-    damage.healing_fraction = prm.get_double("Healing fraction");
-    damage.healed.threshold_strain = prm.get_double("Healed threshold strain");
-    damage.healed.peak_strain = prm.get_double("Healed peak strain");
-    damage.healed.softening_strain = prm.get_double("Healed softening strain");
-    prm.leave_subsection();
+    try
+    {
+      factory = material_model(model).parse(prm);
+    }
+    catch (...)
+    {
+      prm.leave_subsection();
+      throw;
+    }
     prm.leave_subsection();
   }
 

@@ -2,11 +2,11 @@
 // The parameters of a macro job: one struct per .prm section, each with declare() (names,
 // defaults, ranges and documentation) and parse() (read back into plain values).
 #include "loads.h"
-#include "materials/damage.h"
-#include "materials/elastic.h"
+#include "materials/registry.h"
 
 #include <deal.II/base/parameter_handler.h>
 
+#include <memory>
 #include <string>
 
 namespace fe2dem::fem
@@ -37,11 +37,11 @@ namespace fe2dem::fem
     void parse(ParameterHandler &prm, unsigned int dim);
   };
 
+  /// Material/Model and the parsed parameters of that model (materials/registry.h).
   struct MaterialParameters
   {
     std::string model = "elastic";
-    ElasticParameters elastic;
-    DamageParameters damage;
+    std::shared_ptr<const MaterialFactory> factory;
 
     static void declare(ParameterHandler &prm);
     void parse(ParameterHandler &prm);

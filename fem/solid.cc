@@ -1,6 +1,5 @@
 #include "solid.h"
 
-#include "materials/factory.h"
 #include "mesh.h"
 
 #include <deal.II/base/function.h>
@@ -32,8 +31,23 @@ namespace fe2dem::fem
 
   template <int dim>
   Solid<dim>::Solid(const Parameters &parameters, MPI_Comm comm, std::ostream &log)
-      : Solid(parameters, create_material<dim>(parameters.material), comm, log)
+      : Solid(parameters, create_material(parameters, comm), comm, log)
   {
+  }
+
+  template <int dim>
+  std::unique_ptr<Material<dim>> Solid<dim>::create_material(const Parameters &parameters,
+                                                             MPI_Comm comm)
+  {
+    const auto &factory = parameters.material.factory;
+    if (!factory)
+      throw std::runtime_error("Material/Model '" + parameters.material.model +
+                               "': the material parameters were not parsed");
+    const MaterialContext context{comm, parameters.output.directory};
+    if constexpr (dim == 2)
+      return factory->create_2d(context);
+    else
+      return factory->create_3d(context);
   }
 
   template <int dim>
@@ -622,6 +636,8 @@ namespace fe2dem::fem
     if (vtu > 0 && step_number % vtu != 0)
       write_fields(step_number);
     save_checkpoint();
+    if (const std::string line = material->summary(); !line.empty())
+      pcout << line << std::endl;
     return summary;
   }
 
@@ -639,6 +655,17 @@ namespace fe2dem::fem
         for (unsigned int q = 0; q < quadrature.size(); ++q)
           f(fe_values.quadrature_point(q), data[q]->committed_strain, data[q]->response.stress);
       }
+  }
+
+  template <int dim>
+  std::vector<std::vector<double>> Solid<dim>::point_internal_variables() const
+  {
+    std::vector<std::vector<double>> values;
+    for (const auto &cell : triangulation.active_cell_iterators())
+      if (cell->is_locally_owned())
+        for (const auto &data : qp_data.get_data(cell))
+          values.push_back(data->point->internal_variables());
+    return values;
   }
 
   template <int dim>

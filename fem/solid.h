@@ -88,6 +88,9 @@ namespace fe2dem::fem
     void for_each_quadrature_point(
         const std::function<void(const dealii::Point<dim> &, const SymmetricTensor<2, dim> &,
                                  const SymmetricTensor<2, dim> &)> &f) const;
+    /// The internal variables of every quadrature point of this rank, in cell order (the order
+    /// of for_each_quadrature_point).
+    std::vector<std::vector<double>> point_internal_variables() const;
     /// Global mean over all quadrature points of internal variable @p index (collective).
     double mean_internal_variable(unsigned int index) const;
 
@@ -100,6 +103,8 @@ namespace fe2dem::fem
     };
     using CellIterator = typename dealii::Triangulation<dim>::cell_iterator;
 
+    static std::unique_ptr<Material<dim>> create_material(const Parameters &parameters,
+                                                          MPI_Comm comm);
     void make_mesh();
     void check_boundary_ids() const;
     void setup_system();

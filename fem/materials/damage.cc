@@ -1,6 +1,7 @@
 #include "damage.h"
 
 #include "elastic.h"
+#include "registry.h"
 
 #include <cmath>
 #include <istream>
@@ -211,4 +212,87 @@ namespace fe2dem::fem
 
   template class DamageMaterial<2>;
   template class DamageMaterial<3>;
+} // namespace fe2dem::fem
+
+namespace fe2dem::fem
+{
+  namespace
+  {
+    using dealii::Patterns::Double;
+    using dealii::Patterns::Selection;
+    const Double positive(1e-300);
+    const Double non_negative(0.0);
+
+    void declare_damage(dealii::ParameterHandler &prm)
+    {
+      prm.enter_subsection("Damage");
+      prm.declare_entry("Threshold strain", "1e-4", positive,
+                        "k0: equivalent strain where damage starts (end of the linear range).");
+      prm.declare_entry("Peak strain", "1e-3", positive,
+                        "kp > k0: strain at the peak of the uniaxial stress-strain curve.");
+      prm.declare_entry("Softening strain", "1e-3", positive,
+                        "ks: past the peak the uniaxial stress decays as exp(-(eps - kp)/ks); "
+                        "larger is more ductile.");
+      prm.declare_entry("Maximum damage", "0.99", Double(0.0, 0.9999),
+                        "Cap on damage (keeps a residual stiffness).");
+      prm.declare_entry("Crack band length", "0", non_negative,
+                        "l > 0: crack-band regularisation, the softening strain becomes ks l / h "
+                        "in a cell of size h (mesh-independent dissipation, as if the damage band "
+                        "were l wide); 0: none (softening is mesh dependent).");
+      prm.declare_entry("Tangent", "consistent", Selection("consistent|secant|elastic"),
+                        "Tangent returned to Newton: consistent (quadratic convergence), secant "
+                        "(1-d)C or elastic C (both linear convergence; stand-ins for an RVE whose "
+                        "tangent is approximate).");
+      prm.declare_entry("Healing trigger", "none", Selection("none|time|damage level"),
+                        "none; time: every point heals at 'Healing time'; damage level: each point "
+                        "heals once its committed damage reaches 'Healing level'.");
+      prm.declare_entry("Healing time", "1", non_negative, "Pseudo-time of healing (trigger time).");
+      prm.declare_entry("Healing level", "0.5", Double(0.0, 1.0),
+                        "Damage that triggers healing (trigger damage level).");
+      prm.declare_entry("Healing fraction", "1", Double(0.0, 1.0),
+                        "eta: fraction of the damage removed by healing.");
+      prm.declare_entry("Healed threshold strain", "1e-4", positive, "k0 after healing.");
+      prm.declare_entry("Healed peak strain", "1e-3", positive, "kp after healing.");
+      prm.declare_entry("Healed softening strain", "1e-3", positive, "ks after healing.");
+      prm.leave_subsection();
+    }
+
+    DamageParameters parse_damage(dealii::ParameterHandler &prm)
+    {
+      DamageParameters d;
+      d.youngs_modulus = prm.get_double("Young's modulus");
+      d.poisson_ratio = prm.get_double("Poisson's ratio");
+      prm.enter_subsection("Damage");
+      d.virgin.threshold_strain = prm.get_double("Threshold strain");
+      d.virgin.peak_strain = prm.get_double("Peak strain");
+      d.virgin.softening_strain = prm.get_double("Softening strain");
+      d.max_damage = prm.get_double("Maximum damage");
+      d.crack_band_length = prm.get_double("Crack band length");
+      const std::string tangent = prm.get("Tangent");
+      d.tangent = tangent == "consistent" ? TangentKind::consistent
+                       : tangent == "secant"   ? TangentKind::secant
+                                               : TangentKind::elastic;
+      const std::string trigger = prm.get("Healing trigger");
+      d.healing_trigger = trigger == "none"   ? HealingTrigger::none
+                               : trigger == "time" ? HealingTrigger::time
+                                                   : HealingTrigger::damage_level;
+      d.healing_time = prm.get_double("Healing time");
+      d.healing_level = prm.get_double("Healing level");
+      d.healing_fraction = prm.get_double("Healing fraction");
+      d.healed.threshold_strain = prm.get_double("Healed threshold strain");
+      d.healed.peak_strain = prm.get_double("Healed peak strain");
+      d.healed.softening_strain = prm.get_double("Healed softening strain");
+      prm.leave_subsection();
+      return d;
+    }
+
+    [[maybe_unused]] const bool registered = register_material_model(
+        {"damage", "scalar isotropic damage with softening and healing (subsection Damage)",
+         declare_damage,
+         [](dealii::ParameterHandler &prm) -> std::shared_ptr<const MaterialFactory>
+         {
+           return std::make_shared<FactoryOf<DamageMaterial, DamageParameters>>(
+               parse_damage(prm));
+         }});
+  } // namespace
 } // namespace fe2dem::fem

@@ -1,5 +1,7 @@
 #include "elastic.h"
 
+#include "registry.h"
+
 #include <istream>
 #include <ostream>
 
@@ -77,4 +79,24 @@ namespace fe2dem::fem
   template SymmetricTensor<4, 3> isotropic_stiffness<3>(double, double);
   template class ElasticMaterial<2>;
   template class ElasticMaterial<3>;
+} // namespace fe2dem::fem
+
+namespace fe2dem::fem
+{
+  namespace
+  {
+    ElasticParameters parse_elastic(dealii::ParameterHandler &prm)
+    {
+      return {prm.get_double("Young's modulus"), prm.get_double("Poisson's ratio")};
+    }
+
+    [[maybe_unused]] const bool registered = register_material_model(
+        {"elastic", "linear isotropic elasticity (Young's modulus, Poisson's ratio)",
+         [](dealii::ParameterHandler &) {},
+         [](dealii::ParameterHandler &prm) -> std::shared_ptr<const MaterialFactory>
+         {
+           return std::make_shared<FactoryOf<ElasticMaterial, ElasticParameters>>(
+               parse_elastic(prm));
+         }});
+  } // namespace
 } // namespace fe2dem::fem

@@ -58,7 +58,7 @@ TEST(BadInput, UnknownMaterial)
 {
   const auto message =
       error_of([] { build(bar + "subsection Material\n set Model = plasticity\nend\n"); });
-  EXPECT_NE(message.find("unknown material 'plasticity'; known models are: elastic, damage"),
+  EXPECT_NE(message.find("unknown material 'plasticity'; known models are: damage, elastic"),
             std::string::npos)
       << message;
 }
