@@ -1,30 +1,36 @@
 // `fe2dem curves PATHS.prm`: homogenised constitutive curves. Every strain path runs on every
 // prepared periodic sample (RVE sizes x seeds) through the material point an FE^2 model uses;
 // the (path, sample) jobs are shared round robin over the MPI ranks and rank 0 writes the files.
+#include "coupling/collective.h"
 #include "curves_output.h"
 #include "prm_curves.h"
 #include "prm_dem.h"
 #include "subcommands.h"
 
-#include "dem/generate.h"
 #include "dem/progress.h"
 #include "dem/rve/material_point.h"
-#include "dem/rve/preparation.h"
-#include "dem/stability.h"
 
 #include <mpi.h>
 
 #include <algorithm>
-#include <cstdio>
 #include <filesystem>
 #include <iostream>
-#include <sstream>
 #include <stdexcept>
 
 namespace fe2dem::apps
 {
   namespace
   {
+    struct Ranks
+    {
+      int rank = 0, size = 1;
+      /// A failure on any rank stops all of them with the lowest failing rank's message.
+      void check(const std::string &error) const
+      {
+        coupling::throw_on_any_rank(error, MPI_COMM_WORLD);
+      }
+    };
+
     const char *const kUsage =
         "usage: fe2dem curves PATHS.prm [--set \"Section/Name=value\"]... [--output DIR]\n"
         "       fe2dem curves [PATHS.prm] --print-parameters\n"
@@ -34,141 +40,6 @@ namespace fe2dem::apps
         "Plots: /usr/bin/python3 scripts/plot_curves.py DIR\n"
         "Exit status: 0 done, 1 error, 3 a path diverged (its curve ends early, status in "
         "curves.h5).\n";
-
-    struct Sample
-    {
-      std::string label; ///< HDF5 group name
-      std::string file;  ///< prepared state (material point file)
-      std::uint64_t particles = 0, seed = 0;
-    };
-
-    /// A failure on any rank stops all of them; rank 0 reports the lowest failing rank's message.
-    struct Collective
-    {
-      int rank = 0, size = 1;
-      void check(const std::string &error) const
-      {
-        int mine = error.empty() ? size : rank, first = size;
-        MPI_Allreduce(&mine, &first, 1, MPI_INT, MPI_MIN, MPI_COMM_WORLD);
-        if (first == size)
-          return;
-        unsigned long n = error.size();
-        MPI_Bcast(&n, 1, MPI_UNSIGNED_LONG, first, MPI_COMM_WORLD);
-        std::string message = error;
-        message.resize(n);
-        MPI_Bcast(message.data(), int(n), MPI_CHAR, first, MPI_COMM_WORLD);
-        throw std::runtime_error(message);
-      }
-    };
-
-    /// FNV-1a of the text of every input of a preparation and of its version: the cache file's
-    /// name changes with any.
-    std::string preparation_key(const CurvesSetup &s, std::size_t count, std::uint64_t seed)
-    {
-      const dem::ContactParameters &c = s.scene.pair_contact;
-      const dem::SimulationSettings &t = s.scene.settings;
-      const dem::rve::PreparationSettings &p = s.preparation;
-      std::ostringstream text;
-      text.precision(17);
-      text << dem::rve::kPreparationVersion << ' ' << count << ' ' << seed << ' '
-           << s.packing.radii.mean << ' ' << s.packing.radii.std << ' '
-           << s.packing.radii.truncation << ' ' << s.packing.density << ' '
-           << s.packing.solid_fraction << ' ' << c.k1 << ' ' << c.k2_max << ' ' << c.kc << ' '
-           << c.phi_f << ' ' << c.gamma;
-      for (const dem::SliderParameters &m : {c.sliding, c.rolling, c.torsion})
-        text << ' ' << m.k << ' ' << m.gamma << ' ' << m.mu;
-      text << ' ' << t.time_step << ' ' << s.time_step_fraction << ' ' << s.skin_in_radii << ' '
-           << t.track_energy << ' ' << t.background_damping << ' ' << t.background_spin_damping
-           << ' ' << p.precompression_rate << ' ' << p.sintering_pressure << ' ' << p.sintering_kc
-           << ' ' << p.relaxed_pressure << ' ' << p.relaxed_kc << ' ' << p.ramp_time << ' '
-           << p.relaxed_sliding_friction << ' ' << p.until.energy_ratio << ' '
-           << p.until.stress_tolerance << ' ' << p.until.check_interval << ' ' << p.until.max_steps;
-      std::uint64_t h = 1469598103934665603ull;
-      for (const unsigned char ch : text.str())
-        h = (h ^ ch) * 1099511628211ull;
-      char hex[17];
-      std::snprintf(hex, sizeof hex, "%016llx", (unsigned long long)h);
-      return std::string(hex, 8);
-    }
-
-    /// Generates, sinters and relaxes one periodic sample and saves it as a material point.
-    void prepare(const CurvesSetup &s, const Sample &sample)
-    {
-      dem::PackingSpec spec = s.packing;
-      spec.count = sample.particles;
-      spec.seed = sample.seed;
-      dem::PeriodicCell cell;
-      dem::Particles particles = dem::generate_periodic_packing(spec, cell);
-      dem::rve::RveScene scene = s.scene;
-      if (scene.settings.time_step == 0)
-      {
-        // on the stiffest adhesion the sample sees while being prepared
-        dem::ContactParameters stiffest = scene.pair_contact;
-        stiffest.kc = std::max({stiffest.kc, s.preparation.sintering_kc, s.preparation.relaxed_kc});
-        scene.settings.time_step =
-            s.time_step_fraction * dem::shortest_contact_time(particles, stiffest, {}).tc;
-      }
-      scene.settings.skin = s.skin_in_radii * particles.min_radius();
-      dem::System system(std::move(particles), cell, scene.pair_contact, scene.settings);
-      const dem::rve::PreparationOutcome o =
-          dem::rve::prepare_periodic_sample(system, s.preparation);
-      std::cerr << "fe2dem curves: prepared " << sample.label << ": sintered in " << o.sinter.steps
-                << " steps" << (o.sinter.converged ? "" : " (NOT static)") << ", relaxed in "
-                << o.relax.steps << " steps" << (o.relax.converged ? "" : " (NOT static)")
-                << ", solid fraction " << o.relax.last.solid_fraction << ", coordination "
-                << o.relax.last.coordination << '\n';
-      dem::rve::MaterialPoint(dem::rve::RveScene::of(system), o.relaxed).save(sample.file);
-    }
-
-    /// The samples of the setup; prepares (on all ranks, round robin) those not cached yet.
-    std::vector<Sample> samples(const CurvesSetup &s, const std::string &folder,
-                                const std::string &output, const Collective &mpi)
-    {
-      std::vector<Sample> list;
-      if (!s.prepare)
-      {
-        for (std::size_t f = 0; f < s.files.size(); ++f)
-        {
-          std::filesystem::path file = s.files[f];
-          if (file.is_relative())
-            file = std::filesystem::path(folder) / file;
-          if (!std::filesystem::exists(file))
-            throw std::invalid_argument("Sample/Files: '" + file.string() +
-                                        "' does not exist (paths are relative to the .prm file)");
-          // the particle count is known once loaded; the label is completed by the caller
-          list.push_back({file.stem().string(), file.string(), 0, f});
-        }
-        return list;
-      }
-      const std::string dir = output + "/samples";
-      std::filesystem::create_directories(dir);
-      for (const std::size_t count : s.counts)
-        for (const std::uint64_t seed : s.seeds)
-        {
-          const std::string label = "n" + std::to_string(count) + "_seed" + std::to_string(seed);
-          list.push_back({label, dir + "/" + label + "_" + preparation_key(s, count, seed) + ".h5",
-                          count, seed});
-        }
-      std::vector<std::size_t> todo;
-      for (std::size_t k = 0; k < list.size(); ++k)
-        if (!s.cache || !std::filesystem::exists(list[k].file))
-          todo.push_back(k);
-      MPI_Barrier(MPI_COMM_WORLD); // all ranks see the same missing samples before one is written
-      std::string error;
-      for (std::size_t t = std::size_t(mpi.rank); t < todo.size() && error.empty();
-           t += std::size_t(mpi.size))
-        try
-        {
-          prepare(s, list[todo[t]]);
-        }
-        catch (const std::exception &e)
-        {
-          error = "preparing sample " + list[todo[t]].label + ": " + e.what();
-        }
-      mpi.check(error);
-      MPI_Barrier(MPI_COMM_WORLD); // every cache file is written before anyone reads one
-      return list;
-    }
 
     // One tag: MPI keeps the order of the messages from one rank, and rank 0 receives the jobs
     // of each rank in the order that rank sends them.
@@ -190,7 +61,7 @@ namespace fe2dem::apps
       return bytes;
     }
 
-    int run(int argc, char **argv, const Collective &mpi)
+    int run(int argc, char **argv, const Ranks &mpi)
     {
       std::string file, output = "output/curves";
       std::vector<std::string> overrides;
@@ -248,7 +119,8 @@ namespace fe2dem::apps
                                      : std::filesystem::absolute(file).parent_path().string();
       std::filesystem::create_directories(output);
 
-      std::vector<Sample> list = samples(setup, folder, output, mpi);
+      std::vector<coupling::SampleFile> list =
+          coupling::provide_samples(setup.samples, folder, output, MPI_COMM_WORLD);
       // jobs: every path on every sample, path-major; job j runs on rank j % size
       const std::size_t jobs = setup.paths.size() * list.size();
       std::vector<std::size_t> mine;
@@ -260,7 +132,7 @@ namespace fe2dem::apps
       {
         // every job starts from its sample file; a first pass checks the files and sums the
         // steps for the progress line's ETA (a strain rate needs the sample's time step)
-        auto load = [&](const Sample &sample)
+        auto load = [&](const coupling::SampleFile &sample)
         {
           try
           {
@@ -270,10 +142,10 @@ namespace fe2dem::apps
           {
             throw std::runtime_error(
                 std::string(e.what()) +
-                (setup.prepare ? "; delete this cached sample to prepare it again"
-                               : "; Sample/Files must name prepared periodic samples "
-                                 "(material-point files, e.g. OUTPUT/samples/*.h5 of a run "
-                                 "with Source = prepare)"));
+                (setup.samples.prepare ? "; delete this cached sample to prepare it again"
+                                       : "; Sample/Files must name prepared periodic samples "
+                                         "(material-point files, e.g. OUTPUT/samples/*.h5 of a run "
+                                         "with Source = prepare)"));
           }
         };
         std::uint64_t total = 0, finished = 0;
@@ -289,14 +161,14 @@ namespace fe2dem::apps
         }
         mpi.check(error);
         // one progress line (rank 0's share) keeps stderr readable under mpirun
-        dem::Progress progress("fe2dem curves", total, setup.progress && mpi.rank == 0);
+        dem::Progress progress("fe2dem curves", total, setup.samples.progress && mpi.rank == 0);
         for (std::size_t k = 0; k < mine.size() && error.empty(); ++k)
         {
           const PathSpec &path = setup.paths[mine[k] / list.size()];
-          Sample sample = list[mine[k] % list.size()];
+          coupling::SampleFile sample = list[mine[k] % list.size()];
           dem::rve::MaterialPoint point = load(sample);
           sample.particles = point.system().particles().size();
-          if (!setup.prepare)
+          if (!setup.samples.prepare)
             sample.label = "n" + std::to_string(sample.particles) + "_" + sample.label;
           try
           {
@@ -355,7 +227,7 @@ namespace fe2dem::apps
 
   int curves_main(int argc, char **argv)
   {
-    Collective mpi;
+    Ranks mpi;
     MPI_Comm_rank(MPI_COMM_WORLD, &mpi.rank);
     MPI_Comm_size(MPI_COMM_WORLD, &mpi.size);
     try

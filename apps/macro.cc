@@ -1,10 +1,10 @@
 // `fe2dem macro JOB.prm`: a quasi-static macro-scale solid mechanics job (fem::Solid).
+#include "prm_dem.h"
 #include "subcommands.h"
 
 #include "fem/parameters.h"
 #include "fem/solid.h"
 
-#include <deal.II/base/exceptions.h>
 #include <deal.II/base/mpi.h>
 #include <deal.II/base/parameter_handler.h>
 
@@ -26,46 +26,6 @@ namespace fe2dem::apps
         "Runs the quasi-static solid mechanics job JOB.prm (MPI-parallel under mpirun).\n"
         "--print-parameters lists every parameter with its default and documentation.\n"
         "Exit status: 0 finished, 1 error, 3 stopped early (last converged state saved).\n";
-
-    /// The message of a deal.II exception without its source location and backtrace.
-    std::string message_of(const std::exception &e)
-    {
-      if (const auto *d = dynamic_cast<const dealii::ExceptionBase *>(&e))
-      {
-        std::ostringstream out;
-        d->print_info(out);
-        return out.str();
-      }
-      return e.what();
-    }
-
-    /// --set "Section/Sub/Name=value"
-    void set_parameter(dealii::ParameterHandler &prm, const std::string &assignment)
-    {
-      const auto equal = assignment.find('=');
-      if (equal == std::string::npos)
-        throw std::runtime_error("--set '" + assignment + "': expected \"Section/Name=value\"");
-      std::string path = assignment.substr(0, equal), value = assignment.substr(equal + 1);
-      std::vector<std::string> sections;
-      for (auto slash = path.find('/'); slash != std::string::npos; slash = path.find('/'))
-      {
-        sections.push_back(path.substr(0, slash));
-        path = path.substr(slash + 1);
-      }
-      try
-      {
-        for (const auto &s : sections)
-          prm.enter_subsection(s);
-        prm.set(path, value);
-        for (std::size_t i = 0; i < sections.size(); ++i)
-          prm.leave_subsection();
-      }
-      catch (const std::exception &e)
-      {
-        throw std::runtime_error("--set '" + assignment + "': " + message_of(e) +
-                                 " (see fe2dem macro --print-parameters for names and ranges)");
-      }
-    }
 
     template <int dim>
     int run(const fem::Parameters &parameters)
@@ -103,26 +63,11 @@ namespace fe2dem::apps
     if (job.empty() && !print_parameters)
       throw std::runtime_error(std::string("no job file given\n") + usage);
 
+    if (!output.empty())
+      assignments.push_back("Output/Directory=" + output);
     dealii::ParameterHandler prm;
     fem::Parameters::declare(prm);
-    if (!job.empty())
-    {
-      if (!std::ifstream(job))
-        throw std::runtime_error("cannot open the job file '" + job + "'");
-      try
-      {
-        prm.parse_input(job);
-      }
-      catch (const std::exception &e)
-      {
-        throw std::runtime_error(job + ": " + message_of(e) +
-                                 " (see fe2dem macro --print-parameters for names and ranges)");
-      }
-    }
-    for (const auto &a : assignments)
-      set_parameter(prm, a);
-    if (!output.empty())
-      set_parameter(prm, "Output/Directory=" + output);
+    read_parameters(prm, job, assignments);
 
     if (print_parameters)
     {

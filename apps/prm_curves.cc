@@ -141,57 +141,7 @@ namespace fe2dem::apps
 
   void declare_curves_parameters(ParameterHandler &prm, const std::vector<std::string> &path_names)
   {
-    prm.enter_subsection("Sample");
-    prm.declare_entry("Source", "prepare", Selection("prepare|file"),
-                      "prepare: periodic samples made here (sintered and relaxed, see "
-                      "Preparation), one per Particle counts x Seeds entry; file: the prepared "
-                      "samples of Files.");
-    prm.declare_entry("Files", "", List(Anything(), 0, 10000),
-                      "Prepared periodic samples (HDF5 written by a material point's save, e.g. "
-                      "the cache files of an earlier run), relative to this .prm file. Samples "
-                      "with the same particle count count as seeds of one RVE size.");
-    prm.declare_entry("Particle counts", "200", List(Integer(8), 1, 1000),
-                      "RVE sizes to prepare: number of spheres of each sample.");
-    prm.declare_entry("Seeds", "1", List(Integer(0), 1, 1000),
-                      "Random seeds: every size is prepared with each; curves give mean and "
-                      "spread over them.");
-    prm.declare_entry("Cache", "true", Bool(),
-                      "Keep prepared samples in OUTPUT/samples/ (the name holds a hash of every "
-                      "input of the preparation) and reuse them on the next run.");
-    prm.declare_entry("Density", "2000", Double(0), "Particle density [kg/m^3].");
-    prm.declare_entry("Initial solid fraction", "0.3", Double(0, 0.4),
-                      "Solid fraction of the loose random gas in the periodic cube.");
-    declare_radius_parameters(prm);
-    prm.enter_subsection("Preparation");
-    prm.declare_entry("Precompression rate", "0", Double(0),
-                      "Isotropic compression at this strain rate [1/s] until the pressure first "
-                      "reaches the sintering pressure; 0: the servo alone from the start (a "
-                      "loose gas carries no stress, so the servo compresses at its cap).");
-    prm.declare_entry("Sintering pressure", "1e10", Double(0),
-                      "p_s [Pa] held on all three normal components while sintering (> 0).");
-    prm.declare_entry("Sintering adhesion", "0", Double(0), "Particle kc [N/m] while sintering.");
-    prm.declare_entry("Relaxed pressure", "1e7", Double(0),
-                      "p_r [Pa] of the relaxed sample (> 0; 1e-5 sigma0 stands for \"virtually "
-                      "zero\").");
-    prm.declare_entry("Adhesion", "1e6", Double(0),
-                      "Particle kc [N/m] of the relaxed sample (paper: k2/5).");
-    prm.declare_entry("Ramp time", "2e-7", Double(0),
-                      "Time [s] over which the pressure falls linearly from p_s to p_r.");
-    prm.declare_entry("Sliding friction", "-1", Double(-1),
-                      "Particle sliding friction while relaxing, the contact law's restored "
-                      "for the relaxed sample (-1: the law's throughout; 0: frictionless "
-                      "unloading, docs/validation.md).");
-    declare_static_criterion(prm);
-    prm.leave_subsection();
-    prm.leave_subsection();
-
-    prm.enter_subsection("Contact");
-    declare_contact_parameters(prm);
-    prm.leave_subsection();
-
-    prm.enter_subsection("Simulation");
-    declare_step_parameters(prm);
-    prm.leave_subsection();
+    coupling::declare_sample_parameters(prm);
 
     prm.enter_subsection("Paths");
     prm.declare_entry("Names", kDefaultPathNames, List(Anything(), 1, 1000),
@@ -237,46 +187,7 @@ namespace fe2dem::apps
                                       const std::vector<std::string> &path_names)
   {
     CurvesSetup s;
-    prm.enter_subsection("Sample");
-    s.prepare = prm.get("Source") == "prepare";
-    s.files = names_of(prm.get("Files"));
-    for (const double c : numbers(prm.get("Particle counts")))
-      s.counts.push_back(std::size_t(c));
-    for (const double c : numbers(prm.get("Seeds")))
-      s.seeds.push_back(std::uint64_t(c));
-    s.cache = prm.get_bool("Cache");
-    s.packing.density = prm.get_double("Density");
-    s.packing.solid_fraction = prm.get_double("Initial solid fraction");
-    s.packing.radii = parse_radius_parameters(prm);
-    prm.enter_subsection("Preparation");
-    dem::rve::PreparationSettings &p = s.preparation;
-    p.precompression_rate = prm.get_double("Precompression rate");
-    p.sintering_pressure = prm.get_double("Sintering pressure");
-    p.sintering_kc = prm.get_double("Sintering adhesion");
-    p.relaxed_pressure = prm.get_double("Relaxed pressure");
-    p.relaxed_kc = prm.get_double("Adhesion");
-    p.ramp_time = prm.get_double("Ramp time");
-    if (prm.get_double("Sliding friction") >= 0)
-      p.relaxed_sliding_friction = prm.get_double("Sliding friction");
-    p.until = parse_static_criterion(prm);
-    prm.leave_subsection();
-    prm.leave_subsection();
-    if (!s.prepare && s.files.empty())
-      throw std::invalid_argument("Sample/Source = file needs Sample/Files (prepared samples)");
-    if (s.prepare && !(s.packing.solid_fraction > 0))
-      throw std::invalid_argument("Sample/Initial solid fraction must be > 0 (the periodic cube "
-                                  "is sized for it)");
-    if (s.prepare && !(p.sintering_pressure > 0 && p.relaxed_pressure > 0))
-      throw std::invalid_argument("Sample/Preparation/Sintering pressure and Relaxed pressure "
-                                  "must be > 0");
-
-    prm.enter_subsection("Contact");
-    s.scene.pair_contact = parse_contact_parameters(prm);
-    prm.leave_subsection();
-    prm.enter_subsection("Simulation");
-    s.progress =
-        parse_step_parameters(prm, s.scene.settings, s.time_step_fraction, s.skin_in_radii);
-    prm.leave_subsection();
+    s.samples = coupling::parse_sample_parameters(prm);
     prm.enter_subsection("Paths");
     s.stress_unit = prm.get_double("Stress unit");
     prm.leave_subsection();

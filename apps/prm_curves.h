@@ -4,9 +4,7 @@
 // their translation into plain structs.
 #include "curve_path.h"
 
-#include "dem/generate.h"
-#include "dem/rve/material_point.h"
-#include "dem/rve/preparation.h"
+#include "coupling/sample_set.h"
 
 #include <deal.II/base/parameter_handler.h>
 
@@ -18,16 +16,7 @@ namespace fe2dem::apps
 {
   struct CurvesSetup
   {
-    bool prepare = true;             ///< else: the files below
-    std::vector<std::string> files;  ///< prepared samples (material-point HDF5 files)
-    std::vector<std::size_t> counts; ///< RVE sizes to prepare
-    std::vector<std::uint64_t> seeds;
-    bool cache = true;
-    dem::PackingSpec packing; ///< count and seed set per sample
-    dem::rve::PreparationSettings preparation;
-    dem::rve::RveScene scene; ///< of prepared samples (files carry their own)
-    double time_step_fraction = 0, skin_in_radii = 0;
-    bool progress = true;
+    coupling::SampleSetup samples;
     double stress_unit = 0; ///< sigma0 [Pa]; 0: k^_2 / mean radius of each sample
     std::vector<PathSpec> paths;
   };

@@ -1,6 +1,7 @@
 #pragma once
 // The .prm description of a DEM scene for `fe2dem rve`: declaration (names, defaults,
 // documentation, ranges) and translation into the DEM engine's plain config structs.
+#include "coupling/dem_parameters.h"
 #include "dem/contact_parameters.h"
 #include "dem/generate.h"
 #include "dem/runner.h"
@@ -38,21 +39,13 @@ namespace fe2dem::apps
   void declare_rve_parameters(dealii::ParameterHandler &prm);
   RveScene parse_rve_parameters(dealii::ParameterHandler &prm);
 
-  /// Mean radius, Radius standard deviation (relative), Radius truncation: Gaussian radii.
-  void declare_radius_parameters(dealii::ParameterHandler &prm);
-  dem::RadiusDistribution parse_radius_parameters(dealii::ParameterHandler &prm);
-
-  /// Time step (or its fraction of tc), neighbour skin, energy tracking, background damping and
-  /// the progress line, in the current subsection: what every DEM run is stepped with.
-  void declare_step_parameters(dealii::ParameterHandler &prm);
-  /// Fills those fields of `settings` (time_step 0: use time_step_fraction of tc; the skin is in
-  /// smallest radii) and returns whether to show progress.
-  bool parse_step_parameters(dealii::ParameterHandler &prm, dem::SimulationSettings &settings,
-                             double &time_step_fraction, double &skin_in_radii);
-
-  /// Declares k1, k2, kc, phi_f, gamma and the three sliders in the current subsection.
-  void declare_contact_parameters(dealii::ParameterHandler &prm);
-  dem::ContactParameters parse_contact_parameters(dealii::ParameterHandler &prm);
+  // The contact, radius and stepping pieces are shared with the FE^2 material (coupling/).
+  using coupling::declare_contact_parameters;
+  using coupling::declare_radius_parameters;
+  using coupling::declare_step_parameters;
+  using coupling::parse_contact_parameters;
+  using coupling::parse_radius_parameters;
+  using coupling::parse_step_parameters;
 
   /// Reads `file` (if not empty) and then applies each "Section/Sub/Name=value" override;
   /// errors name the parameter and the file.

@@ -125,26 +125,6 @@ namespace fe2dem::apps
     };
   } // namespace
 
-  void declare_static_criterion(ParameterHandler &prm)
-  {
-    prm.declare_entry("Energy ratio", "1e-5", Double(0),
-                      "Static when (kinetic + rotational) < this times the stored elastic "
-                      "energy (normal + springs) ...");
-    prm.declare_entry("Stress tolerance", "0.02", Double(0),
-                      "... and every wall (or stress-controlled component of a periodic cell) "
-                      "carries its target stress within this relative tolerance.");
-    prm.declare_entry("Check interval", "200", Integer(1), "Steps between checks.");
-    prm.declare_entry("Maximum steps", "2000000", Integer(1),
-                      "The stage stops (not converged, reported) after this many steps.");
-  }
-
-  pr::StaticCriterion parse_static_criterion(ParameterHandler &prm)
-  {
-    return {prm.get_double("Energy ratio"), prm.get_double("Stress tolerance"),
-            std::uint64_t(prm.get_integer("Check interval")),
-            std::uint64_t(prm.get_integer("Maximum steps"))};
-  }
-
   void declare_protocol_parameters(ParameterHandler &prm)
   {
     prm.enter_subsection("Protocol");

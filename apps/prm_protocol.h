@@ -2,6 +2,7 @@
 // The `Protocol` section of an `fe2dem rve` scene: the study's stages (sinter, relax, uniaxial,
 // with healing events) chained in a .prm, and their outputs. Without stages the rve command runs
 // plain steps exactly as before.
+#include "coupling/dem_parameters.h"
 #include "dem/protocols/relaxation.h"
 #include "dem/protocols/sintering.h"
 #include "dem/protocols/uniaxial.h"
@@ -34,8 +35,8 @@ namespace fe2dem::apps
   void declare_protocol_parameters(dealii::ParameterHandler &prm);
   /// Energy ratio, Stress tolerance, Check interval, Maximum steps (when a stage is static), in
   /// the current subsection; shared by every stage that runs until static.
-  void declare_static_criterion(dealii::ParameterHandler &prm);
-  dem::protocols::StaticCriterion parse_static_criterion(dealii::ParameterHandler &prm);
+  using coupling::declare_static_criterion;
+  using coupling::parse_static_criterion;
   ProtocolScene parse_protocol_parameters(dealii::ParameterHandler &prm);
 
   /// Runs the stages on `system` (prepared and possibly restored by the caller) and writes to

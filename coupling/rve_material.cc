@@ -1,0 +1,523 @@
+#include "rve_material.h"
+
+#include "collective.h"
+
+#include "dem/io/vtu_writer.h"
+
+#include <deal.II/base/multithread_info.h>
+#include <deal.II/base/parallel.h>
+#include <deal.II/base/timer.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+#include <filesystem>
+#include <istream>
+#include <limits>
+#include <ostream>
+#include <sstream>
+#include <stdexcept>
+#include <thread>
+
+namespace fe2dem::coupling
+{
+  using dem::Mat3;
+
+  template <int dim>
+  dealii::SymmetricTensor<4, dim> from_voigt_tangent(const dem::rve::Matrix6 &C)
+  {
+    // With engineering shears in the Voigt strain, C_ijkl = C_IJ for every index pair: the
+    // contraction C : eps counts eps_kl and eps_lk, as the Voigt product counts 2 eps_kl.
+    constexpr int voigt[3][3] = {{0, 5, 4}, {5, 1, 3}, {4, 3, 2}};
+    dealii::SymmetricTensor<4, dim> t;
+    for (unsigned int i = 0; i < dim; ++i)
+      for (unsigned int j = i; j < dim; ++j)
+        for (unsigned int k = 0; k < dim; ++k)
+          for (unsigned int l = k; l < dim; ++l)
+            t[i][j][k][l] = C(voigt[i][j], voigt[k][l]);
+    return t;
+  }
+
+  namespace
+  {
+    std::string where(const dealii::Point<3> &x, int dim)
+    {
+      std::ostringstream s;
+      s.precision(6);
+      s << "the RVE at (";
+      for (int d = 0; d < dim; ++d)
+        s << (d ? ", " : "") << x[d];
+      s << ")";
+      return s.str();
+    }
+
+    template <int dim>
+    dealii::Point<3> to_3d(const dealii::Point<dim> &p)
+    {
+      dealii::Point<3> q;
+      for (unsigned int d = 0; d < dim; ++d)
+        q[d] = p[d];
+      return q;
+    }
+
+    /// The committed state's values beyond the trial response, kept so that output and healing
+    /// need no re-measurement and a checkpoint restores them exactly.
+    struct CommittedRecord
+    {
+      dem::rve::InternalVariables variables;
+      double stress_zz = 0;
+      double healed = 0;          // 0 or 1
+      std::uint64_t commits = 0;  // converged steps seen (the initial state is the first)
+      std::uint64_t dem_step = 0; // the engine's step counter of the committed state
+    };
+
+    template <int dim>
+    class RvePoint : public fem::MaterialPoint<dim>
+    {
+    public:
+      RvePoint(const RveMaterial<dim> &material, dem::rve::MaterialPoint rve, std::size_t sample,
+               const dealii::Point<dim> &location)
+          : material(material)
+          , rve(std::move(rve))
+          , sample(sample)
+          , location(location)
+      {
+        record.variables = this->rve.internal_variables();
+        record.dem_step = this->rve.system().step_count();
+      }
+
+      bool evaluate(const fem::EvaluationContext &,
+                    const dealii::SymmetricTensor<2, dim> &strain_increment,
+                    fem::MaterialResponse<dim> &response, std::string &reason) override
+      {
+        const RveMaterialParameters &p = material.get_parameters();
+        Mat3 dG = Mat3::Zero(); // plane strain: the third row and column stay zero
+        for (unsigned int i = 0; i < dim; ++i)
+          for (unsigned int j = 0; j < dim; ++j)
+            dG(i, j) = strain_increment[i][j];
+        if (!dG.allFinite())
+          return refuse(reason, "the strain increment is not finite");
+        const double largest = dG.cwiseAbs().maxCoeff();
+        if (p.max_strain_increment > 0 && largest > p.max_strain_increment)
+          return refuse(reason, "strain increment " + std::to_string(largest) +
+                                    " above Material/RVE/Maximum strain increment (" +
+                                    std::to_string(p.max_strain_increment) + ")");
+        try
+        {
+          if (!tangent_valid)
+            update_tangent(); // of the committed state, before apply() leaves it
+          const Mat3 sigma = rve.apply(dG, p.load);
+          if (!sigma.allFinite())
+          {
+            rve.rollback();
+            return refuse(reason, "the stress is not finite");
+          }
+          const std::uint64_t steps = rve.system().step_count() - record.dem_step;
+          material.count(steps, rve.system().particles().size());
+          for (unsigned int i = 0; i < dim; ++i)
+            for (unsigned int j = i; j < dim; ++j)
+              response.stress[i][j] = sigma(i, j);
+          response.tangent = tangent;
+          trial_stress_zz = sigma(2, 2);
+          return true;
+        }
+        catch (
+            const std::exception &e) // SimulationDiverged: the RVE is back at its committed state
+        {
+          return refuse(reason, e.what());
+        }
+      }
+
+      bool commit(const fem::EvaluationContext &context) override
+      {
+        rve.commit();
+        record.stress_zz = trial_stress_zz;
+        record.dem_step = rve.system().step_count();
+        ++record.commits;
+        record.variables = rve.internal_variables();
+        tangent_valid = false;
+        const RveHealing &h = material.get_parameters().healing;
+        bool healed_now = false;
+        if (record.healed == 0 && healing_fires(h, context.time, record.variables))
+        {
+          rve.set_adhesion(h.adhesion);
+          rve.commit();
+          record.healed = 1;
+          record.variables = rve.internal_variables();
+          healed_now = true;
+        }
+        write_snapshot(context.time);
+        return healed_now;
+      }
+
+      void rollback() override { rve.rollback(); }
+
+      std::vector<double> internal_variables() const override
+      {
+        std::vector<double> v = record.variables.values();
+        if (dim == 2)
+          v.push_back(record.stress_zz);
+        v.push_back(record.healed);
+        v.push_back(double(sample));
+        return v;
+      }
+
+      void save(std::ostream &out) const override
+      {
+        const std::vector<char> bytes = rve.to_bytes();
+        const std::uint64_t n = bytes.size(), s = sample;
+        out.write(reinterpret_cast<const char *>(&n), sizeof n);
+        out.write(bytes.data(), std::streamsize(n));
+        out.write(reinterpret_cast<const char *>(&s), sizeof s);
+        out.write(reinterpret_cast<const char *>(&record), sizeof record);
+      }
+
+      void load(std::istream &in) override
+      {
+        std::uint64_t n = 0, s = 0;
+        in.read(reinterpret_cast<char *>(&n), sizeof n);
+        if (!in || n > (std::uint64_t(1) << 40))
+          throw std::runtime_error("checkpoint: a damaged RVE record");
+        std::vector<char> bytes(n);
+        in.read(bytes.data(), std::streamsize(n));
+        in.read(reinterpret_cast<char *>(&s), sizeof s);
+        in.read(reinterpret_cast<char *>(&record), sizeof record);
+        if (!in || s >= material.samples().size())
+          throw std::runtime_error("checkpoint: a damaged RVE record");
+        rve = dem::rve::MaterialPoint::from_bytes(bytes);
+        sample = s;
+        tangent_valid = false;
+      }
+
+      const dealii::Point<dim> &position() const { return location; }
+      void show_as_snapshot(unsigned int index) { snapshot = int(index); }
+
+    private:
+      bool refuse(std::string &reason, const std::string &why) const
+      {
+        reason = where(to_3d(location), dim) + ": " + why;
+        return false;
+      }
+
+      void update_tangent()
+      {
+        const RveMaterialParameters &p = material.get_parameters();
+        switch (p.tangent)
+        {
+        case RveTangent::elastic:
+          tangent = material.elastic_tangent(sample);
+          break;
+        case RveTangent::contact_network:
+          tangent = from_voigt_tangent<dim>(rve.tangent(dem::rve::TangentMethod::contact_network));
+          break;
+        case RveTangent::perturbation:
+          tangent = from_voigt_tangent<dim>(
+              rve.tangent(dem::rve::TangentMethod::perturbation, p.perturbation));
+          break;
+        }
+        tangent_valid = true;
+      }
+
+      void write_snapshot(double time)
+      {
+        const unsigned int interval = material.get_parameters().snapshots.interval;
+        if (snapshot < 0 || interval == 0 || (record.commits - 1) % interval != 0)
+          return;
+        const std::string folder = material.snapshot_folder(unsigned(snapshot));
+        if (!pvd)
+        {
+          std::filesystem::create_directories(folder);
+          pvd = std::make_unique<dem::io::PvdCollection>(folder + ".pvd");
+        }
+        char name[64];
+        std::snprintf(name, sizeof name, "particles_%06llu.vtu",
+                      (unsigned long long)(record.commits - 1));
+        dem::io::write_particles_vtu(folder + "/" + name, rve.system().particles(),
+                                     rve.system().contacts_per_particle());
+        pvd->add(time, std::filesystem::path(folder).filename().string() + "/" + name);
+      }
+
+      const RveMaterial<dim> &material;
+      dem::rve::MaterialPoint rve;
+      std::size_t sample;
+      dealii::Point<dim> location;
+      CommittedRecord record;
+      double trial_stress_zz = 0;
+      bool tangent_valid = false;
+      dealii::SymmetricTensor<4, dim> tangent;
+      int snapshot = -1;
+      std::unique_ptr<dem::io::PvdCollection> pvd;
+    };
+
+    /// The parameter a sample's contact law contradicts, or empty.
+    std::string contradiction(const dem::ContactParameters &want,
+                              const dem::ContactParameters &have)
+    {
+      std::ostringstream s;
+      s.precision(17);
+      auto check = [&](const char *name, double a, double b)
+      {
+        if (a != b && s.tellp() == 0)
+          s << "Contact/" << name << " = " << a << " but the sample has " << b;
+      };
+      check("k1", want.k1, have.k1);
+      check("k2", want.k2_max, have.k2_max);
+      check("phi_f", want.phi_f, have.phi_f);
+      check("gamma", want.gamma, have.gamma);
+      for (auto [name, a, b] : {std::tuple{"Sliding", &want.sliding, &have.sliding},
+                                {"Rolling", &want.rolling, &have.rolling},
+                                {"Torsion", &want.torsion, &have.torsion}})
+      {
+        check((std::string(name) + " stiffness").c_str(), a->k, b->k);
+        check((std::string(name) + " viscosity").c_str(), a->gamma, b->gamma);
+        check((std::string(name) + " friction").c_str(), a->mu, b->mu);
+      }
+      return s.str();
+    }
+  } // namespace
+
+  template <int dim>
+  RveMaterial<dim>::RveMaterial(const RveMaterialParameters &p, const fem::MaterialContext &context)
+      : parameters(p)
+      , context(context)
+      , threads(p.threads)
+  {
+    if (threads == 0)
+    {
+      // the cores of this machine shared by the ranks on it
+      MPI_Comm node;
+      MPI_Comm_split_type(context.comm, MPI_COMM_TYPE_SHARED, 0, MPI_INFO_NULL, &node);
+      int ranks_here = 1;
+      MPI_Comm_size(node, &ranks_here);
+      MPI_Comm_free(&node);
+      threads = std::max(1u, std::thread::hardware_concurrency() / unsigned(ranks_here));
+    }
+    const std::vector<SampleFile> files =
+        provide_samples(p.samples, std::filesystem::current_path().string(),
+                        context.output_directory, context.comm);
+    std::string error;
+    for (const SampleFile &f : files)
+      try
+      {
+        dem::rve::MaterialPoint sample = [&]
+        {
+          try
+          {
+            return dem::rve::MaterialPoint::load(f.file);
+          }
+          catch (const std::exception &e)
+          {
+            throw std::runtime_error(
+                "Material/RVE/Sample: '" + f.file + "' cannot be used: " + e.what() +
+                " (a sample must be a prepared periodic material point, e.g. a file of "
+                "OUTPUT/samples/ written by fe2dem curves or by Source = prepare)");
+          }
+        }();
+        if (!p.samples.prepare)
+          if (const std::string c =
+                  contradiction(p.samples.recipe.scene.pair_contact, sample.scene().pair_contact);
+              !c.empty())
+            throw std::runtime_error("Material/RVE: the sample '" + f.file +
+                                     "' contradicts the contact law of the RVE section: " + c +
+                                     " (set Material/RVE/Contact as the sample was prepared, "
+                                     "or use samples of this law)");
+        // an adhesion the sample's time step cannot integrate is refused now, not mid-run
+        auto adhesion = [&](dem::rve::MaterialPoint &point, double kc, const char *parameter)
+        {
+          try
+          {
+            point.set_adhesion(kc);
+          }
+          catch (const std::exception &e)
+          {
+            throw std::runtime_error(std::string("Material/RVE/") + parameter + " = " +
+                                     std::to_string(kc) + " with the sample '" + f.file +
+                                     "': " + e.what());
+          }
+        };
+        if (p.adhesion >= 0)
+        {
+          adhesion(sample, p.adhesion, "Adhesion");
+          sample.commit();
+        }
+        if (p.healing.trigger != RveHealingTrigger::none)
+        {
+          dem::rve::MaterialPoint healed = sample;
+          adhesion(healed, p.healing.adhesion, "Healing/Adhesion");
+        }
+        elastic_tangents.push_back(
+            from_voigt_tangent<dim>(sample.tangent(dem::rve::TangentMethod::contact_network)));
+        prototypes.push_back(std::move(sample));
+      }
+      catch (const std::exception &e)
+      {
+        error = e.what();
+        break;
+      }
+    throw_on_any_rank(error, context.comm);
+  }
+
+  template <int dim>
+  std::size_t RveMaterial<dim>::sample_of(const dealii::Point<dim> &x) const
+  {
+    // splitmix64 over the position rounded to 1e-9 of its magnitude scale: the same point
+    // computed on another partition (bit-identical anyway) or after a restart maps alike.
+    std::uint64_t h = 0x9e3779b97f4a7c15ull;
+    for (unsigned int d = 0; d < dim; ++d)
+    {
+      const double q = std::nearbyint(x[d] * 1e9);
+      std::uint64_t bits;
+      std::memcpy(&bits, &q, sizeof bits);
+      h ^= bits + 0x9e3779b97f4a7c15ull + (h << 6) + (h >> 2);
+      h = (h ^ (h >> 30)) * 0xbf58476d1ce4e5b9ull;
+      h = (h ^ (h >> 27)) * 0x94d049bb133111ebull;
+      h ^= h >> 31;
+    }
+    return std::size_t(h % prototypes.size());
+  }
+
+  template <int dim>
+  std::unique_ptr<fem::MaterialPoint<dim>>
+  RveMaterial<dim>::create_point(const fem::PointSite<dim> &site) const
+  {
+    const std::size_t s = sample_of(site.location);
+    return std::make_unique<RvePoint<dim>>(*this, prototypes[s], s, site.location);
+  }
+
+  template <int dim>
+  fem::TangentKind RveMaterial<dim>::tangent_kind() const
+  {
+    switch (parameters.tangent)
+    {
+    case RveTangent::perturbation:
+      return fem::TangentKind::consistent;
+    case RveTangent::contact_network:
+      return fem::TangentKind::secant;
+    case RveTangent::elastic:
+      break;
+    }
+    return fem::TangentKind::elastic;
+  }
+
+  template <int dim>
+  std::vector<std::string> RveMaterial<dim>::internal_variable_names() const
+  {
+    std::vector<std::string> names = dem::rve::InternalVariables::names();
+    if (dim == 2)
+      names.push_back("stress_zz");
+    names.push_back("healed");
+    names.push_back("sample");
+    return names;
+  }
+
+  template <int dim>
+  void RveMaterial<dim>::select_snapshot_points(
+      const std::vector<fem::EvaluationRequest<dim>> &batch) const
+  {
+    snapshots_selected = true;
+    int rank = 0;
+    MPI_Comm_rank(context.comm, &rank);
+    for (unsigned int k = 0; k < parameters.snapshots.positions.size(); ++k)
+    {
+      dealii::Point<dim> target;
+      for (unsigned int d = 0; d < dim; ++d)
+        target[d] = parameters.snapshots.positions[k][d];
+      struct
+      {
+        double distance;
+        int rank;
+      } mine{std::numeric_limits<double>::max(), rank}, best;
+      RvePoint<dim> *nearest = nullptr;
+      for (const auto &r : batch)
+      {
+        auto *point = static_cast<RvePoint<dim> *>(r.point);
+        const double distance = point->position().distance(target);
+        if (distance < mine.distance)
+        {
+          mine.distance = distance;
+          nearest = point;
+        }
+      }
+      MPI_Allreduce(&mine, &best, 1, MPI_DOUBLE_INT, MPI_MINLOC, context.comm);
+      if (best.rank == rank && nearest)
+        nearest->show_as_snapshot(k);
+    }
+  }
+
+  template <int dim>
+  fem::BatchStatus
+  RveMaterial<dim>::evaluate(const fem::EvaluationContext &context,
+                             const std::vector<fem::EvaluationRequest<dim>> &batch) const
+  {
+    if (!snapshots_selected)
+      select_snapshot_points(batch);
+    dealii::Timer timer;
+    // deal.II's thread limit is global, and the macro solver's round-off depends on it (measured:
+    // its stresses differ in the last bits between 1 and 2 threads); the batch alone gets the
+    // RVE threads, the solver keeps its own.
+    const unsigned int solver_threads = dealii::MultithreadInfo::n_threads();
+    dealii::MultithreadInfo::set_thread_limit(threads);
+    std::vector<std::string> reasons(batch.size());
+    std::vector<char> accepted(batch.size(), 1);
+    // One task per point (grain 1): RVEs are long and of unequal cost.
+    dealii::parallel::apply_to_subranges(
+        std::size_t(0), batch.size(),
+        [&](const std::size_t begin, const std::size_t end)
+        {
+          for (std::size_t i = begin; i < end; ++i)
+            accepted[i] = batch[i].point->evaluate(context, batch[i].strain_increment,
+                                                   *batch[i].response, reasons[i]);
+        },
+        1);
+    dealii::MultithreadInfo::set_thread_limit(solver_threads);
+    evaluation_seconds += timer.wall_time();
+    fem::BatchStatus status;
+    for (std::size_t i = 0; i < batch.size() && status.accepted; ++i)
+      if (!accepted[i])
+        status = {false, reasons[i]};
+    return status;
+  }
+
+  template <int dim>
+  void RveMaterial<dim>::count(const std::uint64_t steps, const std::uint64_t particles) const
+  {
+    ++updates;
+    dem_steps += steps;
+    particle_steps += steps * particles;
+  }
+
+  template <int dim>
+  RveStatistics RveMaterial<dim>::statistics() const
+  {
+    return {updates.load(), dem_steps.load(), particle_steps.load(), evaluation_seconds};
+  }
+
+  template <int dim>
+  std::string RveMaterial<dim>::snapshot_folder(const unsigned int index) const
+  {
+    return context.output_directory + "/rve_snapshots/point_" + std::to_string(index);
+  }
+
+  template <int dim>
+  std::string RveMaterial<dim>::summary() const
+  {
+    const RveStatistics s = statistics();
+    double local[4] = {double(s.updates), double(s.dem_steps), double(s.particle_steps),
+                       s.evaluation_seconds},
+           sum[4], slowest = 0;
+    MPI_Allreduce(local, sum, 4, MPI_DOUBLE, MPI_SUM, context.comm);
+    MPI_Allreduce(&s.evaluation_seconds, &slowest, 1, MPI_DOUBLE, MPI_MAX, context.comm);
+    std::ostringstream out;
+    out.precision(3);
+    out << "RVEs: " << sum[0] << " updates, " << (sum[0] > 0 ? sum[1] / sum[0] : 0)
+        << " DEM steps each, " << sum[2] << " particle-steps in " << slowest
+        << " s of RVE evaluation (slowest rank): " << (slowest > 0 ? sum[2] / slowest : 0)
+        << " particle-steps/s";
+    return out.str();
+  }
+
+  template dealii::SymmetricTensor<4, 2> from_voigt_tangent<2>(const dem::rve::Matrix6 &);
+  template dealii::SymmetricTensor<4, 3> from_voigt_tangent<3>(const dem::rve::Matrix6 &);
+  template class RveMaterial<2>;
+  template class RveMaterial<3>;
+} // namespace fe2dem::coupling

@@ -1,0 +1,164 @@
+// `Material/Model = rve`: the FE^2 material's parameters (subsection Material/RVE) and its one
+// registration with fem's material registry.
+#include "rve_material.h"
+
+#include <deal.II/base/utilities.h>
+
+#include <sstream>
+#include <stdexcept>
+
+namespace fe2dem::coupling
+{
+  namespace
+  {
+    using dealii::ParameterHandler;
+    using dealii::Patterns::Anything;
+    using dealii::Patterns::Bool;
+    using dealii::Patterns::Double;
+    using dealii::Patterns::Integer;
+    using dealii::Patterns::Selection;
+
+    void declare(ParameterHandler &prm)
+    {
+      prm.enter_subsection("RVE");
+      declare_sample_parameters(prm);
+      prm.declare_entry("Adhesion", "-1", Double(-1),
+                        "Particle kc [N/m] of every RVE at the start; -1: the samples' own "
+                        "(Sample/Preparation/Adhesion of prepared ones).");
+      prm.declare_entry(
+          "Steps per increment", "1000", Integer(0),
+          "DEM steps over which each macro strain increment is applied (when Strain "
+          "rate = 0). Every Newton iterate re-applies the step's whole increment from "
+          "the committed state. The RVE's error depends on the rate, steps per unit "
+          "strain (docs/accuracy-cost.md).");
+      prm.declare_entry("Strain rate", "0", Double(0),
+                        "> 0: steps per increment = max(Minimum steps, |d eps|_max / (rate dt)) "
+                        "instead [1/s]: a fixed loading rate whatever the macro step.");
+      prm.declare_entry("Minimum steps", "10", Integer(1),
+                        "Fewest steps per increment with a Strain rate.");
+      prm.declare_entry("Relaxation steps", "0", Integer(0),
+                        "Steps with the cell held after each increment (lets the packing settle).");
+      prm.declare_entry("Maximum strain increment", "0", Double(0),
+                        "> 0: an RVE refuses a larger |d eps|_max and the macro step is cut (a "
+                        "budget on how far one increment may take a sample); 0: no limit.");
+      prm.declare_entry("Tangent", "contact network",
+                        Selection("contact network|perturbation|elastic"),
+                        "Tangent returned to Newton, of the committed state: contact network "
+                        "(affine stiffness of the contacts, symmetric, cheap, about 3x too stiff: "
+                        "Newton converges linearly); perturbation (six short strain-controlled "
+                        "runs, unsymmetric: use Linear solver/Type = GMRES or direct); elastic "
+                        "(the contact network of the prepared sample, never updated).");
+      prm.declare_entry("Perturbation strain", "1e-5", Double(0), "Tangent = perturbation.");
+      prm.declare_entry("Perturbation steps", "200", Integer(1), "Tangent = perturbation.");
+      prm.declare_entry("Threads", "0", Integer(0),
+                        "Threads that run this rank's RVEs concurrently; 0: the machine's cores "
+                        "divided by the ranks on it. Results do not depend on it.");
+      prm.enter_subsection("Healing");
+      prm.declare_entry("Trigger", "none", Selection("none|time|damage|broken fraction"),
+                        "none; time: every point heals at Time; damage: each point heals once "
+                        "its own damage (contact-network stiffness loss) reaches Level; broken "
+                        "fraction: once its broken contacts / prepared contacts reach Level.");
+      prm.declare_entry("Time", "1", Double(0), "Pseudo-time of healing (Trigger = time).");
+      prm.declare_entry("Level", "0.5", Double(0), "Indicator level of the point triggers.");
+      prm.declare_entry("Adhesion", "5e6", Double(0),
+                        "Particle kc [N/m] after healing, of all contacts of the point's RVE.");
+      prm.leave_subsection();
+      prm.enter_subsection("Snapshots");
+      prm.declare_entry("Points", "", Anything(),
+                        "Positions ';'-separated, coordinates by spaces (e.g. '0.5 0.1; 1 0.2'): "
+                        "the RVE of the quadrature point nearest to each writes its particles "
+                        "(binary VTU + PVD) to OUTPUT/rve_snapshots/point_<k>/.");
+      prm.declare_entry("Interval", "1", Integer(0),
+                        "Every this many converged steps (and the initial state); 0: never.");
+      prm.leave_subsection();
+      prm.leave_subsection();
+    }
+
+    std::vector<std::vector<double>> parse_positions(const std::string &text)
+    {
+      std::vector<std::vector<double>> positions;
+      for (const std::string &entry : dealii::Utilities::split_string_list(text, ';'))
+      {
+        if (entry.empty())
+          continue;
+        std::istringstream in(entry);
+        std::vector<double> x;
+        for (double v; in >> v;)
+          x.push_back(v);
+        if (!in.eof() || x.size() < 2 || x.size() > 3)
+          throw std::runtime_error("Material/RVE/Snapshots/Points: '" + entry +
+                                   "' is not a position (2 or 3 numbers)");
+        positions.push_back(x);
+      }
+      return positions;
+    }
+
+    RveMaterialParameters parse(ParameterHandler &prm)
+    {
+      RveMaterialParameters p;
+      prm.enter_subsection("RVE");
+      p.samples = parse_sample_parameters(prm);
+      p.adhesion = prm.get_double("Adhesion");
+      p.load.steps = prm.get_integer("Steps per increment");
+      p.load.strain_rate = prm.get_double("Strain rate");
+      p.load.min_steps = prm.get_integer("Minimum steps");
+      p.load.relax_steps = prm.get_integer("Relaxation steps");
+      p.max_strain_increment = prm.get_double("Maximum strain increment");
+      const std::string tangent = prm.get("Tangent");
+      p.tangent = tangent == "perturbation" ? RveTangent::perturbation
+                  : tangent == "elastic"    ? RveTangent::elastic
+                                            : RveTangent::contact_network;
+      p.perturbation.strain = prm.get_double("Perturbation strain");
+      p.perturbation.steps = prm.get_integer("Perturbation steps");
+      p.threads = prm.get_integer("Threads");
+      prm.enter_subsection("Healing");
+      const std::string trigger = prm.get("Trigger");
+      p.healing.trigger = trigger == "time"              ? RveHealingTrigger::time
+                          : trigger == "damage"          ? RveHealingTrigger::damage
+                          : trigger == "broken fraction" ? RveHealingTrigger::broken_fraction
+                                                         : RveHealingTrigger::none;
+      p.healing.time = prm.get_double("Time");
+      p.healing.level = prm.get_double("Level");
+      p.healing.adhesion = prm.get_double("Adhesion");
+      prm.leave_subsection();
+      prm.enter_subsection("Snapshots");
+      p.snapshots.positions = parse_positions(prm.get("Points"));
+      p.snapshots.interval = prm.get_integer("Interval");
+      prm.leave_subsection();
+      prm.leave_subsection();
+      if (p.load.steps == 0 && !(p.load.strain_rate > 0))
+        throw std::runtime_error("Material/RVE/Steps per increment = 0: an increment needs at "
+                                 "least one DEM step (or set a Strain rate)");
+      if (p.tangent == RveTangent::perturbation && !(p.perturbation.strain > 0))
+        throw std::runtime_error("Material/RVE/Perturbation strain must be > 0");
+      return p;
+    }
+
+    class RveFactory : public fem::MaterialFactory
+    {
+    public:
+      explicit RveFactory(RveMaterialParameters p)
+          : parameters(std::move(p))
+      {
+      }
+      std::unique_ptr<fem::Material<2>> create_2d(const fem::MaterialContext &c) const override
+      {
+        return std::make_unique<RveMaterial<2>>(parameters, c);
+      }
+      std::unique_ptr<fem::Material<3>> create_3d(const fem::MaterialContext &c) const override
+      {
+        return std::make_unique<RveMaterial<3>>(parameters, c);
+      }
+
+    private:
+      RveMaterialParameters parameters;
+    };
+
+    [[maybe_unused]] const bool registered = fem::register_material_model(
+        {"rve",
+         "FE^2: a periodic DEM sample at every quadrature point (subsection RVE, docs/fe2.md)",
+         declare, [](ParameterHandler &prm) -> std::shared_ptr<const fem::MaterialFactory> {
+           return std::make_shared<RveFactory>(parse(prm));
+         }});
+  } // namespace
+} // namespace fe2dem::coupling
