@@ -27,10 +27,17 @@ namespace fe2dem::apps
         "--print-parameters lists every parameter with its default and documentation.\n"
         "Exit status: 0 finished, 1 error, 3 stopped early (last converged state saved).\n";
 
+    /// Builds the job (a refused one writes nothing), records the parameters used, runs it.
     template <int dim>
-    int run(const fem::Parameters &parameters)
+    int run(const fem::Parameters &parameters, const dealii::ParameterHandler &prm)
     {
       fem::Solid<dim> solid(parameters, MPI_COMM_WORLD, std::cout);
+      if (dealii::Utilities::MPI::this_mpi_process(MPI_COMM_WORLD) == 0)
+      {
+        std::filesystem::create_directories(parameters.output.directory);
+        std::ofstream used(parameters.output.directory + "/parameters.prm");
+        prm.print_parameters(used, dealii::ParameterHandler::ShortPRM);
+      }
       const fem::RunSummary summary = solid.run();
       if (dealii::Utilities::MPI::this_mpi_process(MPI_COMM_WORLD) == 0)
         std::cout << "fe2dem macro: " << summary.message << std::endl;
@@ -79,12 +86,6 @@ namespace fe2dem::apps
 
     fem::Parameters parameters;
     parameters.parse(prm);
-    if (dealii::Utilities::MPI::this_mpi_process(MPI_COMM_WORLD) == 0)
-    {
-      std::filesystem::create_directories(parameters.output.directory);
-      std::ofstream used(parameters.output.directory + "/parameters.prm");
-      prm.print_parameters(used, dealii::ParameterHandler::ShortPRM);
-    }
-    return parameters.dimension == 2 ? run<2>(parameters) : run<3>(parameters);
+    return parameters.dimension == 2 ? run<2>(parameters, prm) : run<3>(parameters, prm);
   }
 } // namespace fe2dem::apps

@@ -110,3 +110,41 @@ add_test(NAME cli.curves.example.paper_paths_parses
                  --set "Sample/Source=file" --set "Sample/Files=no_such_sample.h5")
 add_test(NAME cli.curves.error.unknown_parameter
          COMMAND ${ERR} "Tangentt" ${FE2DEM} curves ${CURVES} --set "Path shear/Tangentt=none")
+
+# FE^2 (fe2dem macro with Material/Model = rve, examples/fe2): the bar equals fe2dem curves on
+# the same sample; a run killed mid-step restarts exactly; bad RVE input is refused, nothing
+# written.
+set(FE2 ${PROJECT_SOURCE_DIR}/examples/fe2)
+set(FE2_OUT ${CMAKE_CURRENT_BINARY_DIR}/fe2)
+add_test(NAME cli.fe2.print_parameters COMMAND ${FE2DEM} macro --print-parameters)
+set_tests_properties(cli.fe2.print_parameters PROPERTIES
+  PASS_REGULAR_EXPRESSION "rve: FE.2: a periodic DEM sample.*subsection RVE.*Steps per increment")
+add_test(NAME cli.fe2.bar_equals_curves
+         COMMAND ${HERE}/fe2_bar_matches_curves.sh ${FE2DEM} ${PROJECT_SOURCE_DIR} ${FE2_OUT}/bar)
+add_test(NAME cli.fe2.killed_run_restarts_exactly
+         COMMAND ${HERE}/fe2_kill_restart.sh ${FE2DEM} ${PROJECT_SOURCE_DIR} ${FE2_OUT}/kill)
+# the two share the sample cache (output/fe2/samples under their folders): one at a time
+set_tests_properties(cli.fe2.bar_equals_curves cli.fe2.killed_run_restarts_exactly PROPERTIES
+  RESOURCE_LOCK fe2_samples)
+add_test(NAME cli.fe2.error.not_a_sample_file
+         COMMAND ${CMAKE_COMMAND} -E env EXPECT_NO_OUTPUT=${FE2_OUT}/refused ${ERR}
+                 "not_a_state.bin' cannot be used: .*prepared periodic material point"
+                 ${FE2DEM} macro ${FE2}/bar.prm --output ${FE2_OUT}/refused
+                 --set "Material/RVE/Sample/Source=file"
+                 --set "Material/RVE/Sample/Files=${HERE}/not_a_state.bin")
+add_test(NAME cli.fe2.error.zero_steps_per_increment
+         COMMAND ${CMAKE_COMMAND} -E env EXPECT_NO_OUTPUT=${FE2_OUT}/refused ${ERR}
+                 "Material/RVE/Steps per increment = 0" ${FE2DEM} macro ${FE2}/bar.prm
+                 --output ${FE2_OUT}/refused --set "Material/RVE/Steps per increment=0")
+add_test(NAME cli.fe2.error.unknown_tangent
+         COMMAND ${CMAKE_COMMAND} -E env EXPECT_NO_OUTPUT=${FE2_OUT}/refused ${ERR}
+                 "magic.*contact network.perturbation.elastic" ${FE2DEM} macro ${FE2}/bar.prm
+                 --output ${FE2_OUT}/refused --set "Material/RVE/Tangent=magic")
+add_test(NAME cli.fe2.error.unstable_healing_adhesion
+         COMMAND ${CMAKE_COMMAND} -E env EXPECT_NO_OUTPUT=${FE2_OUT}/refused ${ERR}
+                 "Material/RVE/Healing/Adhesion = .*unstable" ${FE2DEM} macro ${FE2}/bar.prm
+                 --output ${FE2_OUT}/refused --set "Material/RVE/Healing/Trigger=time"
+                 --set "Material/RVE/Healing/Adhesion=1e13")
+set_tests_properties(cli.fe2.error.not_a_sample_file cli.fe2.error.zero_steps_per_increment
+  cli.fe2.error.unknown_tangent cli.fe2.error.unstable_healing_adhesion PROPERTIES
+  WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR} RESOURCE_LOCK fe2_samples)
