@@ -1,5 +1,5 @@
-# bench-A entry point (docs/performance.md); built with the project, run by hand or by
-# bench/run_peers.sh, never by ctest.
+# The benchmarks (docs/performance.md, docs/accuracy-cost.md, docs/fe2.md); built with the
+# project, run by hand or by bench/run_peers.sh, never by ctest.
 add_executable(bench_a bench_a.cc)
 target_link_libraries(bench_a fe2dem_dem)
 add_executable(dt_accuracy dt_accuracy.cc)
@@ -8,3 +8,8 @@ add_executable(rve_accuracy rve_accuracy.cc)
 target_link_libraries(rve_accuracy fe2dem_dem)
 add_executable(vtu_write vtu_write.cc)
 target_link_libraries(vtu_write fe2dem_dem)
+if(FE2DEM_WITH_DEALII)
+  add_executable(fe2_overhead fe2_overhead.cc)
+  target_link_libraries(fe2_overhead fe2dem_dem fe2dem_fem fe2dem_coupling)
+  deal_ii_setup_target(fe2_overhead)
+endif()

@@ -5,7 +5,8 @@ usage: /usr/bin/python3 scripts/plot_fe2_bar.py BAR/curve.csv CURVES/curves_bar.
            [--length L] [--area A] [--output FILE.png] [--check TOL]
 The bar's stress is the force on its pulled face (boundary 1) over the face's area, its strain
 the face's displacement over the length; the standalone path gives control_strain and
-control_stress. Prints the largest relative stress difference at the shared strains; with
+control_stress. Prints the largest stress difference at the strains both reached, relative to
+the largest stress; with
 --check, exits 1 if it exceeds TOL (ctest uses it).
 """
 import argparse
@@ -32,20 +33,24 @@ def main():
     path = np.genfromtxt(args.curves, delimiter=",", names=True)
     eps_fe2, sig_fe2 = bar["u1_x"] / args.length, bar["F1_x"] / args.area
     eps_dem, sig_dem = path["control_strain"], path["control_stress"]
-    n = min(len(eps_fe2), len(eps_dem))
-    if n < 2 or np.max(np.abs(eps_fe2[:n] - eps_dem[:n])) > 1e-9 * np.max(np.abs(eps_dem[:n])):
-        sys.exit("the two runs do not share their strains: same increments needed")
-    scale = np.max(np.abs(sig_dem[:n]))
-    difference = np.max(np.abs(sig_fe2[:n] - sig_dem[:n])) / scale
+    # the rows at the strains both runs reached (the macro solver may cut a step in between)
+    tolerance = 1e-9 * np.max(np.abs(eps_dem))
+    pairs = [(i, j) for i in range(len(eps_fe2)) for j in range(len(eps_dem))
+             if abs(eps_fe2[i] - eps_dem[j]) <= tolerance]
+    if len(pairs) < 2:
+        sys.exit("the two runs share no strains: the same increments are needed")
+    fe2_rows, dem_rows = np.array(pairs).T
+    scale = np.max(np.abs(sig_dem[dem_rows]))
+    difference = np.max(np.abs(sig_fe2[fe2_rows] - sig_dem[dem_rows])) / scale
     print(f"FE2 bar against fe2dem curves: largest stress difference {difference:.2e} of the "
-          f"largest stress ({n} rows)")
+          f"largest stress ({len(pairs)} shared strains)")
 
     fig, ax = plt.subplots(figsize=(6, 4.2))
     ax.plot(-eps_dem * 100, -sig_dem / 1e6, "o-", label="fe2dem curves (cell servo)", markersize=5)
     ax.plot(-eps_fe2 * 100, -sig_fe2 / 1e6, "x--", label="FE$^2$ bar, one element", markersize=7)
     ax.set_xlabel("axial compression [%]")
     ax.set_ylabel("axial stress [MPa], compression positive")
-    ax.set_title(f"uniaxial stress, same sample and increments: difference {difference:.1e}")
+    ax.set_title(f"uniaxial stress, same sample and increments ({difference:.1e} apart)", fontsize=10)
     ax.grid(alpha=0.3)
     ax.legend()
     fig.tight_layout()

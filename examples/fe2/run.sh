@@ -38,10 +38,10 @@ macro() {
 if [ "$which" = bar ] || [ "$which" = all ]; then
   out=output/fe2/bar$suffix
   q=()
-  $quick && q=(--set "Material/RVE/Steps per increment=500" --set "Load stepping/End time=0.5")
+  $quick && q=(--set "Material/RVE/Steps per increment=500" --set "Load stepping/End time=0.125")
   macro examples/fe2/bar.prm --output "$out" "${q[@]}"
   cq=()
-  $quick && cq=(--set "Path bar/Steps per increment=500" --set "Path bar/Strain=-2e-3"
+  $quick && cq=(--set "Path bar/Steps per increment=500" --set "Path bar/Strain=-3.75e-3"
                 --set "Path bar/Increments=4")
   "$fe2dem" curves examples/fe2/bar_curves.prm --output "$out/curves" "${cq[@]}"
   $python scripts/plot_fe2_bar.py "$out/curve.csv" "$out/curves/curves_bar.csv" \
@@ -64,7 +64,8 @@ if [ "$which" = notched ] || [ "$which" = all ]; then
   q=()
   $quick && q=(--set "Mesh/Length=0.7" --set "Material/RVE/Sample/Particle counts=64"
                --set "Material/RVE/Steps per increment=300" --set "Load stepping/End time=0.24"
-               --set "Material/RVE/Snapshots/Points=0.35 0.3")
+               --set "Material/RVE/Snapshots/Points=0.35 0.3" --set "Newton/Maximum iterations=20"
+               --set "Load stepping/Minimum step=0.01")
   macro examples/fe2/notched_bar.prm --output "$base/no_healing" "${q[@]}"
   macro examples/fe2/notched_bar.prm --output "$base/healing_all" "${q[@]}" \
     --set "Material/RVE/Healing/Trigger=time"

@@ -6,7 +6,7 @@ set -euo pipefail
 fe2dem=$1 src=$2 out=$3
 rm -rf "$out"; mkdir -p "$out"; cd "$out"
 job=("$src/examples/fe2/bar.prm" --set "Material/RVE/Steps per increment=500"
-     --set "Load stepping/End time=0.5" --set "Output/Checkpoint interval=1"
+     --set "Load stepping/End time=0.125" --set "Output/Checkpoint interval=1"
      --set "Output/VTU interval=0")
 "$fe2dem" macro "${job[@]}" --output whole > whole.log
 for step in 2 3 4; do
