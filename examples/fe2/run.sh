@@ -5,7 +5,8 @@
 #   biaxial  plane-strain biaxial compression of a 2:1 block (FEMxDEM's biaxialSmooth size)
 #   notched  notched bar in tension: no healing, healing of every point, healing by damage level
 # --quick runs each in well under a minute (smaller meshes, RVEs and loadings).
-# FE2DEM=path/to/fe2dem if the program is not build/fe2dem. Run from anywhere.
+# FE2DEM=path/to/fe2dem if the program is not build/fe2dem; FE2_OUTPUT=DIR instead of output/fe2
+# (the samples are cached in DIR/samples). Run from anywhere.
 set -euo pipefail
 cd "$(dirname "$0")/../.."
 quick=false ranks=1 which=all
@@ -26,30 +27,33 @@ if [ "$ranks" -gt 1 ]; then
   run+=("$fe2dem")
 fi
 suffix="" ; $quick && suffix="_quick"
+root=${FE2_OUTPUT:-output/fe2}
+cache=(--set "Material/RVE/Sample/Cache folder=$root/samples")
 python=/usr/bin/python3
 
 # A run that stops early (exit 3: softening the solver cannot follow) keeps its results.
 macro() {
   local status=0
-  "${run[@]}" macro "$@" || status=$?
+  "${run[@]}" macro "$@" "${cache[@]}" || status=$?
   if [ "$status" != 0 ] && [ "$status" != 3 ]; then exit "$status"; fi
 }
 
 if [ "$which" = bar ] || [ "$which" = all ]; then
-  out=output/fe2/bar$suffix
+  out=$root/bar$suffix
   q=()
   $quick && q=(--set "Material/RVE/Steps per increment=500" --set "Load stepping/End time=0.125")
   macro examples/fe2/bar.prm --output "$out" "${q[@]}"
   cq=()
   $quick && cq=(--set "Path bar/Steps per increment=500" --set "Path bar/Strain=-3.75e-3"
                 --set "Path bar/Increments=4")
-  "$fe2dem" curves examples/fe2/bar_curves.prm --output "$out/curves" "${cq[@]}"
+  "$fe2dem" curves examples/fe2/bar_curves.prm --output "$out/curves" "${cq[@]}" \
+    --set "Sample/Cache folder=$root/samples"
   $python scripts/plot_fe2_bar.py "$out/curve.csv" "$out/curves/curves_bar.csv" \
     --output "$out/bar.png"
 fi
 
 if [ "$which" = biaxial ] || [ "$which" = all ]; then
-  out=output/fe2/biaxial$suffix
+  out=$root/biaxial$suffix
   q=()
   $quick && q=(--set "Mesh/Coarse cell size=0.025" --set "Material/RVE/Sample/Particle counts=200"
                --set "Material/RVE/Sample/Seeds=1,2" --set "Material/RVE/Steps per increment=500"
@@ -60,7 +64,7 @@ if [ "$which" = biaxial ] || [ "$which" = all ]; then
 fi
 
 if [ "$which" = notched ] || [ "$which" = all ]; then
-  base=output/fe2/notched$suffix
+  base=$root/notched$suffix
   q=()
   $quick && q=(--set "Mesh/Length=0.7" --set "Material/RVE/Sample/Particle counts=64"
                --set "Material/RVE/Steps per increment=300" --set "Load stepping/End time=0.24"

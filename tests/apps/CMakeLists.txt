@@ -123,6 +123,10 @@ add_test(NAME cli.fe2.bar_equals_curves
          COMMAND ${HERE}/fe2_bar_matches_curves.sh ${FE2DEM} ${PROJECT_SOURCE_DIR} ${FE2_OUT}/bar)
 add_test(NAME cli.fe2.killed_run_restarts_exactly
          COMMAND ${HERE}/fe2_kill_restart.sh ${FE2DEM} ${PROJECT_SOURCE_DIR} ${FE2_OUT}/kill)
+# the main job of scripts/demo
+add_test(NAME cli.fe2.example.notched_quick
+         COMMAND ${CMAKE_COMMAND} -E env FE2DEM=${FE2DEM} FE2_OUTPUT=${FE2_OUT}/examples
+                 ${FE2}/run.sh --quick notched)
 # the two share the sample cache (output/fe2/samples under their folders): one at a time
 set_tests_properties(cli.fe2.bar_equals_curves cli.fe2.killed_run_restarts_exactly PROPERTIES
   RESOURCE_LOCK fe2_samples)
