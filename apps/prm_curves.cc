@@ -23,18 +23,6 @@ namespace fe2dem::apps
   {
     const char *const kKinds = "uniaxial stress|uniaxial strain|isotropic|simple shear";
 
-    std::vector<std::string> names_of(const std::string &list)
-    {
-      std::vector<std::string> names = dealii::Utilities::split_string_list(list);
-      names.erase(std::remove(names.begin(), names.end(), std::string()), names.end());
-      return names;
-    }
-
-    std::vector<double> numbers(const std::string &list)
-    {
-      return dealii::Utilities::string_to_double(names_of(list));
-    }
-
     void declare_path(ParameterHandler &prm)
     {
       prm.declare_entry("Kind", "uniaxial stress", Selection(kKinds),
@@ -64,15 +52,7 @@ namespace fe2dem::apps
                         "Increments (material-point apply + commit, one curve row each) over "
                         "the first leg (0 -> Strain, or 0 -> a1); later legs use the same "
                         "strain per increment.");
-      prm.declare_entry("Steps per increment", "1000", Integer(1),
-                        "DEM steps over which each increment is applied (when Strain rate = 0).");
-      prm.declare_entry("Strain rate", "0", Double(0),
-                        "> 0: steps per increment = max(Minimum steps, |dG|_max / (rate dt)) "
-                        "instead [1/s].");
-      prm.declare_entry("Minimum steps", "10", Integer(1),
-                        "Fewest steps per increment with a Strain rate.");
-      prm.declare_entry("Relaxation steps", "0", Integer(0),
-                        "Steps with the cell held after each increment (quasi-static rows).");
+      coupling::declare_increment_parameters(prm, "increment");
       prm.declare_entry("Adhesion", "-1", Double(-1),
                         "Particle kc [N/m] at the start of the path; -1: the sample's "
                         "(Sample/Preparation/Adhesion of a prepared one).");
@@ -110,16 +90,13 @@ namespace fe2dem::apps
       p.i = ij[0] - 'x';
       p.j = ij[1] - 'x';
       p.strain = prm.get_double("Strain");
-      p.amplitudes = numbers(prm.get("Amplitudes"));
+      p.amplitudes = coupling::list_numbers(prm.get("Amplitudes"));
       p.lateral_stress = prm.get_double("Lateral stress");
       p.increments = prm.get_integer("Increments");
-      p.load.steps = prm.get_integer("Steps per increment");
-      p.load.strain_rate = prm.get_double("Strain rate");
-      p.load.min_steps = prm.get_integer("Minimum steps");
-      p.load.relax_steps = prm.get_integer("Relaxation steps");
+      coupling::parse_increment_parameters(prm, p.load, "Path " + name + "/");
       p.adhesion = prm.get_double("Adhesion");
-      const std::vector<double> at = numbers(prm.get("Healing strains"));
-      const std::vector<double> kc = numbers(prm.get("Healing adhesion"));
+      const std::vector<double> at = coupling::list_numbers(prm.get("Healing strains"));
+      const std::vector<double> kc = coupling::list_numbers(prm.get("Healing adhesion"));
       if (kc.size() != at.size() && !(kc.size() == 1 && !at.empty()))
         throw std::invalid_argument(
             "Path " + name + "/Healing adhesion has " + std::to_string(kc.size()) + " values for " +
@@ -167,7 +144,7 @@ namespace fe2dem::apps
     declare_curves_parameters(prm, {});
     read_parameters(prm, file, overrides, true);
     prm.enter_subsection("Paths");
-    std::vector<std::string> names = names_of(prm.get("Names"));
+    std::vector<std::string> names = coupling::list_entries(prm.get("Names"));
     prm.leave_subsection();
     for (const std::string &n : names)
       if (n.empty() ||

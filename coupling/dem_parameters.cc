@@ -1,5 +1,8 @@
 #include "dem_parameters.h"
 
+#include <deal.II/base/utilities.h>
+
+#include <algorithm>
 #include <stdexcept>
 
 namespace fe2dem::coupling
@@ -28,6 +31,45 @@ namespace fe2dem::coupling
               prm.get_double(mode + " friction")};
     }
   } // namespace
+
+  std::vector<std::string> list_entries(const std::string &list)
+  {
+    std::vector<std::string> names = dealii::Utilities::split_string_list(list);
+    names.erase(std::remove(names.begin(), names.end(), std::string()), names.end());
+    return names;
+  }
+
+  std::vector<double> list_numbers(const std::string &list)
+  {
+    return dealii::Utilities::string_to_double(list_entries(list));
+  }
+
+  void declare_increment_parameters(ParameterHandler &prm, const std::string &what)
+  {
+    prm.declare_entry("Steps per increment", "1000", Integer(0),
+                      "DEM steps over which each " + what +
+                          " is applied (when Strain rate = 0). The RVE's error depends on the "
+                          "rate, steps per unit strain (docs/accuracy-cost.md).");
+    prm.declare_entry("Strain rate", "0", Double(0),
+                      "> 0: steps per increment = max(Minimum steps, |dG|_max / (rate dt)) "
+                      "instead [1/s]: a fixed loading rate whatever the increment.");
+    prm.declare_entry("Minimum steps", "10", Integer(1),
+                      "Fewest steps per increment with a Strain rate.");
+    prm.declare_entry("Relaxation steps", "0", Integer(0),
+                      "Steps with the cell held after each increment (lets the packing settle).");
+  }
+
+  void parse_increment_parameters(ParameterHandler &prm, dem::rve::LoadSettings &load,
+                                  const std::string &section)
+  {
+    load.steps = prm.get_integer("Steps per increment");
+    load.strain_rate = prm.get_double("Strain rate");
+    load.min_steps = prm.get_integer("Minimum steps");
+    load.relax_steps = prm.get_integer("Relaxation steps");
+    if (load.steps == 0 && !(load.strain_rate > 0))
+      throw std::invalid_argument(section + "Steps per increment = 0: an increment needs at "
+                                            "least one DEM step (or set a Strain rate)");
+  }
 
   void declare_contact_parameters(ParameterHandler &prm)
   {

@@ -9,8 +9,26 @@
 
 #include <deal.II/base/parameter_handler.h>
 
+#include "dem/rve/material_point.h"
+
+#include <string>
+#include <vector>
+
 namespace fe2dem::coupling
 {
+  /// The entries of a ','-separated .prm list, empty ones dropped.
+  std::vector<std::string> list_entries(const std::string &list);
+  /// The numbers of a ','-separated .prm list.
+  std::vector<double> list_numbers(const std::string &list);
+
+  /// How an increment is driven: Steps per increment (or a Strain rate with Minimum steps) and
+  /// Relaxation steps, in the current subsection, with @p what saying what an increment is.
+  void declare_increment_parameters(dealii::ParameterHandler &prm, const std::string &what);
+  /// Fills steps, strain_rate, min_steps and relax_steps of @p load; refuses zero steps without
+  /// a strain rate, naming the parameter under @p section (e.g. "Material/RVE/").
+  void parse_increment_parameters(dealii::ParameterHandler &prm, dem::rve::LoadSettings &load,
+                                  const std::string &section);
+
   /// k1, k2, kc, phi_f, gamma and the three sliders.
   void declare_contact_parameters(dealii::ParameterHandler &prm);
   dem::ContactParameters parse_contact_parameters(dealii::ParameterHandler &prm);

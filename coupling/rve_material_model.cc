@@ -1,5 +1,6 @@
 // `Material/Model = rve`: the FE^2 material's parameters (subsection Material/RVE) and its one
 // registration with fem's material registry.
+#include "dem_parameters.h"
 #include "rve_material.h"
 
 #include <deal.II/base/utilities.h>
@@ -25,19 +26,9 @@ namespace fe2dem::coupling
       prm.declare_entry("Adhesion", "-1", Double(-1),
                         "Particle kc [N/m] of every RVE at the start; -1: the samples' own "
                         "(Sample/Preparation/Adhesion of prepared ones).");
-      prm.declare_entry(
-          "Steps per increment", "1000", Integer(0),
-          "DEM steps over which each macro strain increment is applied (when Strain "
-          "rate = 0). Every Newton iterate re-applies the step's whole increment from "
-          "the committed state. The RVE's error depends on the rate, steps per unit "
-          "strain (docs/accuracy-cost.md).");
-      prm.declare_entry("Strain rate", "0", Double(0),
-                        "> 0: steps per increment = max(Minimum steps, |d eps|_max / (rate dt)) "
-                        "instead [1/s]: a fixed loading rate whatever the macro step.");
-      prm.declare_entry("Minimum steps", "10", Integer(1),
-                        "Fewest steps per increment with a Strain rate.");
-      prm.declare_entry("Relaxation steps", "0", Integer(0),
-                        "Steps with the cell held after each increment (lets the packing settle).");
+      declare_increment_parameters(prm, "macro strain increment (every Newton iterate "
+                                        "re-applies the step's whole increment from the "
+                                        "committed state)");
       prm.declare_entry("Maximum strain increment", "0", Double(0),
                         "> 0: an RVE refuses a larger |d eps|_max and the macro step is cut (a "
                         "budget on how far one increment may take a sample); 0: no limit.");
@@ -99,10 +90,7 @@ namespace fe2dem::coupling
       prm.enter_subsection("RVE");
       p.samples = parse_sample_parameters(prm);
       p.adhesion = prm.get_double("Adhesion");
-      p.load.steps = prm.get_integer("Steps per increment");
-      p.load.strain_rate = prm.get_double("Strain rate");
-      p.load.min_steps = prm.get_integer("Minimum steps");
-      p.load.relax_steps = prm.get_integer("Relaxation steps");
+      parse_increment_parameters(prm, p.load, "Material/RVE/");
       p.max_strain_increment = prm.get_double("Maximum strain increment");
       const std::string tangent = prm.get("Tangent");
       p.tangent = tangent == "perturbation" ? RveTangent::perturbation
@@ -126,9 +114,6 @@ namespace fe2dem::coupling
       p.snapshots.interval = prm.get_integer("Interval");
       prm.leave_subsection();
       prm.leave_subsection();
-      if (p.load.steps == 0 && !(p.load.strain_rate > 0))
-        throw std::runtime_error("Material/RVE/Steps per increment = 0: an increment needs at "
-                                 "least one DEM step (or set a Strain rate)");
       if (p.tangent == RveTangent::perturbation && !(p.perturbation.strain > 0))
         throw std::runtime_error("Material/RVE/Perturbation strain must be > 0");
       return p;

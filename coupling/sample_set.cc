@@ -20,21 +20,6 @@ namespace fe2dem::coupling
   using dealii::Patterns::List;
   using dealii::Patterns::Selection;
 
-  namespace
-  {
-    std::vector<std::string> names_of(const std::string &list)
-    {
-      std::vector<std::string> names = dealii::Utilities::split_string_list(list);
-      names.erase(std::remove(names.begin(), names.end(), std::string()), names.end());
-      return names;
-    }
-
-    std::vector<double> numbers(const std::string &list)
-    {
-      return dealii::Utilities::string_to_double(names_of(list));
-    }
-  } // namespace
-
   void declare_sample_parameters(ParameterHandler &prm)
   {
     prm.enter_subsection("Sample");
@@ -99,10 +84,10 @@ namespace fe2dem::coupling
     SampleSetup s;
     prm.enter_subsection("Sample");
     s.prepare = prm.get("Source") == "prepare";
-    s.files = names_of(prm.get("Files"));
-    for (const double c : numbers(prm.get("Particle counts")))
+    s.files = list_entries(prm.get("Files"));
+    for (const double c : list_numbers(prm.get("Particle counts")))
       s.counts.push_back(std::size_t(c));
-    for (const double c : numbers(prm.get("Seeds")))
+    for (const double c : list_numbers(prm.get("Seeds")))
       s.seeds.push_back(std::uint64_t(c));
     s.cache = prm.get_bool("Cache");
     s.cache_folder = prm.get("Cache folder");

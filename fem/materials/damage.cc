@@ -246,7 +246,8 @@ namespace fe2dem::fem
       prm.declare_entry("Healing trigger", "none", Selection("none|time|damage level"),
                         "none; time: every point heals at 'Healing time'; damage level: each point "
                         "heals once its committed damage reaches 'Healing level'.");
-      prm.declare_entry("Healing time", "1", non_negative, "Pseudo-time of healing (trigger time).");
+      prm.declare_entry("Healing time", "1", non_negative,
+                        "Pseudo-time of healing (trigger time).");
       prm.declare_entry("Healing level", "0.5", Double(0.0, 1.0),
                         "Damage that triggers healing (trigger damage level).");
       prm.declare_entry("Healing fraction", "1", Double(0.0, 1.0),
@@ -270,12 +271,12 @@ namespace fe2dem::fem
       d.crack_band_length = prm.get_double("Crack band length");
       const std::string tangent = prm.get("Tangent");
       d.tangent = tangent == "consistent" ? TangentKind::consistent
-                       : tangent == "secant"   ? TangentKind::secant
-                                               : TangentKind::elastic;
+                  : tangent == "secant"   ? TangentKind::secant
+                                          : TangentKind::elastic;
       const std::string trigger = prm.get("Healing trigger");
       d.healing_trigger = trigger == "none"   ? HealingTrigger::none
-                               : trigger == "time" ? HealingTrigger::time
-                                                   : HealingTrigger::damage_level;
+                          : trigger == "time" ? HealingTrigger::time
+                                              : HealingTrigger::damage_level;
       d.healing_time = prm.get_double("Healing time");
       d.healing_level = prm.get_double("Healing level");
       d.healing_fraction = prm.get_double("Healing fraction");
@@ -289,10 +290,8 @@ namespace fe2dem::fem
     [[maybe_unused]] const bool registered = register_material_model(
         {"damage", "scalar isotropic damage with softening and healing (subsection Damage)",
          declare_damage,
-         [](dealii::ParameterHandler &prm) -> std::shared_ptr<const MaterialFactory>
-         {
-           return std::make_shared<FactoryOf<DamageMaterial, DamageParameters>>(
-               parse_damage(prm));
+         [](dealii::ParameterHandler &prm) -> std::shared_ptr<const MaterialFactory> {
+           return std::make_shared<FactoryOf<DamageMaterial, DamageParameters>>(parse_damage(prm));
          }});
   } // namespace
 } // namespace fe2dem::fem

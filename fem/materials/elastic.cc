@@ -93,8 +93,7 @@ namespace fe2dem::fem
     [[maybe_unused]] const bool registered = register_material_model(
         {"elastic", "linear isotropic elasticity (Young's modulus, Poisson's ratio)",
          [](dealii::ParameterHandler &) {},
-         [](dealii::ParameterHandler &prm) -> std::shared_ptr<const MaterialFactory>
-         {
+         [](dealii::ParameterHandler &prm) -> std::shared_ptr<const MaterialFactory> {
            return std::make_shared<FactoryOf<ElasticMaterial, ElasticParameters>>(
                parse_elastic(prm));
          }});

@@ -1,7 +1,8 @@
 # Tests of the FE^2 coupling (coupling/): the RVE material against the standalone material point,
 # threads, ranks, restart, refusal, healing per point, the elastic range, bad input.
+# the fem tests' main: MPI once, deal.II's own work on one thread
 add_executable(coupling_tests
-  main.cc
+  ${PROJECT_SOURCE_DIR}/tests/fem/main.cc
   rve_material_test.cc
   rve_parallel_test.cc
   rve_bad_input_test.cc)

@@ -1,4 +1,5 @@
-// GoogleTest main for the fem tests: MPI is initialised once for all tests (some run on 2 ranks).
+// GoogleTest main for the fem and coupling tests: MPI is initialised once for all tests (some run
+// on 2 ranks); deal.II works on one thread, as in fe2dem (the RVE batches choose their own).
 #include <deal.II/base/mpi.h>
 
 #include <gtest/gtest.h>
