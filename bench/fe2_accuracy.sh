@@ -31,9 +31,10 @@ row, iterations = last(folder)
 ref_row, _ = last(reference)
 log = open(folder + ".log").read()
 m = re.search(r"RVEs: (\S+) updates, (\S+) DEM steps each, (\S+) particle-steps", log)
+updates, work = (m.group(1), m.group(3)) if m else ("-", "- (killed)")
 f, fr = float(row["F1_x"]), float(ref_row["F1_x"])
 print(f"{name:28s} t={float(row['time']):.3f} F={f:.4e} ({100 * (f / fr - 1):+6.2f} %) "
-      f"newton={iterations:4d} updates={m.group(1):>8s} particle-steps={m.group(3):>8s} "
+      f"newton={iterations:4d} updates={updates:>8s} particle-steps={work:>8s} "
       f"wall={t1 - t0:7.1f} s")
 PY
 }
