@@ -37,7 +37,9 @@ namespace
     return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   }
 
-  /// A relaxed periodic sample of n spheres (cached as OUTDIR/sample_n_seed.h5) and its scene.
+  /// A relaxed periodic sample of n spheres (cached as OUTDIR/sample_n_seed_mu0.h5: the name
+  /// carries the unloading's friction, so that a sample relaxed with friction by an older build
+  /// of this bench is never reused) and its scene.
   struct Sample
   {
     RveScene scene;
@@ -54,7 +56,7 @@ namespace
     System system(std::move(P), cell, law, s);
     Sample out;
     const std::string file =
-        dir + "/sample_" + std::to_string(n) + "_" + std::to_string(seed) + ".h5";
+        dir + "/sample_" + std::to_string(n) + "_" + std::to_string(seed) + "_mu0.h5";
     const auto t0 = std::chrono::steady_clock::now();
     if (std::filesystem::exists(file))
       out.relaxed = io::load_state(file);
@@ -65,6 +67,9 @@ namespace
       p.relaxed_pressure = paper::kRelaxedPressure;
       p.relaxed_kc = paper::kWeakKc;
       p.ramp_time = 2e-7;
+      // unloading frictionless, as the study's preparation (docs/validation.md): the paper's
+      // relaxed packing and C1 (the law's mu = 1 is restored for the relaxed sample)
+      p.relaxed_sliding_friction = 0;
       p.until.max_steps = 400000;
       const PreparationOutcome o = prepare_periodic_sample(system, p);
       out.relaxed = o.relaxed;
