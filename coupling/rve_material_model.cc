@@ -35,7 +35,7 @@ namespace fe2dem::coupling
       prm.declare_entry("Tangent", "contact network",
                         Selection("contact network|perturbation|elastic"),
                         "Tangent returned to Newton, of the committed state: contact network "
-                        "(affine stiffness of the contacts, symmetric, cheap, about 3x too stiff: "
+                        "(affine stiffness of the contacts, symmetric, cheap, 1.6-5x too stiff: "
                         "Newton converges linearly); perturbation (six short strain-controlled "
                         "runs, unsymmetric: use Linear solver/Type = GMRES or direct); elastic "
                         "(the contact network of the prepared sample, never updated).");
