@@ -6,8 +6,10 @@
 # contact: YADE's disks are 0.1 m thick cylinders, fe2dem's spheres 10 mm wide). A benchmark,
 # not a test.
 # usage: [NSTEPS=3] [NX=8] [ROUNDS=1] [FE2DEM=build/fe2dem] [WORK=output/femxdem]
-#        [SAMPLES=$WORK/samples] [LOAD_MAX=0.7] [SKIP_PEER=1] bench/femxdem/side_by_side.sh
-#   NX: cells in x (NY = 2 NX, both codes); NSTEPS macro steps of 1e-3 axial strain.
+#        [SAMPLES=$WORK/samples] [LOAD_MAX=0.7] [WAIT_MAX=30] [SKIP_PEER=1] [RESUME=1]
+#        bench/femxdem/side_by_side.sh
+#   NX: cells in x (NY = 2 NX, both codes); NSTEPS macro steps of 1e-3 axial strain; each run
+#   waits up to WAIT_MAX minutes for a quiet machine; RESUME=1 keeps the runs already in WORK.
 set -eu
 HERE=$(cd "$(dirname "$0")" && pwd); ROOT=$(cd "$HERE/../.." && pwd)
 PEER=${PEER:-/work/shared/peers/femxdem/run_femxdem.sh}
@@ -24,24 +26,28 @@ COMMON=(--set "Load stepping/End time=$(awk "BEGIN{print $NSTEPS * 0.01}")"
 
 load() { cut -d' ' -f1 /proc/loadavg; }
 # the machine may be shared: wait (up to 30 min) for the 1-minute load to drop below LOAD_MAX
-wait_quiet() { for _ in $(seq 30); do awk "BEGIN{exit !($(load) < $LOAD_MAX)}" && return; sleep 60; done; }
+wait_quiet() { for _ in $(seq "${WAIT_MAX:-30}"); do awk "BEGIN{exit !($(load) < $LOAD_MAX)}" && return; sleep 60; done; }
 # prefix every line with the wall clock (bash 5 EPOCHREALTIME) to time fe2dem's phases
 stamp() { while IFS= read -r l; do printf '%s %s\n' "$EPOCHREALTIME" "$l"; done; }
-note_load() { echo "$1: 1-min load $2 before, $(load) after" >> "$WORK/loads.txt"; }
+# sample the load every 10 s while a run goes (2 = this run alone on the 2 cores; more = shared)
+sampler() { while :; do load; sleep 10; done > "$WORK/$1.load"; }
+note_load() { kill "$3"; echo "$1: 1-min load $2 before; during: $(awk '{s+=$1; m=$1>m?$1:m} END {printf "mean %.2f, max %.2f", s/NR, m}' "$WORK/$1.load")" >> "$WORK/loads.txt"; }
 
 fe2dem() {  # fe2dem NAME THREADS RANKS [--set ...]: one timed run into $WORK/NAME, $WORK/NAME.log
   local name=$1 threads=$2 ranks=$3; shift 3
+  [ -n "${RESUME:-}" ] && grep -q "END rc=0" "$WORK/$name.log" 2>/dev/null && return
   local run=("$FE2DEM")
   [ "$ranks" -gt 1 ] && run=(mpirun --allow-run-as-root --oversubscribe -np "$ranks" "$FE2DEM")
-  wait_quiet; local l0=$(load)
+  wait_quiet; local l0=$(load); sampler "$name" & local sp=$!
   { echo "START"; "${run[@]}" macro "$PRM" --output "$WORK/$name" "${COMMON[@]}" \
       --set "Material/RVE/Threads=$threads" "$@" 2>&1; echo "END rc=$?"; } | stamp > "$WORK/$name.log"
-  note_load "$name" "$l0"
+  note_load "$name" "$l0" $sp
 }
 peer() {  # peer NAME: run_femxdem.sh into $WORK/NAME, its report in $WORK/NAME.out
-  wait_quiet; local l0=$(load)
+  [ -n "${RESUME:-}" ] && grep -q "exit code 0" "$WORK/$1.out" 2>/dev/null && return
+  wait_quiet; local l0=$(load); sampler "$1" & local sp=$!
   NX=$NX NY=$NY NSTEPS=$NSTEPS "$PEER" "$WORK/$1" > "$WORK/$1.out" 2>&1 || true
-  note_load "$1" "$l0"
+  note_load "$1" "$l0" $sp
 }
 
 # fe2dem's samples first, untimed (FEMxDEM's 0.yade.gz is also made before its timed run)
@@ -52,7 +58,7 @@ for kn in "" KN3E5; do
     "${extra[@]}" > "$WORK/warmup.log" 2>&1 ||
     { echo "fe2dem warm-up failed: $WORK/warmup.log"; tail "$WORK/warmup.log"; exit 1; }
 done
-: > "$WORK/loads.txt"
+[ -n "${RESUME:-}" ] || : > "$WORK/loads.txt"
 RUNS="t2 np2 t2_kn3e5 np2_kn3e5"
 for r in $(seq "$ROUNDS"); do
   [ -n "${SKIP_PEER:-}" ] || peer "femxdem_$r"
