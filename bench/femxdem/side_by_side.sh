@@ -13,7 +13,8 @@
 set -eu
 HERE=$(cd "$(dirname "$0")" && pwd); ROOT=$(cd "$HERE/../.." && pwd)
 PEER=${PEER:-/work/shared/peers/femxdem/run_femxdem.sh}
-FE2DEM=$(realpath "${FE2DEM:-$ROOT/build/fe2dem}")
+FE2DEM=$(realpath -m "${FE2DEM:-$ROOT/build/fe2dem}")
+[ -x "$FE2DEM" ] || { echo "no fe2dem at $FE2DEM (build it, or set FE2DEM=path)"; exit 1; }
 NSTEPS=${NSTEPS:-3}; NX=${NX:-8}; NY=$((2 * NX)); ROUNDS=${ROUNDS:-1}; LOAD_MAX=${LOAD_MAX:-0.7}
 WORK=${WORK:-output/femxdem}; mkdir -p "$WORK"; WORK=$(cd "$WORK" && pwd)
 SAMPLES=${SAMPLES:-$WORK/samples}
