@@ -12,4 +12,4 @@ add_executable(dem_tests
 )
 target_link_libraries(dem_tests fe2dem_dem GTest::gtest_main)
 target_compile_definitions(dem_tests PRIVATE FE2DEM_TEST_DATA="${PROJECT_SOURCE_DIR}/tests/data")
-gtest_discover_tests(dem_tests DISCOVERY_TIMEOUT 60)
+gtest_discover_tests(dem_tests PROPERTIES LABELS dem DISCOVERY_TIMEOUT 60)
