@@ -75,15 +75,15 @@ namespace fe2dem::coupling
     class RvePoint : public fem::MaterialPoint<dim>
     {
     public:
-      RvePoint(const RveMaterial<dim> &material, dem::rve::MaterialPoint rve, std::size_t sample,
+      RvePoint(const RveMaterial<dim> &material, std::size_t sample,
                const dealii::Point<dim> &location)
           : material(material)
-          , rve(std::move(rve))
+          , rve(material.samples()[sample])
           , sample(sample)
           , location(location)
       {
-        record.variables = this->rve.internal_variables();
-        record.dem_step = this->rve.system().step_count();
+        record.variables = material.sample_variables(sample);
+        record.dem_step = rve.system().step_count();
       }
 
       bool evaluate(const fem::EvaluationContext &,
@@ -345,6 +345,7 @@ namespace fe2dem::coupling
           dem::rve::MaterialPoint healed = sample;
           adhesion(healed, p.healing.adhesion, "Healing/Adhesion");
         }
+        prototype_variables.push_back(sample.internal_variables());
         elastic_tangents.push_back(
             from_voigt_tangent<dim>(sample.tangent(dem::rve::TangentMethod::contact_network)));
         prototypes.push_back(std::move(sample));
@@ -381,7 +382,7 @@ namespace fe2dem::coupling
   RveMaterial<dim>::create_point(const fem::PointSite<dim> &site) const
   {
     const std::size_t s = sample_of(site.location);
-    return std::make_unique<RvePoint<dim>>(*this, prototypes[s], s, site.location);
+    return std::make_unique<RvePoint<dim>>(*this, s, site.location);
   }
 
   template <int dim>

@@ -86,6 +86,11 @@ namespace fe2dem::coupling
     {
       return elastic_tangents[sample];
     }
+    /// The internal variables of a prepared sample, measured once for all its points.
+    const dem::rve::InternalVariables &sample_variables(std::size_t sample) const
+    {
+      return prototype_variables[sample];
+    }
     void count(std::uint64_t dem_steps, std::uint64_t particles) const;
     std::string snapshot_folder(unsigned int index) const;
 
@@ -96,6 +101,7 @@ namespace fe2dem::coupling
     fem::MaterialContext context;
     std::vector<dem::rve::MaterialPoint> prototypes;
     std::vector<dealii::SymmetricTensor<4, dim>> elastic_tangents;
+    std::vector<dem::rve::InternalVariables> prototype_variables;
     unsigned int threads; ///< of the RVE batches
     mutable bool snapshots_selected = false;
     mutable std::atomic<std::uint64_t> updates{0}, dem_steps{0}, particle_steps{0};
