@@ -453,9 +453,9 @@ namespace fe2dem::coupling
     if (!snapshots_selected)
       select_snapshot_points(batch);
     dealii::Timer timer;
-    // deal.II's thread limit is global, and the macro solver's round-off depends on it (measured:
-    // its stresses differ in the last bits between 1 and 2 threads); the batch alone gets the
-    // RVE threads, the solver keeps its own.
+    // deal.II's thread limit is global, and some of its algorithms take another path with more
+    // than one thread (FEValues, for one: fem/fresh_mapping.h); the batch alone gets the RVE
+    // threads, the macro solver keeps its own.
     const unsigned int solver_threads = dealii::MultithreadInfo::n_threads();
     dealii::MultithreadInfo::set_thread_limit(threads);
     std::vector<std::string> reasons(batch.size());

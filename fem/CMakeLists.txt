@@ -9,6 +9,7 @@ add_library(fe2dem_fem OBJECT
   materials/elastic.cc
   materials/damage.cc
   materials/registry.cc
+  ordered_system.cc
   solid.cc
   output.cc
   checkpoint.cc)

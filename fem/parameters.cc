@@ -203,8 +203,11 @@ namespace fe2dem::fem
   {
     prm.enter_subsection("Linear solver");
     prm.declare_entry("Type", "CG", Selection("CG|GMRES|direct"),
-                      "CG (symmetric tangents) or GMRES, both with Trilinos ML AMG; direct: "
-                      "Amesos KLU (small problems).");
+                      "CG (symmetric tangents) or GMRES, both distributed, with Trilinos ML "
+                      "AMG: for large meshes; their round-off depends on the number of ranks. "
+                      "direct: rank 0 sums the cells' contributions in the order of their ids "
+                      "and solves with UMFPACK, so that results are the same to the last bit "
+                      "on any number of ranks; for meshes up to some 10^5 dofs (FE2's).");
     prm.declare_entry("Relative tolerance", "1e-10", positive, "Relative residual of the solve.");
     prm.declare_entry("Maximum iterations", "2000", Integer(1, 1000000), "Krylov iterations.");
     prm.leave_subsection();

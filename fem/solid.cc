@@ -14,7 +14,6 @@
 #include <deal.II/lac/solver_control.h>
 #include <deal.II/lac/solver_gmres.h>
 #include <deal.II/lac/trilinos_precondition.h>
-#include <deal.II/lac/trilinos_solver.h>
 #include <deal.II/lac/trilinos_sparsity_pattern.h>
 #include <deal.II/numerics/vector_tools.h>
 
@@ -160,12 +159,18 @@ namespace fe2dem::fem
         homogeneous_constraints.add_line(dof);
     homogeneous_constraints.close();
 
-    TrilinosWrappers::SparsityPattern sparsity(locally_owned_dofs, locally_owned_dofs,
-                                               locally_relevant_dofs, comm);
-    DoFTools::make_sparsity_pattern(dof_handler, sparsity, homogeneous_constraints, false,
-                                    Utilities::MPI::this_mpi_process(comm));
-    sparsity.compress();
-    tangent_matrix.reinit(sparsity);
+    if (prm.linear_solver.type == "direct")
+      ordered_system =
+          std::make_unique<OrderedSystem<dim>>(dof_handler, homogeneous_constraints, comm);
+    else
+    {
+      TrilinosWrappers::SparsityPattern sparsity(locally_owned_dofs, locally_owned_dofs,
+                                                 locally_relevant_dofs, comm);
+      DoFTools::make_sparsity_pattern(dof_handler, sparsity, homogeneous_constraints, false,
+                                      Utilities::MPI::this_mpi_process(comm));
+      sparsity.compress();
+      tangent_matrix.reinit(sparsity);
+    }
 
     solution.reinit(locally_owned_dofs, comm);
     committed_solution.reinit(locally_owned_dofs, comm);
@@ -253,9 +258,14 @@ namespace fe2dem::fem
   template <int dim>
   void Solid<dim>::assemble(const double t_new, const AffineConstraints<double> &constraints)
   {
-    tangent_matrix = 0;
-    residual = 0;
-    internal_force = 0;
+    if (ordered_system)
+      ordered_system->begin_assembly();
+    else
+    {
+      tangent_matrix = 0;
+      residual = 0;
+      internal_force = 0;
+    }
 
     FEValues<dim> fe_values(mapping, fe, quadrature, update_gradients | update_JxW_values);
     FEFaceValues<dim> fe_face_values(mapping, fe, face_quadrature,
@@ -322,33 +332,63 @@ namespace fe2dem::fem
           }
 
         cell_residual -= cell_internal;
-        cell->get_dof_indices(dofs);
-        constraints.distribute_local_to_global(cell_matrix, cell_residual, dofs, tangent_matrix,
-                                               residual);
-        internal_force.add(dofs, cell_internal);
+        if (ordered_system)
+          ordered_system->add_cell(cell_matrix, cell_residual, cell_internal);
+        else
+        {
+          cell->get_dof_indices(dofs);
+          constraints.distribute_local_to_global(cell_matrix, cell_residual, dofs,
+                                                 tangent_matrix, residual);
+          internal_force.add(dofs, cell_internal);
+        }
       }
-    tangent_matrix.compress(VectorOperation::add);
-    residual.compress(VectorOperation::add);
-    internal_force.compress(VectorOperation::add);
+    if (ordered_system)
+      ordered_system->finish_assembly(constraints, residual, internal_force);
+    else
+    {
+      tangent_matrix.compress(VectorOperation::add);
+      residual.compress(VectorOperation::add);
+      internal_force.compress(VectorOperation::add);
+    }
   }
 
   template <int dim>
-  bool Solid<dim>::solve_linear(TrilinosWrappers::MPI::Vector &du, std::string &reason)
+  double Solid<dim>::norm(const TrilinosWrappers::MPI::Vector &v) const
+  {
+    return ordered_system ? ordered_system->l2_norm(v) : v.l2_norm();
+  }
+
+  template <int dim>
+  std::vector<double> Solid<dim>::sum_over_cells(const std::vector<double> &values,
+                                                 const unsigned int k) const
+  {
+    if (ordered_system)
+      return ordered_system->sum_over_cells(values, k);
+    std::vector<double> totals(k, 0.0);
+    for (std::size_t i = 0; i < values.size(); ++i)
+      totals[i % k] += values[i];
+    for (auto &t : totals)
+      t = Utilities::MPI::sum(t, comm);
+    return totals;
+  }
+
+  template <int dim>
+  bool Solid<dim>::solve_linear(const AffineConstraints<double> &constraints,
+                                TrilinosWrappers::MPI::Vector &du, std::string &reason)
   {
     du.reinit(locally_owned_dofs, comm);
-    const double rhs_norm = residual.l2_norm();
+    const double rhs_norm = norm(residual);
     if (rhs_norm == 0.0)
+    {
+      constraints.distribute(du);
       return true;
+    }
+    if (ordered_system)
+      return ordered_system->solve(constraints, du, reason);
     const auto &ls = prm.linear_solver;
     SolverControl control(ls.max_iterations, ls.relative_tolerance * rhs_norm);
     try
     {
-      if (ls.type == "direct")
-      {
-        TrilinosWrappers::SolverDirect solver(control);
-        solver.solve(tangent_matrix, du, residual);
-        return true;
-      }
       TrilinosWrappers::PreconditionAMG::AdditionalData amg;
       amg.elliptic = true;
       amg.higher_order_elements = prm.degree > 1;
@@ -375,6 +415,7 @@ namespace fe2dem::fem
                                 : "; try Linear solver/Type = direct or more iterations");
       return false;
     }
+    constraints.distribute(du);
     return true;
   }
 
@@ -409,9 +450,8 @@ namespace fe2dem::fem
     double residual_norm = 0;
     for (unsigned int k = 0; k < newton.max_iterations; ++k)
     {
-      if (!solve_linear(du, reason))
+      if (!solve_linear(k == 0 ? step_constraints : homogeneous_constraints, du, reason))
         return fail(reason);
-      (k == 0 ? step_constraints : homogeneous_constraints).distribute(du);
 
       // Backtracking line search on the residual norm (not for the predictor, whose starting
       // residual is the previous equilibrium).
@@ -425,17 +465,17 @@ namespace fe2dem::fem
         if (!evaluate_material(context, reason))
           return fail(reason);
         assemble(t_new, homogeneous_constraints);
-        residual_norm = residual.l2_norm();
+        residual_norm = norm(residual);
         const bool last_try = k == 0 || !newton.line_search || ls + 1 >= newton.max_line_search;
         if (last_try || residual_norm <= (1.0 - 1e-4 * alpha) * previous)
           break;
         alpha *= 0.5;
       }
-      force_scale = std::max(force_scale, internal_force.l2_norm());
+      force_scale = std::max(force_scale, norm(internal_force));
 
       step_increment = solution;
       step_increment -= committed_solution;
-      const double increment = alpha * du.l2_norm();
+      const double increment = alpha * norm(du);
       report.residuals.push_back(residual_norm);
       report.increments.push_back(increment);
       pcout << "    iteration " << std::setw(2) << k + 1 << ": |r| = " << std::scientific
@@ -450,7 +490,7 @@ namespace fe2dem::fem
       // itself in steps that hardly move (a hold).
       if (residual_norm <= newton.residual_tolerance * force_scale &&
           increment <=
-              newton.increment_tolerance * std::max(step_increment.l2_norm(), solution.l2_norm()))
+              newton.increment_tolerance * std::max(norm(step_increment), norm(solution)))
       {
         report.converged = true;
         report.wall_seconds = timer.wall_time();
@@ -502,10 +542,13 @@ namespace fe2dem::fem
     std::vector<Tensor<1, dim>> u(face_quadrature.size());
     for (const auto id : prm.boundary.conditions.boundary_ids())
     {
-      BoundaryResult<dim> result{id, {}, {}};
-      double area = 0;
+      // Per cell: the integral of u over its faces on the boundary, then their area.
+      std::vector<double> per_cell;
       for (const auto &cell : dof_handler.active_cell_iterators())
         if (cell->is_locally_owned())
+        {
+          Tensor<1, dim> integral;
+          double area = 0;
           for (const auto &face : cell->face_iterators())
             if (face->at_boundary() && face->boundary_id() == id)
             {
@@ -513,23 +556,34 @@ namespace fe2dem::fem
               fe_face_values[displacement].get_function_values(ghosted_solution, u);
               for (unsigned int q = 0; q < face_quadrature.size(); ++q)
               {
-                result.mean_displacement += u[q] * fe_face_values.JxW(q);
+                integral += u[q] * fe_face_values.JxW(q);
                 area += fe_face_values.JxW(q);
               }
             }
+          for (unsigned int d = 0; d < dim; ++d)
+            per_cell.push_back(integral[d]);
+          per_cell.push_back(area);
+        }
+      const std::vector<double> totals = sum_over_cells(per_cell, dim + 1);
+
+      BoundaryResult<dim> result{id, {}, {}};
       for (unsigned int d = 0; d < dim; ++d)
       {
+        result.mean_displacement[d] = totals[d] / totals[dim];
         std::vector<bool> mask(dim, false);
         mask[d] = true;
         const IndexSet dofs =
             DoFTools::extract_boundary_dofs(dof_handler, ComponentMask(mask), {id});
-        for (const auto i : dofs)
-          if (locally_owned_dofs.is_element(i))
-            result.force[d] += internal_force(i);
+        if (ordered_system)
+          result.force[d] = ordered_system->sum(internal_force, dofs);
+        else
+        {
+          for (const auto i : dofs)
+            if (locally_owned_dofs.is_element(i))
+              result.force[d] += internal_force(i);
+          result.force[d] = Utilities::MPI::sum(result.force[d], comm);
+        }
       }
-      result.mean_displacement = Utilities::MPI::sum(result.mean_displacement, comm);
-      result.force = Utilities::MPI::sum(result.force, comm);
-      result.mean_displacement /= Utilities::MPI::sum(area, comm);
       boundary_state.push_back(result);
     }
   }
@@ -671,15 +725,18 @@ namespace fe2dem::fem
   template <int dim>
   double Solid<dim>::mean_internal_variable(const unsigned int index) const
   {
-    double sum = 0, count = 0;
+    std::vector<double> per_cell;
     for (const auto &cell : triangulation.active_cell_iterators())
       if (cell->is_locally_owned())
+      {
+        double sum = 0;
         for (const auto &data : qp_data.get_data(cell))
-        {
           sum += data->point->internal_variables().at(index);
-          count += 1;
-        }
-    return Utilities::MPI::sum(sum, comm) / Utilities::MPI::sum(count, comm);
+        per_cell.push_back(sum);
+        per_cell.push_back(qp_data.get_data(cell).size());
+      }
+    const auto totals = sum_over_cells(per_cell, 2);
+    return totals[0] / totals[1];
   }
 
   template class Solid<2>;

@@ -4,6 +4,8 @@
 // and adaptive load stepping, output and checkpoints. Constitutive behaviour comes only through
 // the Material / MaterialPoint interface (material_point.h).
 #include "material_point.h"
+#include "fresh_mapping.h"
+#include "ordered_system.h"
 #include "output.h"
 #include "parameters.h"
 
@@ -114,7 +116,13 @@ namespace fe2dem::fem
 
     bool evaluate_material(const EvaluationContext &context, std::string &reason);
     void assemble(double t_new, const dealii::AffineConstraints<double> &constraints);
-    bool solve_linear(dealii::TrilinosWrappers::MPI::Vector &du, std::string &reason);
+    // du: the Newton correction, with the constraints distributed into it.
+    bool solve_linear(const dealii::AffineConstraints<double> &constraints,
+                      dealii::TrilinosWrappers::MPI::Vector &du, std::string &reason);
+    // Reductions over the whole mesh; in the same order on every partition with the direct
+    // solver (OrderedSystem), by MPI otherwise.
+    double norm(const dealii::TrilinosWrappers::MPI::Vector &v) const;
+    std::vector<double> sum_over_cells(const std::vector<double> &values, unsigned int k) const;
     StepReport solve_step(double t_new, double dt);
     void commit_step(const EvaluationContext &context);
     void rollback_step();
@@ -131,7 +139,7 @@ namespace fe2dem::fem
     dealii::parallel::distributed::Triangulation<dim> triangulation;
     const dealii::FESystem<dim> fe;
     dealii::DoFHandler<dim> dof_handler;
-    const dealii::MappingQ<dim> mapping;
+    const FreshMapping<dim> mapping;
     const dealii::QGauss<dim> quadrature;
     const dealii::QGauss<dim - 1> face_quadrature;
     dealii::IndexSet locally_owned_dofs, locally_relevant_dofs;
@@ -139,7 +147,8 @@ namespace fe2dem::fem
     dealii::AffineConstraints<double> homogeneous_constraints; // zero Dirichlet increments
     dealii::AffineConstraints<double> step_constraints;        // increments to the step's target
 
-    dealii::TrilinosWrappers::SparseMatrix tangent_matrix;
+    dealii::TrilinosWrappers::SparseMatrix tangent_matrix;       // CG and GMRES
+    std::unique_ptr<OrderedSystem<dim>> ordered_system;        // direct
     dealii::TrilinosWrappers::MPI::Vector solution;           // current iterate (owned)
     dealii::TrilinosWrappers::MPI::Vector committed_solution; // last converged (owned)
     dealii::TrilinosWrappers::MPI::Vector ghosted_solution;   // current iterate (relevant)

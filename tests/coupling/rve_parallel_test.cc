@@ -54,26 +54,25 @@ TEST(RveParallel, RestartContinuesBitForBit)
             read_file(whole_job.output.directory + "/curve.csv"));
 }
 
-TEST(Ranks, TwoRanksEqualOneRankToRoundOff)
+TEST(Ranks, TwoRanksEqualOneRankBitForBit)
 {
   const int rank = int(dealii::Utilities::MPI::this_mpi_process(MPI_COMM_WORLD));
   if (dealii::Utilities::MPI::n_mpi_processes(MPI_COMM_WORLD) < 2)
     GTEST_SKIP() << "run with mpirun -np 2 (ctest coupling.Ranks)";
   std::string bar = pulled_bar();
   bar.replace(bar.find("set Length = 2"), 14, "set Length = 4"); // 4 cells: 2 per rank
-  fem::Solid<2> distributed(job(bar, rve_material(two_seeds), ".world"), MPI_COMM_WORLD, quiet());
+  const fem::Parameters world = job(bar, rve_material(two_seeds), ".world");
+  fem::Solid<2> distributed(world, MPI_COMM_WORLD, quiet());
   ASSERT_TRUE(distributed.run().completed);
-  fem::Solid<2> serial(job(bar, rve_material(two_seeds), ".rank" + std::to_string(rank)),
-                       MPI_COMM_SELF, quiet());
+  const fem::Parameters alone = job(bar, rve_material(two_seeds), ".rank" + std::to_string(rank));
+  fem::Solid<2> serial(alone, MPI_COMM_SELF, quiet());
   ASSERT_TRUE(serial.run().completed);
-  const double a = distributed.boundary_results()[1].force[0],
-               b = serial.boundary_results()[1].force[0];
-  std::printf("rank %d: force on 2 ranks %.17g, on 1 rank %.17g (%.1e)\n", rank, a, b,
-              std::abs(a / b - 1));
-  // Not bit for bit: the two ranks sum the macro matrix and vectors at shared dofs in another
-  // order (Trilinos), and the RVEs see strains that differ in the last bits; measured 2.5e-12.
-  // Each RVE's own arithmetic is rank-independent (RestartOnAnotherRankCount, the thread tests).
-  EXPECT_NEAR(a, b, 1e-10 * std::abs(b));
+  EXPECT_EQ(distributed.boundary_results()[1].force, serial.boundary_results()[1].force);
+  EXPECT_EQ(distributed.mean_internal_variable(0), serial.mean_internal_variable(0));
+  MPI_Barrier(MPI_COMM_WORLD); // rank 0 has written the distributed run's curve
+  const std::string curve = read_file(alone.output.directory + "/curve.csv");
+  EXPECT_FALSE(curve.empty());
+  EXPECT_EQ(read_file(world.output.directory + "/curve.csv"), curve);
 }
 
 TEST(RveParallel, ABatchOnTwoThreadsEqualsTheSamePointsOneByOne)
@@ -128,7 +127,9 @@ TEST(Ranks, RestartOnAnotherRankCount)
   fem::Solid<2> on_one(alone, MPI_COMM_SELF, quiet());
   EXPECT_EQ(on_one.time(), 0.5);
   ASSERT_TRUE(on_one.run().completed);
-  const double a = on_two.boundary_results()[1].force[0], b = on_one.boundary_results()[1].force[0];
-  EXPECT_NEAR(a, b, 1e-10 * std::abs(b));
-  EXPECT_GT(b, 0);
+  EXPECT_EQ(on_two.boundary_results()[1].force, on_one.boundary_results()[1].force);
+  EXPECT_GT(on_one.boundary_results()[1].force[0], 0);
+  MPI_Barrier(MPI_COMM_WORLD);
+  EXPECT_EQ(read_file(both.output.directory + "/curve.csv"),
+            read_file(alone.output.directory + "/curve.csv"));
 }

@@ -1,11 +1,15 @@
 // Run on 2 MPI ranks (ctest fem.Parallel): the distributed solution equals a serial solution,
-// computed on each rank alone (MPI_COMM_SELF), to round-off.
+// computed on each rank alone (MPI_COMM_SELF): to round-off with the distributed Krylov solvers,
+// bit for bit with the direct one.
 #include "fem/solid.h"
 #include "helpers.h"
 
 #include <deal.II/numerics/vector_tools.h>
 
 #include <gtest/gtest.h>
+
+#include <fstream>
+#include <iterator>
 
 using namespace fe2dem::fem;
 
@@ -82,4 +86,75 @@ TEST(Parallel, RestartOnAnotherRankCount)
   const double force = reference.boundary_results()[1].force[0];
   EXPECT_NEAR(continued.boundary_results()[1].force[0], force, 1e-10 * std::abs(force));
   EXPECT_NEAR(continued.mean_internal_variable(0), reference.mean_internal_variable(0), 1e-12);
+}
+
+namespace
+{
+  std::string with_direct_solver(std::string job)
+  {
+    const std::string gmres = "set Type = GMRES";
+    job.replace(job.find(gmres), gmres.size(), "set Type = direct");
+    return job;
+  }
+
+  std::string contents(const std::string &path)
+  {
+    std::ifstream in(path);
+    return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+  }
+} // namespace
+
+TEST(Parallel, DirectSolverTwoRanksEqualOneRankBitForBit)
+{
+  // Linear solver/Type = direct sums and solves in an order no partition changes
+  // (fem/ordered_system.h): the curve, the Newton iterations and the damage are the same to
+  // the last bit. The damage job is its own test case: its points have no history the RVE
+  // tests would share.
+  const unsigned int rank = dealii::Utilities::MPI::this_mpi_process(MPI_COMM_WORLD);
+  if (dealii::Utilities::MPI::n_mpi_processes(MPI_COMM_WORLD) < 2)
+    GTEST_SKIP() << "run with mpirun -np 2 (ctest fem.Parallel)";
+  const std::string job = with_direct_solver(notched_bar_job);
+  const auto world = fe2dem::fem::testing::job(job, ".world");
+  Solid<2> distributed(world, MPI_COMM_WORLD, fe2dem::fem::testing::quiet());
+  ASSERT_TRUE(distributed.run().completed);
+  const auto alone = fe2dem::fem::testing::job(job, ".rank" + std::to_string(rank));
+  Solid<2> serial(alone, MPI_COMM_SELF, fe2dem::fem::testing::quiet());
+  ASSERT_TRUE(serial.run().completed);
+  EXPECT_GT(serial.mean_internal_variable(0), 1e-3) << "the test needs active damage";
+  EXPECT_EQ(distributed.mean_internal_variable(0), serial.mean_internal_variable(0));
+  EXPECT_EQ(distributed.boundary_results()[1].force, serial.boundary_results()[1].force);
+  EXPECT_EQ(distributed.boundary_results()[1].mean_displacement,
+            serial.boundary_results()[1].mean_displacement);
+  MPI_Barrier(MPI_COMM_WORLD); // rank 0 has written the distributed run's curve
+  const std::string curve = contents(alone.output.directory + "/curve.csv");
+  EXPECT_FALSE(curve.empty());
+  EXPECT_EQ(contents(world.output.directory + "/curve.csv"), curve);
+}
+
+TEST(Parallel, DirectSolverRestartOnAnotherRankCountBitForBit)
+{
+  // A checkpoint of 2 ranks at t = 0.4, continued by each rank alone, against one rank from t = 0.
+  const unsigned int rank = dealii::Utilities::MPI::this_mpi_process(MPI_COMM_WORLD);
+  if (dealii::Utilities::MPI::n_mpi_processes(MPI_COMM_WORLD) < 2)
+    GTEST_SKIP() << "run with mpirun -np 2 (ctest fem.Parallel)";
+  const std::string job = with_direct_solver(fe2dem::fem::testing::notched_bar_with_healing());
+  auto first = fe2dem::fem::testing::job(job, ".first");
+  first.stepping.end_time = 0.4;
+  {
+    Solid<2> solid(first, MPI_COMM_WORLD, fe2dem::fem::testing::quiet());
+    ASSERT_TRUE(solid.run().completed);
+  }
+  const std::string suffix = ".rank" + std::to_string(rank);
+  const auto whole = fe2dem::fem::testing::job(job, suffix + ".whole");
+  Solid<2> reference(whole, MPI_COMM_SELF, fe2dem::fem::testing::quiet());
+  ASSERT_TRUE(reference.run().completed);
+  auto second = fe2dem::fem::testing::job(job, suffix + ".second");
+  second.output.restart_from = first.output.directory + "/checkpoint";
+  Solid<2> continued(second, MPI_COMM_SELF, fe2dem::fem::testing::quiet());
+  EXPECT_EQ(continued.time(), 0.4);
+  ASSERT_TRUE(continued.run().completed);
+  EXPECT_EQ(continued.boundary_results()[1].force, reference.boundary_results()[1].force);
+  EXPECT_EQ(continued.mean_internal_variable(0), reference.mean_internal_variable(0));
+  EXPECT_EQ(contents(second.output.directory + "/curve.csv"),
+            contents(whole.output.directory + "/curve.csv"));
 }
