@@ -4,7 +4,8 @@
 # roots fail), one knob at a time against a reference: DEM steps per increment (the RVE's
 # loading rate), the tangent, the RVE size, the load step, the mesh. Prints, per run, the force at
 # the end, its difference from the reference, Newton iterations, RVE updates, particle-steps and
-# wall time. Usage: bench/fe2_accuracy.sh [OUT] (FE2DEM=path/to/fe2dem if not build/fe2dem)
+# wall time. Usage: bench/fe2_accuracy.sh [OUT] (FE2DEM=path/to/fe2dem if not build/fe2dem;
+# ONLY="name" runs that knob alone against the reference already in OUT, if there is one).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 fe2dem=${FE2DEM:-build/fe2dem}
@@ -18,6 +19,8 @@ ref=(--set "Material/RVE/Sample/Particle counts=200" --set "Material/RVE/Steps p
 run() { # name, extra settings...
   local name=$1; shift
   local t0 t1
+  if [ -n "${ONLY:-}" ] && [ "$name" != "$ONLY" ] &&
+     { [ "$name" != reference ] || [ -f "$out/reference/curve.csv" ]; }; then return; fi
   t0=$(date +%s.%N)
   "$fe2dem" macro "${base[@]}" "${ref[@]}" "$@" --output "$out/$name" > "$out/$name.log" 2>&1 || true
   t1=$(date +%s.%N)

@@ -12,6 +12,10 @@ add_library(fe2dem_fem OBJECT
   ordered_system.cc
   solid.cc
   output.cc
+  checkpoint_manifest.cc
   checkpoint.cc)
 target_include_directories(fe2dem_fem INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/..)
 deal_ii_setup_target(fe2dem_fem)
+# zlib's CRC-32 checks checkpoint files before a restart trusts them (fem/checkpoint_manifest.h).
+find_package(ZLIB REQUIRED)
+target_link_libraries(fe2dem_fem ZLIB::ZLIB)

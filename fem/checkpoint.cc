@@ -1,10 +1,13 @@
 // Checkpoint/restart of Solid<dim>: the refined forest, the committed displacement and every
 // material point's committed state, plus the step counters and output records.
 //
-// Layout: DIR/checkpoint/{mesh*, state.txt}. It is written into DIR/checkpoint.tmp and then
-// renamed over the previous checkpoint, so an interrupted write never leaves a broken one (the
-// previous one is kept as DIR/checkpoint.old during the swap). Loading works on any number of
-// ranks: the states travel with their cells through p4est.
+// Layout: DIR/checkpoint/{mesh*, state.txt, manifest.txt}. It is written into
+// DIR/checkpoint.tmp, the manifest last, and then renamed over the previous checkpoint, so an
+// interrupted write never leaves a broken one (the previous one is kept as DIR/checkpoint.old
+// during the swap, and a restart finds either). A restart verifies the manifest (the job, every
+// file's size and CRC) before deal.II reads anything. Loading works on any number of ranks: the
+// states travel with their cells through p4est.
+#include "checkpoint_manifest.h"
 #include "solid.h"
 
 #include <deal.II/distributed/solution_transfer.h>
@@ -19,6 +22,64 @@ namespace fe2dem::fem
 {
   using namespace dealii;
   namespace fs = std::filesystem;
+
+  namespace
+  {
+    std::string exact(const double x)
+    {
+      std::ostringstream out;
+      out << std::setprecision(17) << x;
+      return out.str();
+    }
+
+    // What a checkpoint's states and mesh belong to. The load programmes and the stepping may
+    // change on a restart (to extend a run); the mesh, the conditions' boundaries and kinds,
+    // and the material may not.
+    template <int dim>
+    JobIdentity job_identity(const Parameters &prm, const std::string &material)
+    {
+      const MeshParameters &m = prm.mesh;
+      JobIdentity job = {{"Dimension", std::to_string(prm.dimension)},
+                         {"Degree", std::to_string(prm.degree)},
+                         {"Mesh/Type", m.type},
+                         {"Mesh/File", m.file},
+                         {"Mesh/Length", exact(m.length)},
+                         {"Mesh/Width", exact(m.width)},
+                         {"Mesh/Thickness", exact(m.thickness)},
+                         {"Mesh/Coarse cell size", exact(m.coarse_cell_size)},
+                         {"Mesh/Notch depth", exact(m.notch_depth)},
+                         {"Mesh/Notch width", exact(m.notch_width)},
+                         {"Mesh/Hole radius", exact(m.hole_radius)},
+                         {"Mesh/Inner radius", exact(m.inner_radius)},
+                         {"Mesh/Outer radius", exact(m.outer_radius)},
+                         {"Mesh/Global refinements", std::to_string(m.refinements)},
+                         {"Mesh/Distortion", exact(m.distortion)},
+                         {"Material/Model", material}};
+      std::string conditions;
+      const auto &c = prm.boundary.conditions;
+      for (const auto &d : c.displacement)
+      {
+        conditions += "displacement " + std::to_string(d.boundary_id) + ":";
+        for (unsigned int i = 0; i < dim; ++i)
+          conditions += d.components[i] ? "1" : "0";
+        conditions += "; ";
+      }
+      for (const auto &t : c.traction)
+        conditions += "traction " + std::to_string(t.boundary_id) + "; ";
+      for (const auto &p : c.pressure)
+        conditions += "pressure " + std::to_string(p.boundary_id) + "; ";
+      job.emplace_back("Boundary conditions", conditions);
+      return job;
+    }
+
+    void broadcast(std::string &text, MPI_Comm comm)
+    {
+      unsigned long long size = text.size();
+      MPI_Bcast(&size, 1, MPI_UNSIGNED_LONG_LONG, 0, comm);
+      text.resize(size);
+      MPI_Bcast(text.data(), int(size), MPI_CHAR, 0, comm);
+    }
+  } // namespace
 
   template <int dim>
   void Solid<dim>::save_checkpoint() const
@@ -66,6 +127,7 @@ namespace fe2dem::fem
       state.close();
       if (!state)
         throw std::runtime_error("cannot write the checkpoint in '" + temporary + "'");
+      write_checkpoint_manifest(temporary, job_identity<dim>(prm, material->name()));
       fs::remove_all(old);
       if (fs::exists(dir))
         fs::rename(dir, old);
@@ -76,13 +138,29 @@ namespace fe2dem::fem
   }
 
   template <int dim>
-  void Solid<dim>::load_checkpoint(const std::string &directory)
+  void Solid<dim>::load_checkpoint(const std::string &requested)
   {
+    // Rank 0 verifies, every rank gets its verdict: no rank may start reading a file another
+    // has refused.
+    std::string directory, refusal;
+    if (Utilities::MPI::this_mpi_process(comm) == 0)
+      try
+      {
+        directory = resolve_checkpoint(requested, job_identity<dim>(prm, material->name()));
+      }
+      catch (const std::exception &e)
+      {
+        refusal = e.what();
+      }
+    broadcast(refusal, comm);
+    if (!refusal.empty())
+      throw std::runtime_error(refusal);
+    broadcast(directory, comm);
+    if (directory != requested)
+      pcout << "no checkpoint '" << requested << "' (a run was killed while it replaced it): "
+            << "restarting from the complete '" << directory << "'" << std::endl;
+
     std::ifstream state(directory + "/state.txt");
-    if (!state)
-      throw std::runtime_error("Output/Restart from: no checkpoint in '" + directory +
-                               "' (expected the directory OUTPUT/checkpoint written by an "
-                               "earlier run, containing state.txt)");
     state >> current_time >> step_size >> step_number >> force_scale >> responses_are_committed;
     pvd.load(state);
     curve.load(state);

@@ -121,6 +121,9 @@ set_tests_properties(cli.fe2.print_parameters PROPERTIES
   PASS_REGULAR_EXPRESSION "rve: FE.2: a periodic DEM sample.*subsection RVE.*Steps per increment")
 add_test(NAME cli.fe2.bar_equals_curves
          COMMAND ${HERE}/fe2_bar_matches_curves.sh ${FE2DEM} ${PROJECT_SOURCE_DIR} ${FE2_OUT}/bar)
+add_test(NAME cli.macro.damaged_or_foreign_checkpoint_refused
+         COMMAND ${HERE}/macro_damaged_checkpoint.sh ${FE2DEM}
+                 ${PROJECT_SOURCE_DIR}/examples/macro/notched_bar.prm ${FE2_OUT}/damaged_checkpoint)
 add_test(NAME cli.fe2.killed_run_restarts_exactly
          COMMAND ${HERE}/fe2_kill_restart.sh ${FE2DEM} ${PROJECT_SOURCE_DIR} ${FE2_OUT}/kill)
 # the main job of scripts/demo

@@ -8,6 +8,7 @@ add_executable(fem_tests
   newton_test.cc
   parallel_test.cc
   restart_test.cc
+  checkpoint_integrity_test.cc
   load_stepping_test.cc
   refusal_test.cc
   output_test.cc
