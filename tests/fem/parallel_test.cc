@@ -45,6 +45,48 @@ namespace
     return {solid.boundary_results()[1].force[0], solid.mean_internal_variable(0),
             dealii::VectorTools::compute_global_error(tria, cells, dealii::VectorTools::L2_norm)};
   }
+
+  struct Continuation
+  {
+    dealii::Tensor<1, 2> force, reference_force;
+    double damage, reference_damage;
+    std::string curve, reference_curve;
+  };
+
+  std::string contents(const std::string &path)
+  {
+    std::ifstream in(path);
+    return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+  }
+
+  // A checkpoint written by 2 ranks at t = 0.4, continued by each rank alone to t = 1, against
+  // one rank from t = 0.
+  Continuation continue_on_one_rank(const std::string &job)
+  {
+    using fe2dem::fem::testing::quiet;
+    auto first = fe2dem::fem::testing::job(job, ".first");
+    first.stepping.end_time = 0.4;
+    {
+      Solid<2> solid(first, MPI_COMM_WORLD, quiet());
+      EXPECT_TRUE(solid.run().completed);
+    }
+    const std::string suffix =
+        ".rank" + std::to_string(dealii::Utilities::MPI::this_mpi_process(MPI_COMM_WORLD));
+    const auto whole = fe2dem::fem::testing::job(job, suffix + ".whole");
+    Solid<2> reference(whole, MPI_COMM_SELF, quiet());
+    EXPECT_TRUE(reference.run().completed);
+    auto second = fe2dem::fem::testing::job(job, suffix + ".second");
+    second.output.restart_from = first.output.directory + "/checkpoint";
+    Solid<2> continued(second, MPI_COMM_SELF, quiet());
+    EXPECT_EQ(continued.time(), 0.4);
+    EXPECT_TRUE(continued.run().completed);
+    return {continued.boundary_results()[1].force,
+            reference.boundary_results()[1].force,
+            continued.mean_internal_variable(0),
+            reference.mean_internal_variable(0),
+            contents(second.output.directory + "/curve.csv"),
+            contents(whole.output.directory + "/curve.csv")};
+  }
 } // namespace
 
 TEST(Parallel, TwoRanksEqualOneRank)
@@ -63,29 +105,11 @@ TEST(Parallel, TwoRanksEqualOneRank)
 
 TEST(Parallel, RestartOnAnotherRankCount)
 {
-  // Checkpoint written by 2 ranks at t = 0.4, continued by each rank alone to t = 1.
-  const unsigned int rank = dealii::Utilities::MPI::this_mpi_process(MPI_COMM_WORLD);
   if (dealii::Utilities::MPI::n_mpi_processes(MPI_COMM_WORLD) < 2)
     GTEST_SKIP() << "run with mpirun -np 2 (ctest fem.Parallel)";
-  const std::string job = fe2dem::fem::testing::notched_bar_with_healing();
-  auto first = fe2dem::fem::testing::job(job, ".first");
-  first.stepping.end_time = 0.4;
-  {
-    Solid<2> solid(first, MPI_COMM_WORLD, fe2dem::fem::testing::quiet());
-    ASSERT_TRUE(solid.run().completed);
-  }
-  const std::string suffix = ".rank" + std::to_string(rank);
-  Solid<2> reference(fe2dem::fem::testing::job(job, suffix + ".whole"), MPI_COMM_SELF,
-                     fe2dem::fem::testing::quiet());
-  ASSERT_TRUE(reference.run().completed);
-  auto second = fe2dem::fem::testing::job(job, suffix + ".second");
-  second.output.restart_from = first.output.directory + "/checkpoint";
-  Solid<2> continued(second, MPI_COMM_SELF, fe2dem::fem::testing::quiet());
-  EXPECT_EQ(continued.time(), 0.4);
-  ASSERT_TRUE(continued.run().completed);
-  const double force = reference.boundary_results()[1].force[0];
-  EXPECT_NEAR(continued.boundary_results()[1].force[0], force, 1e-10 * std::abs(force));
-  EXPECT_NEAR(continued.mean_internal_variable(0), reference.mean_internal_variable(0), 1e-12);
+  const Continuation c = continue_on_one_rank(fe2dem::fem::testing::notched_bar_with_healing());
+  EXPECT_NEAR(c.force[0], c.reference_force[0], 1e-10 * std::abs(c.reference_force[0]));
+  EXPECT_NEAR(c.damage, c.reference_damage, 1e-12);
 }
 
 namespace
@@ -95,12 +119,6 @@ namespace
     const std::string gmres = "set Type = GMRES";
     job.replace(job.find(gmres), gmres.size(), "set Type = direct");
     return job;
-  }
-
-  std::string contents(const std::string &path)
-  {
-    std::ifstream in(path);
-    return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
   }
 } // namespace
 
@@ -133,28 +151,12 @@ TEST(Parallel, DirectSolverTwoRanksEqualOneRankBitForBit)
 
 TEST(Parallel, DirectSolverRestartOnAnotherRankCountBitForBit)
 {
-  // A checkpoint of 2 ranks at t = 0.4, continued by each rank alone, against one rank from t = 0.
-  const unsigned int rank = dealii::Utilities::MPI::this_mpi_process(MPI_COMM_WORLD);
   if (dealii::Utilities::MPI::n_mpi_processes(MPI_COMM_WORLD) < 2)
     GTEST_SKIP() << "run with mpirun -np 2 (ctest fem.Parallel)";
-  const std::string job = with_direct_solver(fe2dem::fem::testing::notched_bar_with_healing());
-  auto first = fe2dem::fem::testing::job(job, ".first");
-  first.stepping.end_time = 0.4;
-  {
-    Solid<2> solid(first, MPI_COMM_WORLD, fe2dem::fem::testing::quiet());
-    ASSERT_TRUE(solid.run().completed);
-  }
-  const std::string suffix = ".rank" + std::to_string(rank);
-  const auto whole = fe2dem::fem::testing::job(job, suffix + ".whole");
-  Solid<2> reference(whole, MPI_COMM_SELF, fe2dem::fem::testing::quiet());
-  ASSERT_TRUE(reference.run().completed);
-  auto second = fe2dem::fem::testing::job(job, suffix + ".second");
-  second.output.restart_from = first.output.directory + "/checkpoint";
-  Solid<2> continued(second, MPI_COMM_SELF, fe2dem::fem::testing::quiet());
-  EXPECT_EQ(continued.time(), 0.4);
-  ASSERT_TRUE(continued.run().completed);
-  EXPECT_EQ(continued.boundary_results()[1].force, reference.boundary_results()[1].force);
-  EXPECT_EQ(continued.mean_internal_variable(0), reference.mean_internal_variable(0));
-  EXPECT_EQ(contents(second.output.directory + "/curve.csv"),
-            contents(whole.output.directory + "/curve.csv"));
+  const Continuation c =
+      continue_on_one_rank(with_direct_solver(fe2dem::fem::testing::notched_bar_with_healing()));
+  EXPECT_EQ(c.force, c.reference_force);
+  EXPECT_EQ(c.damage, c.reference_damage);
+  EXPECT_FALSE(c.curve.empty());
+  EXPECT_EQ(c.curve, c.reference_curve);
 }
