@@ -117,8 +117,6 @@ namespace fe2dem::apps
       const std::string folder = file.empty()
                                      ? std::filesystem::current_path().string()
                                      : std::filesystem::absolute(file).parent_path().string();
-      std::filesystem::create_directories(output);
-
       std::vector<coupling::SampleFile> list =
           coupling::provide_samples(setup.samples, folder, output, MPI_COMM_WORLD);
       // jobs: every path on every sample, path-major; job j runs on rank j % size
@@ -160,6 +158,9 @@ namespace fe2dem::apps
           error = e.what();
         }
         mpi.check(error);
+        // every sample file is verified: only now is the output folder made (a refused run
+        // leaves none; prepared samples have made their cache folder themselves)
+        std::filesystem::create_directories(output);
         // one progress line (rank 0's share) keeps stderr readable under mpirun
         dem::Progress progress("fe2dem curves", total, setup.samples.progress && mpi.rank == 0);
         for (std::size_t k = 0; k < mine.size() && error.empty(); ++k)

@@ -230,13 +230,10 @@ namespace fe2dem::apps
     bool spread = false;
     for (const auto &g : groups)
       spread = spread || g.second.size() > 1;
-    dem::io::write_atomically(
+    dem::io::write_stream_atomically(
         file,
-        [&](const std::string &tmp)
+        [&](std::ostream &out)
         {
-          std::ofstream out(tmp);
-          if (!out)
-            throw std::runtime_error("cannot write '" + tmp + "' (does the directory exist?)");
           out << std::setprecision(10);
           const std::vector<std::string> names = quantity_names(*groups.begin()->second.front());
           out << "particles,samples,row";
@@ -263,8 +260,6 @@ namespace fe2dem::apps
               out << '\n';
             }
           }
-          if (!out.flush())
-            throw std::runtime_error("cannot write '" + tmp + "' (disk full?)");
         });
   }
 } // namespace fe2dem::apps

@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <cctype>
+#include <set>
 #include <stdexcept>
 
 namespace fe2dem::apps
@@ -23,6 +24,24 @@ namespace fe2dem::apps
   {
     const char *const kKinds = "uniaxial stress|uniaxial strain|isotropic|simple shear";
 
+    /// ParameterHandler names entries by their path with each character other than a letter or
+    /// digit written as _ and two hex digits ("Path_20a.Kind"): the readable "Path a.Kind".
+    std::string demangled(const std::string &path)
+    {
+      std::string out;
+      for (std::size_t k = 0; k < path.size(); ++k)
+        if (path[k] == '_' && k + 2 < path.size() &&
+            std::isxdigit(static_cast<unsigned char>(path[k + 1])) &&
+            std::isxdigit(static_cast<unsigned char>(path[k + 2])))
+        {
+          out += char(std::stoi(path.substr(k + 1, 2), nullptr, 16));
+          k += 2;
+        }
+        else
+          out += path[k];
+      return out;
+    }
+
     void declare_path(ParameterHandler &prm)
     {
       prm.declare_entry("Kind", "uniaxial stress", Selection(kKinds),
@@ -32,7 +51,8 @@ namespace fe2dem::apps
                         "prescribed, all other components are fixed; isotropic: the three "
                         "normal strains are prescribed equal; simple shear: the displacement "
                         "gradient component G_ij of Shear component is prescribed, all others "
-                        "fixed.");
+                        "fixed. Must be set: a path the file does not describe is an error.",
+                        true);
       prm.declare_entry("Axis", "z", Selection("x|y|z"), "Loading axis of the uniaxial kinds.");
       prm.declare_entry("Shear component", "xz", Selection("xy|xz|yz|yx|zx|zy"),
                         "Simple shear: ij of the prescribed G_ij (xz: x-displacement growing "
@@ -169,6 +189,16 @@ namespace fe2dem::apps
     s.stress_unit = prm.get_double("Stress unit");
     prm.leave_subsection();
 
+    // a name in Paths/Names whose section the file lacks would run the default path silently
+    std::set<std::string> unset;
+    for (const std::string &entry : prm.get_entries_wrongly_not_set())
+      unset.insert(demangled(entry));
+    for (const std::string &name : path_names)
+      if (unset.count("Path " + name + ".Kind"))
+        throw std::invalid_argument("Paths/Names lists '" + name + "', but no \"subsection Path " +
+                                    name +
+                                    "\" sets its Kind: describe the path there (Kind, "
+                                    "Axis, Strain, Increments, ...) or remove it from Paths/Names");
     for (const std::string &name : path_names)
     {
       prm.enter_subsection("Path " + name);

@@ -144,7 +144,13 @@ namespace fe2dem::apps
     s.generate = prm.get("Source") == "generate";
     s.particle_file = prm.get("File");
     for (const std::string &d : dealii::Utilities::split_string_list(prm.get("Density")))
+    {
+      if (!(std::stod(d) > 0))
+        throw std::invalid_argument("Particles/Density: material " +
+                                    std::to_string(s.densities.size()) + " has density " + d +
+                                    "; every material needs a density > 0 (a particle's mass)");
       s.densities.push_back(std::stod(d));
+    }
     if (!s.generate && s.particle_file.empty())
       throw std::invalid_argument("Particles/Source = file needs Particles/File");
     prm.enter_subsection("Generate");

@@ -3,8 +3,10 @@
 #include "prm_protocol.h"
 #include "subcommands.h"
 
+#include "dem/initial_scene.h"
 #include "dem/io/particles_csv.h"
 #include "dem/io/state_file.h"
+#include "dem/protocols/stage_order.h"
 #include "dem/runner.h"
 
 #include <cmath>
@@ -44,22 +46,20 @@ namespace fe2dem::apps
             w.side > 0 ? scene.box.lower[w.axis] : scene.box.upper[w.axis];
     }
 
-    void check_no_overlaps(const dem::System &system)
+    /// Continues `system` from the state in `file`, naming the file when the state belongs to
+    /// another kind of scene.
+    void restore_from(dem::System &system, const dem::SystemState &state, const std::string &file,
+                      bool adapt_effects)
     {
-      const auto &pairs = system.neighbours().pairs;
-      for (std::size_t c = 0; c < pairs.size(); ++c)
-        if (pairs.history.touching[c])
-        {
-          const auto &P = system.particles();
-          const auto i = pairs.i[c], j = pairs.j[c];
-          const double overlap = P.radius[i] + P.radius[j] - (P.position[i] - P.position[j]).norm();
-          std::ostringstream s;
-          s << "particles " << i << " and " << j << " overlap by " << overlap << " m ("
-            << 100 * overlap / std::min(P.radius[i], P.radius[j])
-            << " % of the smaller radius) at the start; fix the particle file, or set "
-               "Simulation/Allow initial overlaps = true if the packing is meant to be dense";
-          throw std::invalid_argument(s.str());
-        }
+      try
+      {
+        system.restore(state, adapt_effects);
+      }
+      catch (const std::invalid_argument &e)
+      {
+        throw std::invalid_argument("Simulation/Restart file '" + file +
+                                    "' cannot continue this scene: " + e.what());
+      }
     }
 
     double time_step(const RveScene &scene, const dem::Particles &P)
@@ -123,7 +123,19 @@ namespace fe2dem::apps
     // A protocol continuing a saved sample takes its particles (and so its time step) from it.
     std::unique_ptr<dem::SystemState> saved;
     if (!protocol.stages.empty() && !scene.restart_file.empty())
+    {
       saved = std::make_unique<dem::SystemState>(dem::io::load_state(scene.restart_file));
+      if (saved->periodic || saved->wall_position.size() != scene.walls.size())
+        throw std::invalid_argument(
+            "Simulation/Restart file '" + scene.restart_file +
+            "' cannot continue this scene: it "
+            "holds " +
+            (saved->periodic ? std::string("a periodic sample (a material point)")
+                             : std::to_string(saved->wall_position.size()) + " walls") +
+            ", the scene has " + std::to_string(scene.walls.size()) + " walls");
+    }
+    dem::protocols::check_stage_order(protocol.stages, saved ? saved->protocol_stage : "none",
+                                      protocol.uniaxial, scene.restart_file);
     dem::Particles particles = saved ? saved->particles : make_particles(scene);
     // ... and its box: the walls start where the saved ones are (restore moves them there anyway;
     // the check that every particle lies inside the walls must see the saved box)
@@ -139,14 +151,20 @@ namespace fe2dem::apps
     if (!system.time_step_warning().empty())
       std::cerr << "fe2dem rve: " << system.time_step_warning() << '\n';
 
+    // Everything is checked before the output folder is made: a refused run leaves nothing.
+    if (saved)
+      restore_from(system, *saved, scene.restart_file, true); // a variant may add friction modes
+    else if (!scene.restart_file.empty())
+      restore_from(system, dem::io::load_state(scene.restart_file), scene.restart_file, false);
+    else
+      dem::check_initial_scene(system, scene.allow_overlaps);
+
+    scene.plan.continued =
+        !scene.restart_file.empty() && !saved && std::filesystem::exists(output + "/curve.csv");
     std::filesystem::create_directories(output);
     scene.plan.output_dir = output;
     if (!protocol.stages.empty())
     {
-      if (saved)
-        system.restore(*saved, true); // a variant may add friction modes (springs start at 0)
-      else if (!scene.allow_overlaps)
-        check_no_overlaps(system);
       std::string stages;
       for (const std::string &st : protocol.stages)
         stages += (stages.empty() ? "" : ", ") + st;
@@ -165,13 +183,6 @@ namespace fe2dem::apps
         return 3;
       }
     }
-    if (!scene.restart_file.empty())
-    {
-      system.restore(dem::io::load_state(scene.restart_file));
-      scene.plan.continued = std::filesystem::exists(output + "/curve.csv");
-    }
-    else if (!scene.allow_overlaps)
-      check_no_overlaps(system);
 
     const double dt = system.settings().time_step;
     scene.plan.steps =

@@ -19,10 +19,12 @@ namespace fe2dem::coupling
       prm.declare_entry(mode + " stiffness", "0", Double(0),
                         std::string("Spring stiffness of the ") + what + " slider [N/m].");
       prm.declare_entry(mode + " viscosity", "0", Double(0),
-                        std::string("Viscosity of the ") + what + " slider [kg/s].");
+                        std::string("Viscosity of the ") + what +
+                            " slider [kg/s], below its critical damping.");
       prm.declare_entry(mode + " friction", "0", Double(0),
                         std::string("Coulomb coefficient of the ") + what +
-                            " slider; 0 switches the mode off entirely (not evaluated).");
+                            " slider, >= 0 (needs a stiffness > 0); 0 switches the mode off "
+                            "entirely (not evaluated).");
     }
 
     dem::SliderParameters parse_slider(ParameterHandler &prm, const std::string &mode)
@@ -74,13 +76,19 @@ namespace fe2dem::coupling
   void declare_contact_parameters(ParameterHandler &prm)
   {
     prm.declare_entry("k1", "2.5e6", Double(0),
-                      "Plastic (virgin) loading stiffness [N/m]. k1 = k2 gives a linear spring.");
-    prm.declare_entry("k2", "5e6", Double(0), "Maximal elastic un/reloading stiffness k^_2 [N/m].");
+                      "Plastic (virgin) loading stiffness [N/m], 0 < k1 <= k2. k1 = k2 gives a "
+                      "linear spring.");
+    prm.declare_entry("k2", "5e6", Double(0),
+                      "Maximal elastic un/reloading stiffness k^_2 [N/m], > 0.");
     prm.declare_entry("kc", "0", Double(0),
-                      "Adhesion stiffness [N/m]: the tensile branch -kc delta.");
-    prm.declare_entry("phi_f", "0.05", Double(0),
-                      "Plasticity depth: delta_max* = k2/(k2-k1) phi_f 2 R. 0: linear spring k2.");
-    prm.declare_entry("gamma", "0", Double(0), "Normal viscosity [kg/s]; 0: not evaluated.");
+                      "Adhesion stiffness [N/m], >= 0: the tensile branch -kc delta (needs the "
+                      "plastic law: k1 < k2 and phi_f > 0).");
+    prm.declare_entry("phi_f", "0.05", Double(0, 1),
+                      "Plasticity depth, 0 <= phi_f < 1: delta_max* = k2/(k2-k1) phi_f 2 R. 0: "
+                      "linear spring k2.");
+    prm.declare_entry("gamma", "0", Double(0),
+                      "Normal viscosity [kg/s], below critical damping 2 sqrt(k2 m_red) of the "
+                      "lightest contact; 0: not evaluated.");
     declare_slider(prm, "Sliding", "sliding (tangential)");
     declare_slider(prm, "Rolling", "rolling");
     declare_slider(prm, "Torsion", "torsion");

@@ -2,6 +2,7 @@
 add_library(fe2dem_dem
   contact_parameters.cc
   generate.cc
+  initial_scene.cc
   neighbour_list.cc
   observables.cc
   pair_kernels.cc
@@ -18,6 +19,7 @@ add_library(fe2dem_dem
   protocols/relaxation.cc
   protocols/sintering.cc
   protocols/stage.cc
+  protocols/stage_order.cc
   protocols/uniaxial.cc
   rve/contact_stiffness.cc
   rve/material_point.cc

@@ -97,14 +97,33 @@ namespace fe2dem::dem
     std::vector<double> draw_radii(const PackingSpec &spec, Random &rng)
     {
       const RadiusDistribution &r = spec.radii;
-      if (spec.count == 0 || !(r.mean > 0) || r.std < 0 || !(spec.density > 0))
-        throw std::invalid_argument(
-            "packing: count, mean radius and density must be > 0 and the radius std >= 0");
+      auto require = [](bool ok, const std::string &what)
+      {
+        if (!ok)
+          throw std::invalid_argument("packing: " + what);
+      };
+      require(spec.count > 0, "'Count' must be > 0");
+      require(r.mean > 0, "'Mean radius' must be > 0");
+      require(spec.density > 0, "'Density' must be > 0 (a particle needs a mass)");
+      require(r.std >= 0, "'Radius standard deviation' must be >= 0");
+      if (r.std > 0)
+      {
+        // radii are redrawn until they lie within mean +- truncation std: that range must exist
+        // and hold positive radii only
+        require(r.truncation > 0, "'Radius truncation' must be > 0 when 'Radius standard "
+                                  "deviation' > 0 (radii are drawn within mean +- truncation std)");
+        std::ostringstream s;
+        s << "the smallest radius allowed, mean - truncation std = "
+          << r.mean - r.truncation * r.std
+          << " m, must be > 0: lower 'Radius standard deviation' (relative to the mean) or "
+             "'Radius truncation' so that their product is below 1";
+        require(r.mean - r.truncation * r.std > 0, s.str());
+      }
       std::vector<double> radii(spec.count);
       for (double &a : radii)
         do
           a = r.mean + r.std * rng.normal();
-        while (r.std > 0 && (std::abs(a - r.mean) > r.truncation * r.std || a <= 0));
+        while (r.std > 0 && std::abs(a - r.mean) > r.truncation * r.std);
       std::sort(radii.begin(), radii.end(), std::greater<>());
       return radii;
     }

@@ -14,7 +14,7 @@ namespace fe2dem::dem
   void run(System &system, const RunPlan &plan)
   {
     const std::string dir = plan.output_dir + "/";
-    io::CurveWriter curve(dir + "curve.csv", system.walls(), plan.continued);
+    io::CurveWriter curve(dir + "curve.csv", system.walls(), plan.continued, system.step_count());
     io::PvdCollection pvd(dir + "particles.pvd");
     auto snapshot = [&]()
     {

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <sstream>
 #include <stdexcept>
+#include <utility>
 
 namespace fe2dem::dem
 {
@@ -24,22 +25,46 @@ namespace fe2dem::dem
         result = {tc, what};
     }
 
+    /// A mode of spring k and viscosity gamma whose inertia gives omega^2 = k * inv_inertia has
+    /// the damping ratio gamma omega / (2 k). At 1 and above it no longer oscillates: its contact
+    /// time and restitution are undefined, and explicit steps of order tc are unstable.
+    void check_damping(double k, double gamma, double inv_inertia, const std::string &mode,
+                       const std::string &what)
+    {
+      if (!(gamma > 0) || !(k > 0))
+        return;
+      const double ratio = gamma * std::sqrt(k * inv_inertia) / (2 * k);
+      if (ratio < 1)
+        return;
+      std::ostringstream s;
+      s << mode << " = " << gamma << " kg/s damps the contact of the " << what
+        << " over-critically (damping ratio " << ratio
+        << " >= 1): its contact time and restitution are undefined and the explicit time step is "
+           "unstable; use a viscosity below "
+        << gamma / ratio << " kg/s";
+      throw std::invalid_argument(s.str());
+    }
+
     void check_contact(ContactTime &result, const ContactParameters &p, const Body &i,
                        const Body &j, const std::string &what)
     {
       const double inv_m = i.inv_mass + j.inv_mass;
       const double inv_I = i.inv_inertia + j.inv_inertia;
       const double R = j.radius > 0 ? i.radius * j.radius / (i.radius + j.radius) : i.radius;
+      const double sliding_inertia =
+          inv_m + i.radius * i.radius * i.inv_inertia + j.radius * j.radius * j.inv_inertia;
+      check_damping(p.k2_max, p.gamma, inv_m, "the normal viscosity gamma", what);
       update(result, std::max(p.k2_max, p.kc) * inv_m, what + ", normal");
-      if (p.sliding.active())
-        update(result,
-               p.sliding.k * (inv_m + i.radius * i.radius * i.inv_inertia +
-                              j.radius * j.radius * j.inv_inertia),
-               what + ", sliding");
-      if (p.rolling.active())
-        update(result, p.rolling.k * R * R * inv_I, what + ", rolling");
-      if (p.torsion.active())
-        update(result, p.torsion.k * R * R * inv_I, what + ", torsion");
+      const std::pair<const SliderParameters *, double> modes[] = {
+          {&p.sliding, sliding_inertia}, {&p.rolling, R * R * inv_I}, {&p.torsion, R * R * inv_I}};
+      const char *names[] = {"sliding", "rolling", "torsion"};
+      for (int m = 0; m < 3; ++m)
+        if (const SliderParameters &s = *modes[m].first; s.active())
+        {
+          check_damping(s.k, s.gamma, modes[m].second,
+                        std::string("the ") + names[m] + " viscosity", what);
+          update(result, s.k * modes[m].second, what + ", " + names[m]);
+        }
     }
   } // namespace
 

@@ -18,7 +18,8 @@ namespace fe2dem::dem
   /// Shortest half-period over the smallest particle pair and the smallest particle against each
   /// wall, for every active mode: normal on the stiffest branch (max(k^_2, kc): the adhesive
   /// branch's negative stiffness grows perturbations at the same rate), sliding with the
-  /// rotational inertia, rolling and torsion. Damping is ignored (it only lengthens tc).
+  /// rotational inertia, rolling and torsion. Damping is ignored (it only lengthens tc), but a
+  /// mode damped over-critically (no contact time at all) throws std::invalid_argument.
   ContactTime shortest_contact_time(const Particles &particles, const ContactParameters &pairs,
                                     const std::vector<Wall> &walls);
 

@@ -62,6 +62,15 @@ namespace fe2dem::dem
   {
     if (particles_.size() == 0)
       throw std::invalid_argument("the scene has no particles");
+    for (std::size_t i = 0; i < particles_.size(); ++i)
+      if (!(particles_.radius[i] > 0 && particles_.mass[i] > 0 &&
+            std::isfinite(particles_.inv_mass[i]) && std::isfinite(particles_.inv_inertia[i])))
+      {
+        std::ostringstream s;
+        s << "particle " << i << " has radius " << particles_.radius[i] << " m and mass "
+          << particles_.mass[i] << " kg: every particle needs a radius > 0 and a density > 0";
+        throw std::invalid_argument(s.str());
+      }
     pair_contact_.check("particle contact");
     for (const Wall &w : walls_)
       w.contact.check(("wall " + w.name()).c_str());
@@ -390,6 +399,7 @@ namespace fe2dem::dem
     s.time = time_;
     s.step = step_;
     s.broken_contacts = broken_;
+    s.protocol_stage = protocol_stage_;
     return s;
   }
 
@@ -453,6 +463,7 @@ namespace fe2dem::dem
     time_ = saved.time;
     step_ = saved.step;
     broken_ = saved.broken_contacts;
+    protocol_stage_ = saved.protocol_stage;
     contacts_of_.assign(particles_.size(), 0);
     tally_.reset();
     tally_.moment = saved.contact_moment;

@@ -53,6 +53,9 @@ namespace fe2dem::dem
     double time = 0;
     std::uint64_t step = 0;
     std::uint64_t broken_contacts = 0; ///< contacts that opened since the start
+    /// The Protocol stage that last ran on this state ("none": none did; "unknown": a file from
+    /// before stages were recorded), so that a restart can check the order of its stages.
+    std::string protocol_stage = "none";
   };
 
   class System
@@ -96,6 +99,9 @@ namespace fe2dem::dem
     double time() const { return time_; }
     std::uint64_t step_count() const { return step_; }
     std::uint64_t broken_contacts() const { return broken_; }
+    /// The Protocol stage running or last run (SystemState::protocol_stage), set by the stage.
+    const std::string &protocol_stage() const { return protocol_stage_; }
+    void set_protocol_stage(const std::string &stage) { protocol_stage_ = stage; }
 
     /// Changes the particle-particle adhesion kc of all contacts, existing and new (healing);
     /// the history is kept. Effects stay those chosen at construction.
@@ -152,6 +158,7 @@ namespace fe2dem::dem
     double time_ = 0;
     std::uint64_t step_ = 0;
     std::uint64_t broken_ = 0;
+    std::string protocol_stage_ = "none";
     SystemState last_good_;
     std::vector<double> wall_force_before_; ///< wall forces at the step's start (energy ledger)
   };

@@ -223,6 +223,12 @@ namespace fe2dem::dem::io
       fail(path_, "cannot write attribute '" + name + "'");
   }
 
+  bool Hdf5File::has_attribute(const std::string &name) const
+  {
+    const auto [object, attribute] = attribute_location(name);
+    return H5Aexists_by_name(hid_t(id_), object.c_str(), attribute.c_str(), H5P_DEFAULT) > 0;
+  }
+
   std::string Hdf5File::read_string_attribute(const std::string &name) const
   {
     const hid_t a = open_attribute(hid_t(id_), name);

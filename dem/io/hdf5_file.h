@@ -41,6 +41,7 @@ namespace fe2dem::dem::io
     double read_attribute(const std::string &name) const;
     void write_attribute(const std::string &name, const std::string &value);
     std::string read_string_attribute(const std::string &name) const;
+    bool has_attribute(const std::string &name) const;
 
     /// The file's bytes as they would be on disk (flushes first).
     std::vector<char> image() const;

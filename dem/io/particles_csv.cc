@@ -101,21 +101,18 @@ namespace fe2dem::dem::io
 
   void write_particles_csv(const std::string &path, const Particles &P)
   {
-    write_atomically(path,
-                     [&](const std::string &tmp)
-                     {
-                       std::ofstream out(tmp);
-                       if (!out)
-                         throw std::runtime_error("cannot write '" + tmp + "'");
-                       out << "id,x,y,z,vx,vy,vz,wx,wy,wz,radius,material\n"
-                           << std::setprecision(17);
-                       for (std::size_t i = 0; i < P.size(); ++i)
-                       {
-                         out << i;
-                         for (const Vec3 *v : {&P.position[i], &P.velocity[i], &P.spin[i]})
-                           out << ',' << (*v)[0] << ',' << (*v)[1] << ',' << (*v)[2];
-                         out << ',' << P.radius[i] << ',' << int(P.material[i]) << '\n';
-                       }
-                     });
+    write_stream_atomically(path,
+                            [&](std::ostream &out)
+                            {
+                              out << "id,x,y,z,vx,vy,vz,wx,wy,wz,radius,material\n"
+                                  << std::setprecision(17);
+                              for (std::size_t i = 0; i < P.size(); ++i)
+                              {
+                                out << i;
+                                for (const Vec3 *v : {&P.position[i], &P.velocity[i], &P.spin[i]})
+                                  out << ',' << (*v)[0] << ',' << (*v)[1] << ',' << (*v)[2];
+                                out << ',' << P.radius[i] << ',' << int(P.material[i]) << '\n';
+                              }
+                            });
   }
 } // namespace fe2dem::dem::io

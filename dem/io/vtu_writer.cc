@@ -46,13 +46,10 @@ namespace fe2dem::dem::io
     std::iota(connectivity.begin(), connectivity.end(), 0);
     std::iota(offsets.begin(), offsets.end(), 1);
     const std::vector<std::uint8_t> types(n, 1); // VTK_VERTEX
-    write_atomically(
+    write_stream_atomically(
         path,
-        [&](const std::string &tmp)
+        [&](std::ostream &out)
         {
-          std::ofstream out(tmp, std::ios::binary);
-          if (!out)
-            throw std::runtime_error("cannot write '" + tmp + "'");
           // Each block is a UInt64 byte count and the bytes (VTK's file version 1.0 for UInt64
           // headers); `offset` counts from the '_'.
           std::vector<Array> blocks;
@@ -88,19 +85,17 @@ namespace fe2dem::dem::io
             out.write(a.data, std::streamsize(a.bytes));
           }
           out << "\n</AppendedData>\n</VTKFile>\n";
-        });
+        },
+        std::ios::binary);
   }
 
   void PvdCollection::add(double time, const std::string &file)
   {
     entries_.emplace_back(time, file);
-    write_atomically(
+    write_stream_atomically(
         path_,
-        [&](const std::string &tmp)
+        [&](std::ostream &out)
         {
-          std::ofstream out(tmp);
-          if (!out)
-            throw std::runtime_error("cannot write '" + tmp + "'");
           out << std::setprecision(12)
               << "<?xml version=\"1.0\"?>\n<VTKFile type=\"Collection\" version=\"0.1\">\n"
                  "<Collection>\n";

@@ -15,6 +15,7 @@ namespace fe2dem::dem::protocols
     if (!(c.ramp_time >= 0))
       throw std::invalid_argument("the relaxation ramp time must be >= 0");
     system.set_pair_adhesion(c.pair_kc);
+    system.set_protocol_stage("relax");
     const double scene_friction = system.pair_contact().sliding.mu;
     if (!std::isnan(c.sliding_friction))
       system.set_pair_sliding_friction(c.sliding_friction);

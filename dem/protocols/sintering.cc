@@ -12,6 +12,7 @@ namespace fe2dem::dem::protocols
     if (!(c.pressure > 0))
       throw std::invalid_argument("the sintering pressure must be > 0");
     system.set_pair_adhesion(c.pair_kc);
+    system.set_protocol_stage("sinter");
     servo_all_walls(system, c.pressure);
     return run_until_static(system, c.until, {"sinter", NAN, c.pair_kc}, c.output_interval,
                             recorder);

@@ -1,5 +1,7 @@
 #include "uniaxial.h"
 
+#include "stage_order.h"
+
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
@@ -56,10 +58,11 @@ namespace fe2dem::dem::protocols
       throw std::invalid_argument("the loading axis must be 0, 1 or 2 (x, y, z)");
     if (!(c.end_strain > 0) || !(c.period > 0) || !(c.lateral_stress > 0))
       throw std::invalid_argument(
-        "uniaxial loading needs End strain > 0, Period > 0 and Lateral stress > 0");
+          "uniaxial loading needs End strain > 0, Period > 0 and Lateral stress > 0");
     AxialWalls ax = axial_walls(system.walls(), c.axis);
     if (!ax.fixed || !ax.moving || system.walls().size() != 6)
       throw std::invalid_argument("uniaxial loading needs the six walls of the box");
+    system.set_protocol_stage(uniaxial_stage_label(c));
     const double sign = c.tension ? -1.0 : 1.0;
 
     if (!std::isnan(c.pair_kc))
@@ -78,7 +81,7 @@ namespace fe2dem::dem::protocols
     const double L0 = ax.moving->start_position - ax.fixed->position;
     for (Wall &w : system.walls())
       if (w.axis != c.axis)
-        w.programme = {WallControl::stress, 0, 0, 0, c.lateral_stress, w.programme.servo_damping,
+        w.programme = {WallControl::stress,  0, 0, 0, c.lateral_stress, w.programme.servo_damping,
                        w.programme.max_speed};
       else
         w.programme.control = WallControl::fixed;
@@ -92,7 +95,8 @@ namespace fe2dem::dem::protocols
     UniaxialOutcome out;
     HealingSchedule healing(c.healing);
     DamageMonitor damage(c.damage_window, c.initial_stiffness_window);
-    auto sorted = [](std::vector<double> v) {
+    auto sorted = [](std::vector<double> v)
+    {
       std::sort(v.begin(), v.end());
       return v;
     };
@@ -105,7 +109,8 @@ namespace fe2dem::dem::protocols
     saves.due(eps);
     double next_row = std::abs(eps);
     auto info = [&]() { return StageRow{"uniaxial", eps, system.pair_contact().kc}; };
-    auto record = [&](const Observables &o) {
+    auto record = [&](const Observables &o)
+    {
       const double s = o.stress(c.axis, c.axis);
       if (sign * s > sign * out.peak_stress)
       {
@@ -127,9 +132,8 @@ namespace fe2dem::dem::protocols
     }
     healing.update(system, {eps, system.time() - t0, &damage});
 
-    auto crosses = [](const StrainMarks &m, double reach) {
-      return m.next < m.at.size() && reach >= m.at[m.next] - 1e-12;
-    };
+    auto crosses = [](const StrainMarks &m, double reach)
+    { return m.next < m.at.size() && reach >= m.at[m.next] - 1e-12; };
     std::uint64_t n = 0;
     bool recorded_last = !c.resume;
     while (system.time() < t_end - 0.5 * dt && std::abs(eps) < c.end_strain &&
@@ -143,7 +147,7 @@ namespace fe2dem::dem::protocols
       ++n;
       eps = axial_strain(system, c.axis);
       const double axial_wall_stress =
-        0.5 * (wall_stress(system, *ax.moving) + wall_stress(system, *ax.fixed));
+          0.5 * (wall_stress(system, *ax.moving) + wall_stress(system, *ax.fixed));
       damage.update(sign * eps, sign * axial_wall_stress, system.broken_contacts(),
                     std::max<std::size_t>(1, system.last_tally().touching));
       const bool snap = snaps.due(eps), save = saves.due(eps);

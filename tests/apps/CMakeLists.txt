@@ -50,10 +50,71 @@ add_test(NAME cli.rve.error.runaway_particle_keeps_last_good_state
          COMMAND ${HERE}/diverged_keeps_last_good.sh ${FE2DEM} ${EX}/two_particle_collision.prm
                  ${HERE}/runaway.csv ${CMAKE_CURRENT_BINARY_DIR}/runaway)
 
+# Physically impossible scenes: refused before any step, naming the parameter or the particle,
+# and leaving no output folder behind.
+set(REFUSED ${CMAKE_CURRENT_BINARY_DIR}/refused)
+function(fe2dem_refused_scene name regex)
+  add_test(NAME ${name}
+           COMMAND ${CMAKE_COMMAND} -E env EXPECT_NO_OUTPUT=${REFUSED}/${name} ${ERR} "${regex}"
+                   ${FE2DEM} ${ARGN} --output ${REFUSED}/${name})
+endfunction()
+set(SHORT --set "Simulation/Number of steps=10")
+fe2dem_refused_scene(cli.rve.error.plasticity_depth_outside_the_law
+  "particle contact: the plasticity depth phi_f = 1 must satisfy 0 <= phi_f < 1"
+  rve ${EX}/random_packing.prm ${SHORT} --set "Contact/phi_f=1")
+fe2dem_refused_scene(cli.rve.error.wall_law_checked_too
+  "wall x-: the loading stiffness k1 must satisfy 0 < k1 <= k2"
+  rve ${EX}/random_packing.prm ${SHORT} --set "Wall contact/k1=1e7")
+fe2dem_refused_scene(cli.rve.error.over_critical_viscosity
+  "normal viscosity gamma = 1 kg/s damps the contact of the two smallest particles over-critically.*below"
+  rve ${EX}/random_packing.prm ${SHORT} --set "Contact/gamma=1")
+fe2dem_refused_scene(cli.rve.error.zero_density_of_a_particle_file
+  "Particles/Density: material 0 has density 0"
+  rve ${EX}/two_particle_collision.prm --set "Particles/Density=0")
+fe2dem_refused_scene(cli.rve.error.zero_density_of_a_second_material
+  "Particles/Density: material 1 has density 0"
+  rve ${EX}/random_packing.prm ${SHORT} --set "Particles/Density=2000, 0"
+  --set "Particles/Generate/Material fractions=1, 1")
+fe2dem_refused_scene(cli.rve.error.particle_overlaps_a_wall
+  "particle 0 overlaps wall z- by 4e-06 m \\(80 % of its radius\\).*Allow initial overlaps"
+  rve ${EX}/wall_impact.prm --set "Particles/File=${HERE}/wall_overlap.csv")
+fe2dem_refused_scene(cli.rve.error.particle_outside_its_box
+  "particle 0 .* lies outside the Box \\(z from 0 to 4e-05 m\\)"
+  rve ${EX}/wall_impact.prm --set "Particles/File=${HERE}/outside_box.csv")
+fe2dem_refused_scene(cli.rve.error.box_smaller_than_a_particle
+  "the Box is 4e-06 m wide in z, less than the diameter 1e-05 m of particle 0"
+  rve ${EX}/wall_impact.prm --set "Box/Upper corner=2e-5, 2e-5, 4e-6")
+fe2dem_refused_scene(cli.rve.error.radius_truncation_zero
+  "'Radius truncation' must be > 0"
+  rve ${EX}/random_packing.prm ${SHORT} --set "Particles/Generate/Radius truncation=0")
+fe2dem_refused_scene(cli.rve.error.radii_reaching_zero
+  "smallest radius allowed, mean - truncation std = -3e-06 m, must be > 0"
+  rve ${EX}/random_packing.prm ${SHORT} --set "Particles/Generate/Radius standard deviation=0.8")
+fe2dem_refused_scene(cli.rve.protocol.error.loading_before_sintering
+  "Protocol/Stages: uniaxial needs a sintered .*sample, but would start from a fresh packing"
+  rve ${PROJECT_SOURCE_DIR}/examples/paper/chain.prm --set "Protocol/Stages=uniaxial, sinter")
+fe2dem_refused_scene(cli.rve.protocol.error.relaxing_before_sintering
+  "Protocol/Stages: relax needs a sintered sample, but would start from a fresh packing"
+  rve ${PROJECT_SOURCE_DIR}/examples/paper/chain.prm --set "Protocol/Stages=relax")
+fe2dem_refused_scene(cli.rve.protocol.error.sintering_a_relaxed_sample
+  "Protocol/Stages: sinter needs a fresh packing, but would start from the state after stage 'relax'"
+  rve ${PROJECT_SOURCE_DIR}/examples/paper/chain.prm --set "Protocol/Stages=sinter, relax, sinter")
+fe2dem_refused_scene(cli.curves.error.path_without_its_section
+  "Paths/Names lists 'undescribed', but no .subsection Path undescribed. sets its Kind"
+  curves ${PROJECT_SOURCE_DIR}/examples/curves/paths.prm --set "Paths/Names=compression, undescribed")
+
 # The self-healing study's protocol through the CLI (examples/paper): chain, branch, bad input.
 set(PAPER ${PROJECT_SOURCE_DIR}/examples/paper)
 add_test(NAME cli.rve.protocol.prepare_load_heal
          COMMAND ${HERE}/protocol_runs.sh ${FE2DEM} ${PAPER} ${CMAKE_CURRENT_BINARY_DIR}/protocol)
+set_tests_properties(cli.rve.protocol.prepare_load_heal PROPERTIES FIXTURES_SETUP protocol_chain)
+add_test(NAME cli.rve.error.damaged_or_foreign_state_refused
+         COMMAND ${HERE}/damaged_or_foreign_state_refused.sh ${FE2DEM} ${PAPER}
+                 ${CMAKE_CURRENT_BINARY_DIR}/protocol
+                 ${CMAKE_CURRENT_BINARY_DIR}/curves/one/samples
+                 ${CMAKE_CURRENT_BINARY_DIR}/foreign_state)
+set_tests_properties(cli.rve.error.damaged_or_foreign_state_refused PROPERTIES
+  FIXTURES_REQUIRED "protocol_chain;curves_one")
 add_test(NAME cli.rve.protocol.error.resume_needs_uniaxial_only
          COMMAND ${ERR} "Resume = true continues a saved uniaxial stage: set Stages = uniaxial"
                  ${FE2DEM} rve ${PAPER}/prepare.prm --set "Protocol/Uniaxial/Resume=true")
@@ -126,6 +187,17 @@ add_test(NAME cli.macro.damaged_or_foreign_checkpoint_refused
                  ${PROJECT_SOURCE_DIR}/examples/macro/notched_bar.prm ${FE2_OUT}/damaged_checkpoint)
 add_test(NAME cli.fe2.killed_run_restarts_exactly
          COMMAND ${HERE}/fe2_kill_restart.sh ${FE2DEM} ${PROJECT_SOURCE_DIR} ${FE2_OUT}/kill)
+# SIGKILL at random moments of real runs of each command; each killed run resumes from what it
+# left to the uninterrupted run's results, byte for byte
+foreach(command rve curves macro)
+  set(kill_test cli.${command}.killed_at_random_moments)
+  if(command STREQUAL macro)
+    set(kill_test cli.fe2.killed_at_random_moments)
+  endif()
+  add_test(NAME ${kill_test}
+           COMMAND ${HERE}/kill_at_random_moments.sh ${command} ${FE2DEM} ${PROJECT_SOURCE_DIR}
+                   ${CMAKE_CURRENT_BINARY_DIR}/killed/${command})
+endforeach()
 # the main job of scripts/demo
 add_test(NAME cli.fe2.example.notched_quick
          COMMAND ${CMAKE_COMMAND} -E env FE2DEM=${FE2DEM} FE2_OUTPUT=${FE2_OUT}/examples

@@ -114,6 +114,50 @@ TEST(WallImpact, LinearRestitutionUsesParticleMass)
   EXPECT_NEAR(s.particles().velocity[0][2] / v, std::exp(-eta * tc), 2e-4);
 }
 
+// Each parameter of the law is refused outside the range where the law is defined: phi_f is a
+// share of the reduced diameter (0: no plasticity), k1 <= k2, no negative stiffness or viscosity.
+TEST(ContactParameters, EachParameterRefusedOutsideItsRange)
+{
+  const ContactParameters good = luding_law(1e3, 0.5, 100, 0.05);
+  EXPECT_NO_THROW(good.check("test"));
+  auto refused = [](ContactParameters p, const char *expected)
+  {
+    try
+    {
+      p.check("particle contact");
+    }
+    catch (const std::invalid_argument &e)
+    {
+      return std::string(e.what()).find(expected) != std::string::npos;
+    }
+    return false;
+  };
+  for (double phi_f : {1.0, 1.5, -0.1})
+  {
+    ContactParameters p = good;
+    p.phi_f = phi_f;
+    EXPECT_TRUE(refused(p, "plasticity depth phi_f")) << phi_f;
+  }
+  ContactParameters p = good;
+  p.phi_f = 0.999;
+  EXPECT_NO_THROW(p.check("test"));
+  p = good;
+  p.k1 = 2e3;
+  EXPECT_TRUE(refused(p, "0 < k1 <= k2"));
+  p = good;
+  p.k2_max = 0;
+  EXPECT_TRUE(refused(p, "k2 must be > 0"));
+  p = good;
+  p.gamma = -1;
+  EXPECT_TRUE(refused(p, "kc and gamma must be >= 0"));
+  p = good;
+  p.sliding = {1e3, 0, -0.1};
+  EXPECT_TRUE(refused(p, "sliding stiffness, viscosity and friction must be >= 0"));
+  p = good;
+  p.rolling = {0, 0.1, 0.5};
+  EXPECT_TRUE(refused(p, "rolling friction mu > 0 needs a spring stiffness > 0"));
+}
+
 TEST(ContactParameters, AdhesionNeedsThePlasticLawAndARefusedChangeLeavesTheWall)
 {
   // a linear spring (k1 = k2) has no delta_max to measure the adhesive branch from: kc > 0 there

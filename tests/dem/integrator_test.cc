@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <sstream>
 
 using namespace fe2dem::dem;
 using namespace fe2dem::dem::test;
@@ -76,6 +77,51 @@ TEST(TimeStep, ContactTimeCoversStiffestBranchAndModes)
   EXPECT_NEAR(shortest_contact_time(P, p, {}).tc, M_PI / std::sqrt(7 * 800 / m_small), 1e-15);
 }
 
+// Critical damping gamma_c = 2 sqrt(k m_eff): below it the contact time exists, at and above it
+// the scene is refused naming the viscosity and gamma_c (m_eff = m/2 for two equal spheres, m
+// on a wall, k/omega^2 = m/7 for sliding between two spheres).
+TEST(TimeStep, OverCriticalViscosityRefusedNamingTheLimit)
+{
+  const double k = 1e3, m = sphere_mass();
+  Particles P;
+  P.add(Vec3(0, 0, 0), kRadius, kDensity);
+  P.add(Vec3(0, 0, 3 * kRadius), kRadius, kDensity);
+  const double pair_critical = 2 * std::sqrt(k * m / 2), wall_critical = 2 * std::sqrt(k * m);
+  auto refusal = [&](const ContactParameters &pairs, const std::vector<Wall> &walls)
+  {
+    try
+    {
+      shortest_contact_time(P, pairs, walls);
+    }
+    catch (const std::invalid_argument &e)
+    {
+      return std::string(e.what());
+    }
+    return std::string();
+  };
+  EXPECT_EQ(refusal(linear_law(k, 0.99 * pair_critical), {}), "");
+  const std::string pair = refusal(linear_law(k, 1.01 * pair_critical), {});
+  EXPECT_NE(pair.find("normal viscosity gamma"), std::string::npos) << pair;
+  EXPECT_NE(pair.find("two smallest particles"), std::string::npos) << pair;
+  std::ostringstream limit;
+  limit << pair_critical;
+  EXPECT_NE(pair.find("below " + limit.str() + " kg/s"), std::string::npos) << pair;
+
+  // on a wall the particle's whole mass moves: a gamma above the pair's limit is fine there
+  const double between = 0.5 * (pair_critical + wall_critical);
+  const ContactParameters pairs = linear_law(k, 0.9 * pair_critical);
+  EXPECT_EQ(refusal(pairs, {floor_wall(linear_law(k, between))}), "");
+  EXPECT_NE(refusal(pairs, {floor_wall(linear_law(k, 1.01 * wall_critical))}).find("wall"),
+            std::string::npos);
+
+  ContactParameters sliding = linear_law(k);
+  const double sliding_critical = 2 * k / std::sqrt(7 * k / m);
+  sliding.sliding = {k, 0.99 * sliding_critical, 0.5};
+  EXPECT_EQ(refusal(sliding, {}), "");
+  sliding.sliding.gamma = 1.01 * sliding_critical;
+  EXPECT_NE(refusal(sliding, {}).find("sliding viscosity"), std::string::npos);
+}
+
 TEST(Divergence, RunawayParticleStopsWithDiagnosticAndKeepsLastGoodState)
 {
   const double k = 1e3;
@@ -121,8 +167,8 @@ TEST(HardCases, VeryStrongAdhesionIsResolvedAtTheAutomaticTimeStep)
   box.upper = Vec3::Constant(10 * kRadius);
   System s(std::move(P), box, {}, p, settings(0.02 * tc.tc, true));
   ASSERT_LT(run_until_separated(s, 1000000), 1000000u);
-  const double e_squared =
-    1 - (1 - k1 / k2) / (chi * chi) - kc * (k2 - k1) * (k2 - k1) / (k1 * k2 * (k2 + kc)) / (chi * chi);
+  const double e_squared = 1 - (1 - k1 / k2) / (chi * chi) -
+                           kc * (k2 - k1) * (k2 - k1) / (k1 * k2 * (k2 + kc)) / (chi * chi);
   const double e = (s.particles().velocity[1][0] - s.particles().velocity[0][0]) / v;
   EXPECT_NEAR(e, std::sqrt(e_squared), 1e-3);
   s.step(true);

@@ -9,7 +9,9 @@
 #include <cstdint>
 #include <cstdio>
 #include <cstring>
+#include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <map>
 #include <regex>
 #include <sstream>
@@ -59,6 +61,36 @@ TEST(ParticleCsv, WrittenTableIsReadBackExactly)
     EXPECT_EQ(Q.mass[i], P.mass[i]);
   }
   std::remove(path.c_str());
+}
+
+// A write that fails on the way (here: the temporary file is /dev/full, every write ENOSPC)
+// is refused before the rename: the old file stays whole and no temporary is left.
+TEST(AtomicWrite, FailedStreamLeavesTheOldFileAndNoTemporary)
+{
+  if (!std::filesystem::exists("/dev/full"))
+    GTEST_SKIP() << "no /dev/full on this system";
+  Particles P;
+  P.add(Vec3(1e-5, 2e-5, 3e-5), 5e-6, 2000);
+  const std::string path = testing::TempDir() + "/particles_full_disk.csv";
+  io::write_particles_csv(path, P);
+  std::ifstream in(path);
+  const std::string before((std::istreambuf_iterator<char>(in)), {});
+  std::filesystem::remove(path + ".tmp");
+  std::filesystem::create_symlink("/dev/full", path + ".tmp");
+  P.add(Vec3(3e-5, 2e-5, 3e-5), 5e-6, 2000);
+  try
+  {
+    io::write_particles_csv(path, P);
+    FAIL() << "a write to a full disk must throw";
+  }
+  catch (const std::runtime_error &e)
+  {
+    EXPECT_NE(std::string(e.what()).find("a full disk?"), std::string::npos) << e.what();
+  }
+  std::ifstream again(path);
+  EXPECT_EQ(std::string((std::istreambuf_iterator<char>(again)), {}), before);
+  EXPECT_FALSE(std::filesystem::exists(std::filesystem::symlink_status(path + ".tmp")));
+  std::filesystem::remove(path);
 }
 
 TEST(ParticleCsv, ColumnsAreFoundByNameAndVelocitiesAreOptional)
