@@ -1,10 +1,12 @@
 // The `fe2dem` command: dispatches to one subcommand per use of the framework.
 #include "subcommands.h"
 
+#include <deal.II/base/exceptions.h>
 #include <deal.II/base/mpi.h>
 
 #include <cstring>
 #include <iostream>
+#include <sstream>
 #include <string>
 
 namespace
@@ -47,6 +49,17 @@ int main(int argc, char **argv)
       try
       {
         return s.run(argc - 1, argv + 1);
+      }
+      catch (const dealii::ExceptionBase &e)
+      {
+        // deal.II's what() adds the source line and a stack trace: the user needs the cause
+        std::ostringstream info;
+        e.print_info(info);
+        std::string message = info.str();
+        message.erase(0, message.find_first_not_of(" \n"));
+        message.erase(message.find_last_not_of(" \n") + 1);
+        std::cerr << "fe2dem " << s.name << ": error: " << message << '\n';
+        return 1;
       }
       catch (const std::exception &e)
       {

@@ -25,7 +25,8 @@ namespace fe2dem::apps
         "       fe2dem macro [JOB.prm] --print-parameters\n"
         "Runs the quasi-static solid mechanics job JOB.prm (MPI-parallel under mpirun).\n"
         "--print-parameters lists every parameter with its default and documentation.\n"
-        "Exit status: 0 finished, 1 error, 3 stopped early (last converged state saved).\n";
+        "Exit status: 0 finished, 1 error, 2 bad command line, 3 stopped early (last converged\n"
+        "state saved).\n";
 
     /// Builds the job (a refused one writes nothing), records the parameters used, runs it.
     template <int dim>
@@ -63,12 +64,18 @@ namespace fe2dem::apps
       else if ((arg == "--set" || arg == "--output") && i + 1 < argc)
         (arg == "--set" ? assignments.emplace_back() : output) = argv[++i];
       else if (arg.rfind("--", 0) == 0 || !job.empty())
-        throw std::runtime_error("unexpected argument '" + arg + "'\n" + usage);
+      {
+        std::cerr << "fe2dem macro: unexpected argument '" << arg << "'\n" << usage;
+        return 2;
+      }
       else
         job = arg;
     }
     if (job.empty() && !print_parameters)
-      throw std::runtime_error(std::string("no job file given\n") + usage);
+    {
+      std::cerr << "fe2dem macro: no job file given\n" << usage;
+      return 2;
+    }
 
     if (!output.empty())
       assignments.push_back("Output/Directory=" + output);

@@ -10,6 +10,7 @@
 #include "checkpoint_manifest.h"
 #include "solid.h"
 
+#include <deal.II/base/mpi.h>
 #include <deal.II/distributed/solution_transfer.h>
 
 #include <filesystem>
@@ -72,13 +73,6 @@ namespace fe2dem::fem
       return job;
     }
 
-    void broadcast(std::string &text, MPI_Comm comm)
-    {
-      unsigned long long size = text.size();
-      MPI_Bcast(&size, 1, MPI_UNSIGNED_LONG_LONG, 0, comm);
-      text.resize(size);
-      MPI_Bcast(text.data(), int(size), MPI_CHAR, 0, comm);
-    }
   } // namespace
 
   template <int dim>
@@ -152,10 +146,10 @@ namespace fe2dem::fem
       {
         refusal = e.what();
       }
-    broadcast(refusal, comm);
+    refusal = Utilities::MPI::broadcast(comm, refusal, 0);
     if (!refusal.empty())
       throw std::runtime_error(refusal);
-    broadcast(directory, comm);
+    directory = Utilities::MPI::broadcast(comm, directory, 0);
     if (directory != requested)
       pcout << "no checkpoint '" << requested << "' (a run was killed while it replaced it): "
             << "restarting from the complete '" << directory << "'" << std::endl;

@@ -44,7 +44,7 @@ namespace fe2dem::fem
                    uInt(text.size()));
     }
 
-    std::string fix_for(const std::string &)
+    std::string restart_fix()
     {
       return "; restart from an intact checkpoint of this job (an earlier OUTPUT/checkpoint), or "
              "run without Output/Restart from";
@@ -80,7 +80,7 @@ namespace fe2dem::fem
       throw std::runtime_error(
           "Output/Restart from: '" + directory +
           "' is not a complete checkpoint (no manifest.txt, which a checkpoint writes last)" +
-          fix_for(directory));
+          restart_fix());
     // The manifest's last line is the CRC of the lines before it.
     std::vector<std::string> lines;
     for (std::string line; std::getline(in, line);)
@@ -94,11 +94,11 @@ namespace fe2dem::fem
       throw std::runtime_error("Output/Restart from: '" + directory +
                                "/manifest.txt' is damaged (its CRC-32 differs from the one "
                                "written)" +
-                               fix_for(directory));
+                               restart_fix());
     if (lines.front() != format_line)
       throw std::runtime_error("Output/Restart from: '" + directory +
                                "/manifest.txt' is not a checkpoint manifest of this version" +
-                               fix_for(directory));
+                               restart_fix());
     lines.pop_back();
     JobIdentity written;
     std::vector<FileRecord> files;
@@ -113,7 +113,7 @@ namespace fe2dem::fem
         const auto equals = line.find(" = ");
         if (equals == std::string::npos)
           throw std::runtime_error("Output/Restart from: '" + directory +
-                                   "/manifest.txt' is damaged" + fix_for(directory));
+                                   "/manifest.txt' is damaged" + restart_fix());
         written.emplace_back(line.substr(4, equals - 4), line.substr(equals + 3));
       }
       else if (kind == "file")
@@ -122,12 +122,12 @@ namespace fe2dem::fem
         fields >> f.name >> f.size >> std::hex >> f.crc;
         if (!fields)
           throw std::runtime_error("Output/Restart from: '" + directory +
-                                   "/manifest.txt' is damaged" + fix_for(directory));
+                                   "/manifest.txt' is damaged" + restart_fix());
         files.push_back(f);
       }
       else
         throw std::runtime_error("Output/Restart from: '" + directory +
-                                 "/manifest.txt' is damaged" + fix_for(directory));
+                                 "/manifest.txt' is damaged" + restart_fix());
     }
 
     for (const auto &[key, value] : job)
@@ -144,7 +144,7 @@ namespace fe2dem::fem
     }
     if (files.empty())
       throw std::runtime_error("Output/Restart from: '" + directory +
-                               "/manifest.txt' lists no files" + fix_for(directory));
+                               "/manifest.txt' lists no files" + restart_fix());
     for (const auto &f : files)
     {
       const fs::path path = fs::path(directory) / f.name;
@@ -152,15 +152,15 @@ namespace fe2dem::fem
       const auto size = fs::file_size(path, error);
       if (error)
         throw std::runtime_error("Output/Restart from: the checkpoint file '" + path.string() +
-                                 "' is missing" + fix_for(directory));
+                                 "' is missing" + restart_fix());
       if (size != f.size)
         throw std::runtime_error("Output/Restart from: the checkpoint file '" + path.string() +
                                  "' is damaged (" + std::to_string(size) + " bytes, " +
-                                 std::to_string(f.size) + " written)" + fix_for(directory));
+                                 std::to_string(f.size) + " written)" + restart_fix());
       if (crc_of(path) != f.crc)
         throw std::runtime_error("Output/Restart from: the checkpoint file '" + path.string() +
                                  "' is damaged (its CRC-32 differs from the one written)" +
-                                 fix_for(directory));
+                                 restart_fix());
     }
   }
 

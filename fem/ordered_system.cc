@@ -33,6 +33,8 @@ namespace fe2dem::fem
     }
   } // namespace
 
+  // Raw bytes of trivially copyable values: Utilities::MPI::gather/broadcast would pack the
+  // cell matrices of every Newton iterate through boost serialization.
   template <int dim>
   template <typename T>
   std::vector<std::vector<T>> OrderedSystem<dim>::gather(const std::vector<T> &local) const
@@ -308,8 +310,7 @@ namespace fe2dem::fem
   }
 
   template <int dim>
-  std::vector<double>
-  OrderedSystem<dim>::owned_values(const TrilinosWrappers::MPI::Vector &v) const
+  std::vector<double> OrderedSystem<dim>::owned_values(const TrilinosWrappers::MPI::Vector &v) const
   {
     std::vector<double> values;
     values.reserve(locally_owned.n_elements());
@@ -347,8 +348,7 @@ namespace fe2dem::fem
   }
 
   template <int dim>
-  double OrderedSystem<dim>::sum(const TrilinosWrappers::MPI::Vector &v,
-                                 const IndexSet &dofs) const
+  double OrderedSystem<dim>::sum(const TrilinosWrappers::MPI::Vector &v, const IndexSet &dofs) const
   {
     std::vector<Index> indices;
     std::vector<double> values;

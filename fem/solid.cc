@@ -30,7 +30,7 @@ namespace fe2dem::fem
 
   template <int dim>
   Solid<dim>::Solid(const Parameters &parameters, MPI_Comm comm, std::ostream &log)
-      : Solid(parameters, create_material(parameters, comm), comm, log)
+      : Solid(parameters, nullptr, comm, log)
   {
   }
 
@@ -69,6 +69,10 @@ namespace fe2dem::fem
                                "> built for Dimension = " + std::to_string(parameters.dimension));
     make_mesh();
     check_boundary_ids();
+    // only a job whose mesh and boundaries are right builds its material (an RVE material
+    // prepares samples, minutes of work a refused job should not cost)
+    if (!material)
+      material = create_material(parameters, comm);
     if (!prm.output.restart_from.empty())
       load_checkpoint(prm.output.restart_from);
     else
@@ -337,8 +341,8 @@ namespace fe2dem::fem
         else
         {
           cell->get_dof_indices(dofs);
-          constraints.distribute_local_to_global(cell_matrix, cell_residual, dofs,
-                                                 tangent_matrix, residual);
+          constraints.distribute_local_to_global(cell_matrix, cell_residual, dofs, tangent_matrix,
+                                                 residual);
           internal_force.add(dofs, cell_internal);
         }
       }
@@ -489,8 +493,7 @@ namespace fe2dem::fem
       // The correction is measured against the step's increment, or against the displacement
       // itself in steps that hardly move (a hold).
       if (residual_norm <= newton.residual_tolerance * force_scale &&
-          increment <=
-              newton.increment_tolerance * std::max(norm(step_increment), norm(solution)))
+          increment <= newton.increment_tolerance * std::max(norm(step_increment), norm(solution)))
       {
         report.converged = true;
         report.wall_seconds = timer.wall_time();

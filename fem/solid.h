@@ -3,8 +3,8 @@
 // step-44 style). One object runs one job: mesh, load programme, Newton-Raphson with line search
 // and adaptive load stepping, output and checkpoints. Constitutive behaviour comes only through
 // the Material / MaterialPoint interface (material_point.h).
-#include "material_point.h"
 #include "fresh_mapping.h"
+#include "material_point.h"
 #include "ordered_system.h"
 #include "output.h"
 #include "parameters.h"
@@ -66,7 +66,8 @@ namespace fe2dem::fem
     /// named in the parameters). Throws std::runtime_error on bad input.
     Solid(const Parameters &parameters, MPI_Comm comm, std::ostream &log);
     /// The same with a material built by the caller (e.g. the FE2 coupling's DEM RVE material);
-    /// the "Material" parameters are then ignored.
+    /// the "Material" parameters are then ignored. A null material is made from them once the
+    /// mesh and its boundary ids have been checked.
     Solid(const Parameters &parameters, std::unique_ptr<Material<dim>> material, MPI_Comm comm,
           std::ostream &log);
     ~Solid();
@@ -147,8 +148,8 @@ namespace fe2dem::fem
     dealii::AffineConstraints<double> homogeneous_constraints; // zero Dirichlet increments
     dealii::AffineConstraints<double> step_constraints;        // increments to the step's target
 
-    dealii::TrilinosWrappers::SparseMatrix tangent_matrix;       // CG and GMRES
-    std::unique_ptr<OrderedSystem<dim>> ordered_system;        // direct
+    dealii::TrilinosWrappers::SparseMatrix tangent_matrix;    // CG and GMRES
+    std::unique_ptr<OrderedSystem<dim>> ordered_system;       // direct
     dealii::TrilinosWrappers::MPI::Vector solution;           // current iterate (owned)
     dealii::TrilinosWrappers::MPI::Vector committed_solution; // last converged (owned)
     dealii::TrilinosWrappers::MPI::Vector ghosted_solution;   // current iterate (relevant)

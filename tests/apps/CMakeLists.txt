@@ -224,6 +224,15 @@ add_test(NAME cli.fe2.error.unstable_healing_adhesion
                  "Material/RVE/Healing/Adhesion = .*unstable" ${FE2DEM} macro ${FE2}/bar.prm
                  --output ${FE2_OUT}/refused --set "Material/RVE/Healing/Trigger=time"
                  --set "Material/RVE/Healing/Adhesion=1e13")
+# a job whose boundary names no boundary of its mesh is refused before its RVEs are prepared
+fe2dem_refused_scene(cli.fe2.error.unknown_boundary_refused_before_any_sample
+  "Boundary conditions: boundary id 9"
+  macro ${FE2}/bar.prm --set "Boundary conditions/Pressure=9: 1e7"
+  --set "Material/RVE/Sample/Cache folder=${REFUSED}/cli.fe2.error.unknown_boundary_refused_before_any_sample/samples")
+fe2dem_refused_scene(cli.macro.error.malformed_command_line "unexpected argument '--frobnicate'"
+  macro ${FE2}/bar.prm --frobnicate)
+set_tests_properties(cli.macro.error.malformed_command_line PROPERTIES
+  PASS_REGULAR_EXPRESSION "exit 2 with the expected message")
 set_tests_properties(cli.fe2.error.not_a_sample_file cli.fe2.error.zero_steps_per_increment
   cli.fe2.error.unknown_tangent cli.fe2.error.unstable_healing_adhesion PROPERTIES
   WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR} RESOURCE_LOCK fe2_samples)
