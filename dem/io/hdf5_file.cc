@@ -3,6 +3,7 @@
 #include <hdf5.h>
 
 #include <atomic>
+#include <cmath>
 #include <stdexcept>
 #include <utility>
 
@@ -221,6 +222,26 @@ namespace fe2dem::dem::io
     H5Tclose(type);
     if (ok < 0)
       fail(path_, "cannot write attribute '" + name + "'");
+  }
+
+  std::vector<double> Hdf5File::read_finite_doubles(const std::string &name) const
+  {
+    std::vector<double> v = read_doubles(name);
+    for (std::size_t k = 0; k < v.size(); ++k)
+      if (!std::isfinite(v[k]))
+        throw std::runtime_error("'" + path_ + "': dataset '" + name + "' holds " +
+                                 (std::isnan(v[k]) ? "NaN" : "an infinite value") + " at entry " +
+                                 std::to_string(k) + " (a damaged file?); it cannot be used");
+    return v;
+  }
+
+  double Hdf5File::read_finite_attribute(const std::string &name) const
+  {
+    const double v = read_attribute(name);
+    if (!std::isfinite(v))
+      throw std::runtime_error("'" + path_ + "': attribute '" + name +
+                               "' is not a finite number (a damaged file?); it cannot be used");
+    return v;
   }
 
   bool Hdf5File::has_attribute(const std::string &name) const

@@ -35,6 +35,10 @@ namespace fe2dem::dem::io
                std::size_t width = 1);
     std::vector<double> read_doubles(const std::string &name) const;
     std::vector<std::uint64_t> read_uints(const std::string &name) const;
+    /// read_doubles and read_attribute for the numbers a run continues from: a NaN or an
+    /// infinity (a damaged file) is refused naming the file, the object and the entry.
+    std::vector<double> read_finite_doubles(const std::string &name) const;
+    double read_finite_attribute(const std::string &name) const;
 
     /// Attributes of the root, or of a group or dataset: name = "object/attribute".
     void write_attribute(const std::string &name, double value);

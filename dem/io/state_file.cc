@@ -3,7 +3,6 @@
 #include "atomic_write.h"
 #include "hdf5_file.h"
 
-#include <cmath>
 #include <limits>
 #include <stdexcept>
 
@@ -15,29 +14,6 @@ namespace fe2dem::dem::io
     // 2: periodic cells, the last contact moment, local adhesion. Version 1 files (walled scenes,
     // one adhesion) are still read: what they lack has a value that continues them exactly.
     constexpr double kVersion = 2;
-
-    /// A dataset of doubles, refused when it holds NaN or an infinity: a damaged state would
-    /// otherwise run on and fail far from its cause (or write NaN results).
-    std::vector<double> finite_doubles(const Hdf5File &f, const std::string &name)
-    {
-      std::vector<double> v = f.read_doubles(name);
-      for (std::size_t k = 0; k < v.size(); ++k)
-        if (!std::isfinite(v[k]))
-          throw std::runtime_error("state file '" + f.path() + "': dataset '" + name + "' holds " +
-                                   (std::isnan(v[k]) ? "NaN" : "an infinite value") + " at entry " +
-                                   std::to_string(k) +
-                                   " (a damaged file?); it cannot be continued");
-      return v;
-    }
-
-    double finite_attribute(const Hdf5File &f, const std::string &name)
-    {
-      const double v = f.read_attribute(name);
-      if (!std::isfinite(v))
-        throw std::runtime_error("state file '" + f.path() + "': attribute '" + name +
-                                 "' is not a finite number (a damaged file?)");
-      return v;
-    }
 
     std::vector<double> flatten(const std::vector<Vec3> &v)
     {
@@ -155,27 +131,27 @@ namespace fe2dem::dem::io
         throw std::runtime_error("state file '" + f.path() + "': '" + g +
                                  "/touching' does not match its contact list (corrupt file?)");
       h.touching.assign(touching.begin(), touching.end());
-      h.delta_max = checked(finite_doubles(f, g + "/delta_max"), h.effects.plastic ? n : 0,
+      h.delta_max = checked(f.read_finite_doubles(g + "/delta_max"), h.effects.plastic ? n : 0,
                             g + "/delta_max", f.path());
-      h.xi_t = unflatten(finite_doubles(f, g + "/xi_t"), h.effects.sliding ? n : 0, g + "/xi_t",
+      h.xi_t = unflatten(f.read_finite_doubles(g + "/xi_t"), h.effects.sliding ? n : 0, g + "/xi_t",
                          f.path());
-      h.xi_r = unflatten(finite_doubles(f, g + "/xi_r"), h.effects.rolling ? n : 0, g + "/xi_r",
+      h.xi_r = unflatten(f.read_finite_doubles(g + "/xi_r"), h.effects.rolling ? n : 0, g + "/xi_r",
                          f.path());
-      h.xi_o =
-          checked(finite_doubles(f, g + "/xi_o"), h.effects.torsion ? n : 0, g + "/xi_o", f.path());
+      h.xi_o = checked(f.read_finite_doubles(g + "/xi_o"), h.effects.torsion ? n : 0, g + "/xi_o",
+                       f.path());
       if (version == 1)
       {
         h.new_kc = std::numeric_limits<double>::quiet_NaN(); // unknown: the scene's (restore)
         return h;
       }
       const std::size_t n_local = h.effects.local_adhesion ? n : 0;
-      h.kc = checked(finite_doubles(f, g + "/kc"), n_local, g + "/kc", f.path());
+      h.kc = checked(f.read_finite_doubles(g + "/kc"), n_local, g + "/kc", f.path());
       const auto broken = f.read_uints(g + "/broken");
       if (broken.size() != n_local)
         throw std::runtime_error("state file '" + f.path() + "': '" + g +
                                  "/broken' does not match its contact list (corrupt file?)");
       h.broken.assign(broken.begin(), broken.end());
-      h.new_kc = checked(finite_doubles(f, g + "/new_kc"), 1, g + "/new_kc", f.path())[0];
+      h.new_kc = checked(f.read_finite_doubles(g + "/new_kc"), 1, g + "/new_kc", f.path())[0];
       return h;
     }
 
@@ -290,25 +266,27 @@ namespace fe2dem::dem::io
     const std::string &path = f.path();
     if (!f.exists("particles") || f.read_string_attribute("format") != kFormat)
       throw std::runtime_error("'" + path + "' is not a fe2dem DEM state file");
-    const double version = finite_attribute(f, "version");
+    const double version = f.read_finite_attribute("version");
     if (version != kVersion && version != 1)
       throw std::runtime_error("state file '" + path + "' has an unsupported format version");
     SystemState s;
-    s.time = finite_attribute(f, "time");
-    s.step = std::uint64_t(finite_attribute(f, "step"));
-    s.broken_contacts = std::uint64_t(finite_attribute(f, "broken_contacts"));
+    s.time = f.read_finite_attribute("time");
+    s.step = std::uint64_t(f.read_finite_attribute("step"));
+    s.broken_contacts = std::uint64_t(f.read_finite_attribute("broken_contacts"));
     s.protocol_stage =
         f.has_attribute("protocol_stage") ? f.read_string_attribute("protocol_stage") : "unknown";
     for (int k = 0; k < 11; ++k)
-      *ledger_fields(s.ledger, k) = finite_attribute(f, std::string("ledger_") + kLedgerNames[k]);
+      *ledger_fields(s.ledger, k) =
+          f.read_finite_attribute(std::string("ledger_") + kLedgerNames[k]);
 
     Particles &P = s.particles;
-    P.radius = finite_doubles(f, "particles/radius");
+    P.radius = f.read_finite_doubles("particles/radius");
     const std::size_t n = P.radius.size();
-    P.mass = checked(finite_doubles(f, "particles/mass"), n, "particles/mass", path);
-    P.inv_mass = checked(finite_doubles(f, "particles/inv_mass"), n, "particles/inv_mass", path);
+    P.mass = checked(f.read_finite_doubles("particles/mass"), n, "particles/mass", path);
+    P.inv_mass =
+        checked(f.read_finite_doubles("particles/inv_mass"), n, "particles/inv_mass", path);
     P.inv_inertia =
-        checked(finite_doubles(f, "particles/inv_inertia"), n, "particles/inv_inertia", path);
+        checked(f.read_finite_doubles("particles/inv_inertia"), n, "particles/inv_inertia", path);
     // early format-1 files had one material
     const auto material = version == 1 && !f.exists("particles/material")
                               ? std::vector<std::uint64_t>(n, 0)
@@ -322,35 +300,38 @@ namespace fe2dem::dem::io
       if (!(P.radius[i] > 0 && P.mass[i] > 0))
         throw std::runtime_error("state file '" + path + "': particle " + std::to_string(i) +
                                  " has a radius or mass <= 0 (a damaged file?)");
-    P.position = unflatten(finite_doubles(f, "particles/position"), n, "particles/position", path);
-    P.velocity = unflatten(finite_doubles(f, "particles/velocity"), n, "particles/velocity", path);
-    P.spin = unflatten(finite_doubles(f, "particles/spin"), n, "particles/spin", path);
-    P.force = unflatten(finite_doubles(f, "particles/force"), n, "particles/force", path);
-    P.torque = unflatten(finite_doubles(f, "particles/torque"), n, "particles/torque", path);
+    P.position =
+        unflatten(f.read_finite_doubles("particles/position"), n, "particles/position", path);
+    P.velocity =
+        unflatten(f.read_finite_doubles("particles/velocity"), n, "particles/velocity", path);
+    P.spin = unflatten(f.read_finite_doubles("particles/spin"), n, "particles/spin", path);
+    P.force = unflatten(f.read_finite_doubles("particles/force"), n, "particles/force", path);
+    P.torque = unflatten(f.read_finite_doubles("particles/torque"), n, "particles/torque", path);
 
-    s.wall_position = finite_doubles(f, "walls/position");
+    s.wall_position = f.read_finite_doubles("walls/position");
     const std::size_t n_walls = s.wall_position.size();
-    s.wall_start_position =
-        checked(finite_doubles(f, "walls/start_position"), n_walls, "walls/start_position", path);
+    s.wall_start_position = checked(f.read_finite_doubles("walls/start_position"), n_walls,
+                                    "walls/start_position", path);
     s.wall_start_time =
-        checked(finite_doubles(f, "walls/start_time"), n_walls, "walls/start_time", path);
-    s.wall_velocity = checked(finite_doubles(f, "walls/velocity"), n_walls, "walls/velocity", path);
+        checked(f.read_finite_doubles("walls/start_time"), n_walls, "walls/start_time", path);
+    s.wall_velocity =
+        checked(f.read_finite_doubles("walls/velocity"), n_walls, "walls/velocity", path);
     s.wall_normal_force =
-        checked(finite_doubles(f, "walls/normal_force"), n_walls, "walls/normal_force", path);
+        checked(f.read_finite_doubles("walls/normal_force"), n_walls, "walls/normal_force", path);
 
     s.periodic = f.exists("cell");
     if (s.periodic)
     {
-      s.cell = mat3(finite_doubles(f, "cell/edges"), "cell/edges", path);
+      s.cell = mat3(f.read_finite_doubles("cell/edges"), "cell/edges", path);
       s.velocity_gradient =
-          mat3(finite_doubles(f, "cell/velocity_gradient"), "cell/velocity_gradient", path);
+          mat3(f.read_finite_doubles("cell/velocity_gradient"), "cell/velocity_gradient", path);
     }
     if (version > 1)
-      s.contact_moment = mat3(finite_doubles(f, "contact_moment"), "contact_moment", path);
+      s.contact_moment = mat3(f.read_finite_doubles("contact_moment"), "contact_moment", path);
 
     NeighbourList &nl = s.neighbours;
     const double skin =
-        checked(finite_doubles(f, "neighbours/skin"), 1, "neighbours/skin", path)[0];
+        checked(f.read_finite_doubles("neighbours/skin"), 1, "neighbours/skin", path)[0];
     const auto pair_i = f.read_uints("neighbours/pair_i");
     ContactHistory pair_history =
         read_history(f, "neighbours/pair_history", pair_i.size(), version);
@@ -365,10 +346,11 @@ namespace fe2dem::dem::io
     }
     nl.init(skin, pair_history.effects, wall_effects);
     nl.builds = f.read_uints("neighbours/builds").at(0);
-    nl.reference_position = unflatten(finite_doubles(f, "neighbours/reference_position"), n,
+    nl.reference_position = unflatten(f.read_finite_doubles("neighbours/reference_position"), n,
                                       "reference_position", path);
-    nl.reference_wall_position = checked(finite_doubles(f, "neighbours/reference_wall_position"),
-                                         n_walls, "reference_wall_position", path);
+    nl.reference_wall_position =
+        checked(f.read_finite_doubles("neighbours/reference_wall_position"), n_walls,
+                "reference_wall_position", path);
     nl.pairs.i = narrow(pair_i);
     nl.pairs.j = narrow(f.read_uints("neighbours/pair_j"));
     if (nl.pairs.j.size() != nl.pairs.i.size())
@@ -379,8 +361,8 @@ namespace fe2dem::dem::io
                                  std::to_string(n) + " (corrupt file?)");
     if (s.periodic)
     {
-      nl.reference_cell =
-          mat3(finite_doubles(f, "neighbours/reference_cell"), "neighbours/reference_cell", path);
+      nl.reference_cell = mat3(f.read_finite_doubles("neighbours/reference_cell"),
+                               "neighbours/reference_cell", path);
       nl.pairs.image = images(f.read_uints("neighbours/pair_image"), nl.pairs.size(), path);
     }
     nl.pairs.history = std::move(pair_history);

@@ -316,18 +316,18 @@ namespace fe2dem::dem::rve
                                "' has an unsupported format version");
     RveScene scene;
     visit_scene(scene, [&](const std::string &name, double &value)
-                { value = f.read_attribute("rve_" + name); });
+                { value = f.read_finite_attribute("rve_" + name); });
     scene.settings.track_energy = f.read_attribute("rve_track_energy") != 0;
     Reference r;
-    const std::vector<double> cell = f.read_doubles("rve_reference_cell");
+    const std::vector<double> cell = f.read_finite_doubles("rve_reference_cell");
     if (cell.size() != 9)
       throw std::runtime_error("material point '" + f.path() +
                                "': bad 'rve_reference_cell' (corrupt file?)");
     std::copy(cell.begin(), cell.end(), r.cell.data());
-    r.contacts = f.read_attribute("rve_reference_contacts");
-    r.broken_contacts = f.read_attribute("rve_reference_broken_contacts");
-    r.stiffness = f.read_attribute("rve_reference_stiffness");
-    return MaterialPoint(scene, io::read_state(f), f.read_attribute("rve_committed_kc"), r);
+    r.contacts = f.read_finite_attribute("rve_reference_contacts");
+    r.broken_contacts = f.read_finite_attribute("rve_reference_broken_contacts");
+    r.stiffness = f.read_finite_attribute("rve_reference_stiffness");
+    return MaterialPoint(scene, io::read_state(f), f.read_finite_attribute("rve_committed_kc"), r);
   }
 
   void MaterialPoint::save(const std::string &path) const

@@ -29,6 +29,7 @@ refused() {
   fi
 }
 # damaged IN DATASET INDEX VALUE: prints the path of a copy of IN with one value replaced
+# (DATASET @name: the root attribute name)
 damaged() {
   local copy=$work/damaged_$((++n)).h5
   /usr/bin/python3 - "$1" "$copy" "$2" "$3" "$4" <<'PY'
@@ -36,9 +37,12 @@ import shutil, sys, h5py
 src, dst, name, index, value = sys.argv[1:]
 shutil.copy(src, dst)
 with h5py.File(dst, "r+") as f:
-    a = f[name][...]
-    a.flat[int(index)] = float(value)
-    f[name][...] = a
+    if name.startswith("@"):
+        f.attrs[name[1:]] = float(value)
+    else:
+        a = f[name][...]
+        a.flat[int(index)] = float(value)
+        f[name][...] = a
 PY
   echo "$copy"
 }
@@ -48,7 +52,7 @@ plain_state=$work/plain/state_final.h5
 
 echo "--- damaged data, on each restart path"
 f=$(damaged "$relaxed" particles/position 7 nan)
-refused "state file '$f': dataset 'particles/position' holds NaN at entry 7" "$f" \
+refused "'$f': dataset 'particles/position' holds NaN at entry 7" "$f" \
   "${uniaxial[@]}" --set "Simulation/Restart file=$f"
 f=$(damaged "$relaxed" walls/position 2 inf)
 refused "dataset 'walls/position' holds an infinite value at entry 2" "$f" \
@@ -65,6 +69,12 @@ refused "'$f': particle 3 has a radius or mass <= 0" "$f" \
 f=$(damaged "$sample" particles/velocity 5 nan)
 refused "dataset 'particles/velocity' holds NaN" "$f" \
   curves "$ex/../curves/paths.prm" --set "Sample/Source=file" --set "Sample/Files=$f"
+f=$(damaged "$sample" @rve_committed_kc 0 nan)
+refused "'$f': attribute 'rve_committed_kc' is not a finite number" "$f" \
+  curves "$ex/../curves/paths.prm" --set "Sample/Source=file" --set "Sample/Files=$f"
+f=$(damaged "$relaxed" @time 0 inf)
+refused "'$f': attribute 'time' is not a finite number" "$f" \
+  "${uniaxial[@]}" --set "Simulation/Restart file=$f"
 
 echo "--- another scene's or another stage's state"
 refused "'$sample' cannot continue this scene: it holds a periodic sample" "$sample" \
