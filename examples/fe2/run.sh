@@ -1,6 +1,8 @@
 #!/usr/bin/env bash
 # The FE^2 examples (docs/fe2.md): each writes output/fe2/<name>[_quick]/ and a PNG there.
-# Usage: examples/fe2/run.sh [--quick] [--ranks N] [bar|biaxial|notched|all] (default: all)
+# Usage: examples/fe2/run.sh [--quick] [--ranks N] [bar|biaxial|notched|all] [-- MACRO ARGS...]
+#   (default: all; MACRO ARGS are added to every fe2dem macro call, e.g.
+#    -- --set "Output/Restart from=output/fe2/biaxial/checkpoint" to continue a run)
 #   bar      one 3D element in uniaxial stress against fe2dem curves on the same sample
 #   biaxial  plane-strain biaxial compression of a 2:1 block (FEMxDEM's biaxialSmooth size)
 #   notched  notched bar in tension: no healing, healing of every point, healing by damage level
@@ -9,13 +11,15 @@
 # (the samples are cached in DIR/samples). Run from anywhere.
 set -euo pipefail
 cd "$(dirname "$0")/../.."
-quick=false ranks=1 which=all
+quick=false ranks=1 which=all extra=()
 while [ $# -gt 0 ]; do
   case "$1" in
+    --) shift; extra=("$@"); break ;;
     --quick) quick=true ;;
     --ranks) ranks=$2; shift ;;
     bar|biaxial|notched|all) which=$1 ;;
-    *) echo "usage: $0 [--quick] [--ranks N] [bar|biaxial|notched|all]" >&2; exit 2 ;;
+    *) echo "usage: $0 [--quick] [--ranks N] [bar|biaxial|notched|all] [-- MACRO ARGS...]" >&2
+       exit 2 ;;
   esac
   shift
 done
@@ -34,7 +38,7 @@ python=/usr/bin/python3
 # A run that stops early (exit 3: softening the solver cannot follow) keeps its results.
 macro() {
   local status=0
-  "${run[@]}" macro "$@" "${cache[@]}" || status=$?
+  "${run[@]}" macro "$@" "${cache[@]}" ${extra[@]+"${extra[@]}"} || status=$?
   if [ "$status" != 0 ] && [ "$status" != 3 ]; then exit "$status"; fi
 }
 
