@@ -303,7 +303,7 @@ namespace fe2dem::dem
     }
     time_ += dt;
     ++step_;
-    if (step_ % good_state_interval == 0)
+    if (good_state_interval_ > 0 && step_ % good_state_interval_ == 0)
       last_good_ = state();
   }
 
@@ -347,6 +347,12 @@ namespace fe2dem::dem
     s << "the simulation diverged at step " << step_ + 1 << " (t = " << time_ << " s): particle "
       << worst << " has speed " << P.velocity[worst].norm() << " m/s and spin "
       << P.spin[worst].norm() << " rad/s (position " << P.position[worst].transpose() << ")";
+    if (good_state_interval_ == 0)
+    {
+      s << ". Usual causes: a time step too large for the stiffest contact (tc = "
+        << contact_time_.tc << " s) or a deformation faster than the particles can follow";
+      throw SimulationDiverged(s.str()); // the owner restores its own last good state
+    }
     // Its deepest listed contact points at the cause.
     double deepest = 0;
     std::uint32_t partner = 0;
@@ -376,6 +382,13 @@ namespace fe2dem::dem
       << " s), initial overlaps, or walls driven faster than the particles can follow";
     restore(last_good_);
     throw SimulationDiverged(s.str());
+  }
+
+  void System::set_good_state_interval(std::uint64_t steps)
+  {
+    good_state_interval_ = steps;
+    if (steps == 0)
+      last_good_ = SystemState();
   }
 
   SystemState System::state() const
@@ -467,5 +480,8 @@ namespace fe2dem::dem
     contacts_of_.assign(particles_.size(), 0);
     tally_.reset();
     tally_.moment = saved.contact_moment;
+    // a divergence falls back to this state, not to one from before the restore
+    if (good_state_interval_ > 0)
+      last_good_ = state();
   }
 } // namespace fe2dem::dem

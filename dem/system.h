@@ -127,8 +127,10 @@ namespace fe2dem::dem
     /// not added.
     void restore(const SystemState &saved, bool adapt_effects = false);
 
-    /// Steps between internal snapshots that a diverging run falls back to.
-    std::uint64_t good_state_interval = 1000;
+    /// Steps between the internal snapshots a diverging run falls back to (1000 at the start);
+    /// 0 keeps none, for an owner that keeps its own last good state (an FE2 material point:
+    /// one copy of the state fewer per RVE). A divergence then leaves the state to its owner.
+    void set_good_state_interval(std::uint64_t steps);
 
   private:
     void compute_forces(double dt, bool measure);
@@ -159,6 +161,7 @@ namespace fe2dem::dem
     std::uint64_t step_ = 0;
     std::uint64_t broken_ = 0;
     std::string protocol_stage_ = "none";
+    std::uint64_t good_state_interval_ = 1000;
     SystemState last_good_;
     std::vector<double> wall_force_before_; ///< wall forces at the step's start (energy ledger)
   };

@@ -41,6 +41,7 @@ namespace fe2dem::dem::rve
       PeriodicCell cell;
       cell.H = state.cell;
       System system(state.particles, cell, scene.pair_contact, scene.settings);
+      system.set_good_state_interval(0); // the point keeps its committed state: one copy less
       system.restore(state);
       return system;
     }

@@ -134,7 +134,9 @@ namespace
           {
             dG(i, j) = steps[k].increment[i][j];
             if (i != 0 || j != 0)
+            {
               EXPECT_LT(std::abs(dG(i, j)), 1e-18);
+            }
           }
         const dem::Mat3 sigma = standalone.apply(dG, rve->get_parameters().load);
         standalone.commit();
@@ -142,7 +144,9 @@ namespace
           for (unsigned int j = 0; j < dim; ++j)
             EXPECT_EQ(steps[k].stress[i][j], sigma(i, j)) << "point " << q << " step " << k;
         if (k + 1 == steps.size() && dim == 2)
+        {
           EXPECT_EQ(record.points[q]->internal_variables()[8], sigma(2, 2)) << "stress_zz";
+        }
       }
       EXPECT_GT(steps.back().stress[0][0], 0) << "pulled: tension positive";
     }
