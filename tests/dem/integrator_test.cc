@@ -127,7 +127,7 @@ TEST(Divergence, RunawayParticleStopsWithDiagnosticAndKeepsLastGoodState)
   const double k = 1e3;
   const double tc = M_PI / std::sqrt(k / (0.5 * sphere_mass()));
   System s = head_on_pair(linear_law(k), 0.01, tc / 50);
-  s.good_state_interval = 10;
+  s.set_good_state_interval(10);
   for (int i = 0; i < 25; ++i)
     s.step(false);
   const Vec3 good_position = s.state().particles.position[0];
@@ -146,6 +146,34 @@ TEST(Divergence, RunawayParticleStopsWithDiagnosticAndKeepsLastGoodState)
   EXPECT_EQ(s.step_count(), good_step);
   EXPECT_TRUE(s.particles().position[0].allFinite());
   EXPECT_NE(s.particles().position[0], good_position); // reset to step 20, not 25
+}
+
+// A system restored from a saved state falls back to that state, not to the scene it was built
+// with; with no snapshots kept (a material point's system) the state is left to its owner.
+TEST(Divergence, RestoredSystemFallsBackToTheRestoredStateAndNoSnapshotLeavesItToTheOwner)
+{
+  const double k = 1e3;
+  const double tc = M_PI / std::sqrt(k / (0.5 * sphere_mass()));
+  System run = head_on_pair(linear_law(k), 0.01, tc / 50);
+  for (int i = 0; i < 30; ++i)
+    run.step(false);
+  const SystemState saved = run.state();
+
+  System s = head_on_pair(linear_law(k), 0.01, tc / 50);
+  s.restore(saved);
+  s.step(false);
+  s.particles().velocity[0] = Vec3(std::nan(""), 0, 0);
+  EXPECT_THROW(s.step(false), SimulationDiverged);
+  EXPECT_EQ(s.step_count(), 30u) << "back to the restored state, not to the scene's step 0";
+  EXPECT_EQ(s.particles().position[0], saved.particles.position[0]);
+
+  System owned = head_on_pair(linear_law(k), 0.01, tc / 50);
+  owned.set_good_state_interval(0);
+  owned.restore(saved);
+  owned.step(false);
+  owned.particles().velocity[0] = Vec3(std::nan(""), 0, 0);
+  EXPECT_THROW(owned.step(false), SimulationDiverged);
+  EXPECT_EQ(owned.step_count(), 31u) << "no snapshot: the state stays for its owner to restore";
 }
 
 TEST(HardCases, VeryStrongAdhesionIsResolvedAtTheAutomaticTimeStep)
