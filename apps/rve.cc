@@ -128,8 +128,7 @@ namespace fe2dem::apps
       if (saved->periodic || saved->wall_position.size() != scene.walls.size())
         throw std::invalid_argument(
             "Simulation/Restart file '" + scene.restart_file +
-            "' cannot continue this scene: it "
-            "holds " +
+            "' cannot continue this scene: it holds " +
             (saved->periodic ? std::string("a periodic sample (a material point)")
                              : std::to_string(saved->wall_position.size()) + " walls") +
             ", the scene has " + std::to_string(scene.walls.size()) + " walls");
