@@ -2,6 +2,7 @@
 // loading, healing and the damage indicators, on a 216-sphere sample of the paper's material.
 #include "dem/io/state_file.h"
 #include "dem/observables.h"
+#include "dem/protocols/stage_order.h"
 #include "study_scene.h"
 
 #include <gtest/gtest.h>
@@ -100,6 +101,50 @@ TEST(Sintering, ReachesThePressureStaticWithLoveWeberEqualToWallStress)
   EXPECT_LT(o.solid_fraction, 0.70);
   EXPECT_GT(o.coordination, 5.5);
   EXPECT_LT(o.coordination, 7.5);
+}
+
+// Each stage labels the state it leaves, and a stage runs only on a state that can feed it:
+// a fresh packing is sintered, a sintered one relaxed or loaded, a loading resumed only from a
+// state of the same loading (axis and direction); a file from before labels is not checked.
+TEST(StageOrder, StagesLabelTheirStatesAndRunOnlyOnStatesThatCanFeedThem)
+{
+  const PreparedSample &p = prepared_sample(true);
+  EXPECT_EQ(p.sintered.protocol_stage, "sinter");
+  EXPECT_EQ(p.relaxed.protocol_stage, "relax");
+
+  protocols::UniaxialConfig compression;
+  compression.axis = 2;
+  protocols::UniaxialConfig resumed = compression;
+  resumed.resume = true;
+  protocols::UniaxialConfig tension = resumed;
+  tension.tension = true;
+  EXPECT_EQ(protocols::uniaxial_stage_label(compression), "uniaxial z compression");
+  auto accepted = [](const std::vector<std::string> &stages, const std::string &start,
+                     const protocols::UniaxialConfig &u)
+  {
+    try
+    {
+      protocols::check_stage_order(stages, start, u, "state.h5");
+    }
+    catch (const std::invalid_argument &)
+    {
+      return false;
+    }
+    return true;
+  };
+  EXPECT_TRUE(accepted({"sinter", "relax", "uniaxial"}, "none", compression));
+  EXPECT_TRUE(accepted({"sinter"}, "sinter", compression)); // an unfinished sintering goes on
+  EXPECT_TRUE(accepted({"uniaxial"}, "relax", compression));
+  EXPECT_TRUE(accepted({"relax", "uniaxial"}, "sinter", compression));
+  EXPECT_TRUE(accepted({"uniaxial"}, "uniaxial z compression", resumed));
+  EXPECT_TRUE(accepted({"uniaxial"}, "unknown", compression));
+  EXPECT_FALSE(accepted({"uniaxial"}, "none", compression));
+  EXPECT_FALSE(accepted({"relax"}, "none", compression));
+  EXPECT_FALSE(accepted({"sinter", "uniaxial", "sinter"}, "none", compression));
+  EXPECT_FALSE(accepted({"uniaxial"}, "uniaxial z compression", compression));
+  EXPECT_FALSE(accepted({"uniaxial"}, "relax", resumed));
+  EXPECT_FALSE(accepted({"uniaxial"}, "uniaxial z compression", tension));
+  EXPECT_FALSE(accepted({"relax", "relax", "sinter"}, "unknown", compression));
 }
 
 TEST(Relaxation, AdhesionKeepsTheSampleStandingAtLowPressure)
