@@ -202,6 +202,14 @@ endforeach()
 add_test(NAME cli.fe2.example.notched_quick
          COMMAND ${CMAKE_COMMAND} -E env FE2DEM=${FE2DEM} FE2_OUTPUT=${FE2_OUT}/examples
                  ${FE2}/run.sh --quick notched)
+set_tests_properties(cli.fe2.example.notched_quick PROPERTIES FIXTURES_SETUP fe2_notched_quick)
+# scripts/plot_fields.py decodes deal.II's compressed VTU: the last step's fields of the notched bar
+add_test(NAME cli.fe2.plot_fields
+         COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/scripts/plot_fields.py
+                 ${FE2_OUT}/examples/notched_quick/no_healing/solution_0004.pvtu
+                 --fields damage kc coordination --output ${FE2_OUT}/notched_fields.png)
+set_tests_properties(cli.fe2.plot_fields PROPERTIES FIXTURES_REQUIRED fe2_notched_quick
+                     PASS_REGULAR_EXPRESSION "wrote .*notched_fields.png")
 # the two share the sample cache (output/fe2/samples under their folders): one at a time
 set_tests_properties(cli.fe2.bar_equals_curves cli.fe2.killed_run_restarts_exactly PROPERTIES
   RESOURCE_LOCK fe2_samples)
