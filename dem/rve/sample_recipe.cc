@@ -55,6 +55,9 @@ namespace fe2dem::dem::rve
     }
     scene.settings.skin = r.skin_in_radii * particles.min_radius();
     System system(std::move(particles), cell, scene.pair_contact, scene.settings);
+    if (!system.time_step_warning().empty())
+      log << "preparing " << count << " spheres (seed " << seed
+          << "): " << system.time_step_warning() << '\n';
     const PreparationOutcome o = prepare_periodic_sample(system, r.preparation);
     log << "prepared " << count << " spheres (seed " << seed << "): sintered in " << o.sinter.steps
         << " steps" << (o.sinter.converged ? "" : " (NOT static)") << ", relaxed in "

@@ -164,6 +164,14 @@ add_test(NAME cli.curves.error.corrupt_sample_file
 add_test(NAME cli.curves.error.healing_never_reached
          COMMAND ${ERR} "healing strain 0.5.* is never reached" ${FE2DEM} curves ${CURVES}
                  --set "Path tension/Healing strains=0.5")
+# a sample prepared above tc/50 says so, as fe2dem rve does
+add_test(NAME cli.curves.time_step_warning_of_a_prepared_sample
+         COMMAND ${FE2DEM} curves ${CURVES} ${CURVES_TINY} --set "Sample/Seeds=1"
+                 --set "Paths/Names=compression" --set "Path compression/Increments=1"
+                 --set "Simulation/Time step fraction=0.05" --set "Sample/Cache=false"
+                 --output ${CURVES_OUT}/coarse_dt)
+set_tests_properties(cli.curves.time_step_warning_of_a_prepared_sample PROPERTIES
+  PASS_REGULAR_EXPRESSION "preparing 120 spheres \\(seed 1\\): warning: time step .* = tc/20")
 # the paper-sized study parses completely (every path planned) before its samples are looked for
 add_test(NAME cli.curves.example.paper_paths_parses
          COMMAND ${ERR} "no_such_sample.h5' does not exist" ${FE2DEM} curves
