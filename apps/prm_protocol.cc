@@ -1,5 +1,6 @@
 #include "prm_protocol.h"
 
+#include "dem/io/csv_rows.h"
 #include "dem/io/state_file.h"
 #include "dem/io/vtu_writer.h"
 
@@ -70,8 +71,11 @@ namespace fe2dem::apps
           , pvd_(dir + "/particles.pvd")
           , start_(std::chrono::steady_clock::now())
       {
-        // a resumed stage appends to the curve it continues, if that is in the same folder
+        // a resumed stage appends to the curve it continues, if that is in the same folder,
+        // after the rows up to the state it resumes
         append = append && std::filesystem::exists(dir + "/curve.csv");
+        if (append)
+          dem::io::drop_rows_after_step(dir + "/curve.csv", system.step_count(), 2);
         out_.open(dir + "/curve.csv", append ? std::ios::app : std::ios::trunc);
         if (!out_)
           throw std::runtime_error("cannot write '" + dir + "/curve.csv'");

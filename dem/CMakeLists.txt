@@ -25,6 +25,7 @@ add_library(fe2dem_dem
   rve/material_point.cc
   rve/preparation.cc
   rve/sample_recipe.cc
+  io/csv_rows.cc
   io/curve_writer.cc
   io/hdf5_file.cc
   io/particles_csv.cc

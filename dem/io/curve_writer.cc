@@ -1,42 +1,17 @@
 #include "curve_writer.h"
 
-#include "atomic_write.h"
+#include "csv_rows.h"
 
-#include <cstdlib>
 #include <iomanip>
-#include <iterator>
 #include <stdexcept>
 
 namespace fe2dem::dem::io
 {
-  namespace
-  {
-    /// Keeps the header and the complete rows whose step (the second column) is <= step.
-    void drop_rows_after(const std::string &path, std::uint64_t step)
-    {
-      std::ifstream in(path);
-      const std::string text((std::istreambuf_iterator<char>(in)), {});
-      std::string kept;
-      for (std::size_t pos = 0, end; (end = text.find('\n', pos)) != std::string::npos;
-           pos = end + 1)
-      {
-        const std::string row = text.substr(pos, end + 1 - pos);
-        const std::size_t comma = row.find(',');
-        if (pos > 0 && (comma == std::string::npos ||
-                        std::strtoull(row.c_str() + comma + 1, nullptr, 10) > step))
-          break;
-        kept += row;
-      }
-      if (kept.size() != text.size())
-        write_stream_atomically(path, [&](std::ostream &out) { out << kept; });
-    }
-  } // namespace
-
   CurveWriter::CurveWriter(const std::string &path, const std::vector<Wall> &walls, bool append,
                            std::uint64_t from_step)
   {
     if (append)
-      drop_rows_after(path, from_step);
+      drop_rows_after_step(path, from_step, 1);
     out_.open(path, append ? std::ios::app : std::ios::trunc);
     if (!out_)
       throw std::runtime_error("cannot write '" + path + "'");

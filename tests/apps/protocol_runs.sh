@@ -31,6 +31,26 @@ assert abs(float(last["strain"]) - 0.008) < 1e-6, last["strain"]
 print("healing branch: from eps", first["strain"], "to", last["strain"], "at kc/k2", first["kc_over_k2"])
 PY
 grep -q '^uniaxial,[0-9]*,1,.*,0.004' "$work/healed/stages.csv"
+# the same branch resumed in the weak run's own folder continues its curve from the saved state:
+# the weak run's rows beyond it are dropped, the rows before it kept as they were
+cp -r "$work/weak" "$work/branch_here"
+"$fe2dem" rve "$ex/uniaxial.prm" "${load[@]}" \
+  --set "Simulation/Restart file=$work/branch_here/state_strain_0.0040.h5" --set "Protocol/Uniaxial/Resume=true" \
+  --set "Protocol/Uniaxial/Healing/Trigger=strain" --set "Protocol/Uniaxial/Healing/At=0.004" \
+  --set "Protocol/Uniaxial/Healing/Adhesion=5e6" --output "$work/branch_here"
+/usr/bin/python3 - "$work/weak/curve.csv" "$work/branch_here/curve.csv" "$work/healed/curve.csv" <<'PY'
+import csv, sys
+weak, here, healed = (list(csv.DictReader(open(f))) for f in sys.argv[1:])
+steps = [int(r["step"]) for r in here]
+assert steps == sorted(set(steps)), "the continued curve is not monotonic in its steps"
+first = int(healed[0]["step"])  # the branch's first row: the step after the saved state
+kept = [r for r in weak if int(r["step"]) < first]
+same = lambda a, b: {k: v for k, v in a.items() if k != "wall_seconds"} == {k: v for k, v in b.items() if k != "wall_seconds"}
+assert all(same(a, b) for a, b in zip(kept, here[:len(kept)])), "rows before the saved state changed"
+assert len(here) == len(kept) + len(healed), (len(here), len(kept), len(healed))
+assert all(same(a, b) for a, b in zip(healed, here[len(kept):])), "the branch's rows differ"
+print("branch resumed in the weak run's folder:", len(kept), "rows kept,", len(here) - len(kept), "appended")
+PY
 # local healing from the prepared sample: only the pairs in the middle slab heal at 0.004; the
 # sample's own kc stays weak, and the end stress lies between the weak and the fully healed run
 "$fe2dem" rve "$ex/uniaxial.prm" "${load[@]}" \
