@@ -195,6 +195,10 @@ add_test(NAME cli.macro.damaged_or_foreign_checkpoint_refused
                  ${PROJECT_SOURCE_DIR}/examples/macro/notched_bar.prm ${FE2_OUT}/damaged_checkpoint)
 add_test(NAME cli.fe2.killed_run_restarts_exactly
          COMMAND ${HERE}/fe2_kill_restart.sh ${FE2DEM} ${PROJECT_SOURCE_DIR} ${FE2_OUT}/kill)
+# scripts/calibrate_damage.py recovers the damage law's parameters from a curve it made
+add_test(NAME cli.macro.calibrate_damage_recovers_known_parameters
+         COMMAND ${HERE}/calibrate_damage_recovers.sh ${FE2DEM} ${PROJECT_SOURCE_DIR}
+                 ${CMAKE_CURRENT_BINARY_DIR}/calibrate)
 # SIGKILL at random moments of real runs of each command; each killed run resumes from what it
 # left to the uninterrupted run's results, byte for byte
 foreach(command rve curves macro)

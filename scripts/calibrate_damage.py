@@ -1,0 +1,145 @@
+#!/usr/bin/python3
+"""Fits the continuum damage material of `fe2dem macro` (Material/Model = damage, fem/materials/
+damage.h) to a homogenised uniaxial-stress curve in tension, writes the fitted parameters as a
+.prm fragment to include in the job's `subsection Material`, and plots the fit.
+
+usage: /usr/bin/python3 scripts/calibrate_damage.py TENSION.csv [--compression COMPRESSION.csv]
+           [--prm FILE.prm] [--plot FILE.png]
+TENSION.csv, COMPRESSION.csv: curves of `fe2dem curves` (curves_<path>.csv of a uniaxial-stress
+path; several samples of one size give the mean, which is fitted, and the band, which is drawn),
+with columns control_strain and control_stress (tension positive) and, where present, the strain
+components eps_xx, eps_yy, eps_zz (for Poisson's ratio).
+
+The law's uniaxial curve, in the stress above the confinement s0 (the stress at zero strain):
+  s - s0 = E e (1 - w(e)),  1 - w = 1 (e <= k0), exp(-(e - k0)/kp) (k0 < e <= kp),
+                                  (kp/e) exp(-(kp - k0)/kp - (e - kp)/ks) (e > kp)
+E, k0, kp and ks are fitted by least squares; Poisson's ratio from the first increment's lateral
+strains. The law is symmetric in tension and compression: given a compression curve, the script
+says by how much its peak differs from the law's prediction.
+"""
+import argparse
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt
+import numpy as np
+from scipy.optimize import least_squares
+
+
+def one_minus_w(e, k0, kp, ks):
+    e = np.abs(e)
+    out = np.ones_like(e)
+    hardening = (e > k0) & (e <= kp)
+    out[hardening] = np.exp(-(e[hardening] - k0) / kp)
+    soft = e > kp
+    out[soft] = kp / e[soft] * np.exp(-(kp - k0) / kp - (e[soft] - kp) / ks)
+    return out
+
+
+def law(e, E, k0, kp, ks):
+    return E * e * one_minus_w(e, k0, kp, ks)
+
+
+def read(path):
+    data = np.genfromtxt(path, delimiter=",", names=True)
+    for column in ("control_strain", "control_stress"):
+        if column not in data.dtype.names:
+            raise SystemExit(f"{path}: no column {column}: not a uniaxial curve of fe2dem curves")
+    return data
+
+
+def fit(strain, stress):
+    """E, k0, kp, ks of the law through (strain, stress - s0), strain >= 0."""
+    first = np.argmax(strain > 0)
+    E0 = stress[first] / strain[first]
+    peak = np.argmax(stress)
+    kp0 = strain[peak] if peak > first else strain[-1]
+    guess = [np.log(E0), np.log(0.3 * kp0), np.log(0.7 * kp0), np.log(max(strain[-1] - kp0, kp0))]
+
+    def parameters(x):  # logs keep them positive; kp = k0 + a keeps k0 < kp
+        E, k0, a, ks = np.exp(x)
+        return E, k0, k0 + a, ks
+
+    scale = max(np.max(np.abs(stress)), 1e-300)
+    result = least_squares(lambda x: (law(strain, *parameters(x)) - stress) / scale, guess,
+                           method="lm", xtol=1e-14, ftol=1e-14, max_nfev=20000)
+    return parameters(result.x)
+
+
+def poisson(data):
+    names = data.dtype.names
+    components = [c for c in ("eps_xx", "eps_yy", "eps_zz") if c in names]
+    if len(components) < 3:
+        return None
+    row = np.argmax(np.abs(data["control_strain"]) > 0)
+    e = np.array([data[c][row] for c in components])
+    axial = np.argmax(np.abs(e))
+    lateral = np.delete(e, axial)
+    return float(-np.mean(lateral) / e[axial])
+
+
+def main():
+    parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawTextHelpFormatter)
+    parser.add_argument("tension")
+    parser.add_argument("--compression")
+    parser.add_argument("--prm", default="damage_fit.prm")
+    parser.add_argument("--plot", default="damage_fit.png")
+    args = parser.parse_args()
+
+    data = read(args.tension)
+    strain, stress = data["control_strain"], data["control_stress"]
+    s0 = stress[np.argmin(np.abs(strain))]
+    keep = strain >= 0
+    E, k0, kp, ks = fit(strain[keep], stress[keep] - s0)
+    nu = poisson(data)
+    fitted = law(strain[keep], E, k0, kp, ks)
+    peak = np.max(stress[keep] - s0)
+    rms = np.sqrt(np.mean((fitted - (stress[keep] - s0)) ** 2)) / peak
+    lines = [f"E = {E:.6g} Pa, k0 = {k0:.6g}, kp = {kp:.6g}, ks = {ks:.6g}",
+             f"nu = {nu:.4g}" if nu is not None else "nu: no strain components in the file",
+             f"rms misfit {100 * rms:.2f} % of the peak {peak:.4g} Pa (above the confinement "
+             f"s0 = {s0:.4g} Pa)"]
+
+    fig, ax = plt.subplots(figsize=(6.4, 4.4))
+    ax.plot(strain, stress - s0, "o", markersize=3, label=f"{args.tension} (tension)")
+    if "control_stress_min" in data.dtype.names:
+        ax.fill_between(strain, data["control_stress_min"] - s0, data["control_stress_max"] - s0,
+                        alpha=0.2, label="samples' band")
+    e = np.linspace(0, strain.max(), 400)
+    ax.plot(e, law(e, E, k0, kp, ks), "-", label="fitted damage law (the same in compression)")
+    if args.compression:
+        c = read(args.compression)
+        ce, cs = c["control_strain"], c["control_stress"]
+        cs0 = cs[np.argmin(np.abs(ce))]
+        measured = np.min(cs - cs0)
+        predicted = np.min(law(ce[ce <= 0], E, k0, kp, ks))
+        lines.append(f"compression peak {measured:.4g} Pa against the law's {predicted:.4g} Pa: "
+                     f"x{measured / predicted:.3g} (the law is symmetric; the sample is not)")
+        ax.plot(-ce, -(cs - cs0), "s", markersize=3, label=f"{args.compression} (compression, -)")
+    ax.set_xlabel("axial strain")
+    ax.set_ylabel("axial stress above the confinement [Pa]")
+    ax.grid(alpha=0.3)
+    ax.legend(fontsize=8)
+    fig.tight_layout()
+    fig.savefig(args.plot, dpi=150)
+
+    with open(args.prm, "w") as out:
+        out.write(f"# fitted by scripts/calibrate_damage.py to {args.tension}\n")
+        for line in lines:
+            out.write(f"#   {line}\n")
+        out.write("# include it inside the job's subsection Material (Model = damage)\n")
+        out.write(f"set Young's modulus = {E:.9g}\n")
+        if nu is not None:
+            out.write(f"set Poisson's ratio = {nu:.6g}\n")
+        out.write("subsection Damage\n")
+        out.write(f"  set Threshold strain = {k0:.9g}\n")
+        out.write(f"  set Peak strain = {kp:.9g}\n")
+        out.write(f"  set Softening strain = {ks:.9g}\n")
+        out.write("end\n")
+    print("\n".join(lines))
+    print(f"wrote {args.prm} and {args.plot}")
+
+
+if __name__ == "__main__":
+    main()
