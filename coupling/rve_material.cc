@@ -211,9 +211,14 @@ namespace fe2dem::coupling
           tangent = from_voigt_tangent<dim>(rve.tangent(dem::rve::TangentMethod::contact_network));
           break;
         case RveTangent::perturbation:
-          tangent = from_voigt_tangent<dim>(
-              rve.tangent(dem::rve::TangentMethod::perturbation, p.perturbation));
+        {
+          dem::rve::TangentSettings settings = p.perturbation;
+          if (dim == 2) // plane strain: from_voigt_tangent reads the 11, 22 and 12 columns only
+            settings.columns = {{true, true, false, false, false, true}};
+          tangent =
+              from_voigt_tangent<dim>(rve.tangent(dem::rve::TangentMethod::perturbation, settings));
           break;
+        }
         }
         tangent_valid = true;
       }

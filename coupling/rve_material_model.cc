@@ -36,8 +36,9 @@ namespace fe2dem::coupling
                         Selection("contact network|perturbation|elastic"),
                         "Tangent returned to Newton, of the committed state: contact network "
                         "(affine stiffness of the contacts, symmetric, cheap, 1.6-5x too stiff: "
-                        "Newton converges linearly); perturbation (six short strain-controlled "
-                        "runs, unsymmetric: use Linear solver/Type = GMRES or direct); elastic "
+                        "Newton converges linearly); perturbation (seven short strain-controlled "
+                        "runs, four in 2D; unsymmetric: use Linear solver/Type = GMRES or "
+                        "direct); elastic "
                         "(the contact network of the prepared sample, never updated).");
       prm.declare_entry("Perturbation strain", "1e-5", Double(0), "Tangent = perturbation.");
       prm.declare_entry("Perturbation steps", "200", Integer(1), "Tangent = perturbation.");

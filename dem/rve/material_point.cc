@@ -227,8 +227,11 @@ namespace fe2dem::dem::rve
       // Forward differences against a run without strain over the same steps, so that what the
       // committed state does by itself (residual motion) cancels.
       const Mat3 base = settings.central ? Mat3::Zero() : apply(Mat3::Zero(), load);
+      C.setZero();
       for (int J = 0; J < 6; ++J)
       {
+        if (!settings.columns[J])
+          continue;
         Vector6 e = Vector6::Zero();
         e[J] = settings.strain;
         const Mat3 dG = from_voigt(e, true);

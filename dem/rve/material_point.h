@@ -16,6 +16,7 @@
 
 #include <Eigen/Core>
 
+#include <array>
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -83,6 +84,9 @@ namespace fe2dem::dem::rve
     double strain = 1e-5;      ///< (b) perturbation size
     std::uint64_t steps = 200; ///< (b) steps of each perturbation run
     bool central = false;      ///< (b) +/- perturbations (12 runs) instead of forward (6)
+    /// (b) the Voigt columns to measure, one run (two central) each; the others are 0. A
+    /// plane-strain point needs 11, 22 and 12 only: 4 runs instead of 7.
+    std::array<bool, 6> columns = {{true, true, true, true, true, true}};
   };
 
   /// Internal variables a macro model can show, of the trial state (or the committed one after

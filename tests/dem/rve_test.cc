@@ -427,6 +427,26 @@ TEST(RveMaterialPoint, CorruptOrForeignDataIsRefusedWithAClearError)
             std::string::npos);
 }
 
+// A plane-strain point measures the 11, 22 and 12 columns only (4 runs instead of 7): each
+// column's run starts from the committed state, so they equal the full tangent's bit for bit.
+TEST(RveTangent, ChosenColumnsEqualTheFullTangentsAndTheOthersAreZero)
+{
+  MaterialPoint point = prepared_point();
+  TangentSettings t;
+  t.steps = 100;
+  const std::uint64_t start = point.system().step_count();
+  const Matrix6 full = point.tangent(TangentMethod::perturbation, t);
+  t.columns = {{true, true, false, false, false, true}};
+  const Matrix6 plane = point.tangent(TangentMethod::perturbation, t);
+  EXPECT_EQ(point.system().step_count(), start) << "the tangent leaves the point's state";
+  for (int J = 0; J < 6; ++J)
+    for (int I = 0; I < 6; ++I)
+      if (t.columns[J])
+        EXPECT_EQ(plane(I, J), full(I, J)) << I << J;
+      else
+        EXPECT_EQ(plane(I, J), 0.0) << I << J;
+}
+
 TEST(RveTangent, ContactNetworkBoundsThePerturbedStiffnessOfTheRelaxedSample)
 {
   MaterialPoint point = prepared_point();
