@@ -84,6 +84,7 @@ namespace fe2dem::coupling
       {
         record.variables = material.sample_variables(sample);
         record.dem_step = rve.system().step_count();
+        committed_stress = last_stress = stress_of(rve);
       }
 
       bool evaluate(const fem::EvaluationContext &,
@@ -117,6 +118,8 @@ namespace fe2dem::coupling
           for (unsigned int i = 0; i < dim; ++i)
             for (unsigned int j = i; j < dim; ++j)
               response.stress[i][j] = sigma(i, j);
+          if (p.secant_update)
+            update_secant(strain_increment, response.stress);
           response.tangent = tangent;
           trial_stress_zz = sigma(2, 2);
           return true;
@@ -131,6 +134,8 @@ namespace fe2dem::coupling
       bool commit(const fem::EvaluationContext &context) override
       {
         rve.commit();
+        committed_stress = last_stress;
+        last_increment = 0;
         record.stress_zz = trial_stress_zz;
         record.dem_step = rve.system().step_count();
         ++record.commits;
@@ -150,7 +155,13 @@ namespace fe2dem::coupling
         return healed_now;
       }
 
-      void rollback() override { rve.rollback(); }
+      void rollback() override
+      {
+        rve.rollback();
+        last_increment = 0;
+        last_stress = committed_stress;
+        tangent = committed_tangent;
+      }
 
       std::vector<double> internal_variables() const override
       {
@@ -187,6 +198,8 @@ namespace fe2dem::coupling
         rve = dem::rve::MaterialPoint::from_bytes(bytes);
         sample = s;
         tangent_valid = false;
+        committed_stress = last_stress = stress_of(rve);
+        last_increment = 0;
       }
 
       const dealii::Point<dim> &position() const { return location; }
@@ -221,6 +234,31 @@ namespace fe2dem::coupling
         }
         }
         tangent_valid = true;
+        committed_tangent = tangent;
+      }
+
+      /// Broyden: tangent += (dsigma - tangent : deps) (x) deps / (deps : deps), the change from
+      /// the last iterate of this step (the committed state for the first).
+      void update_secant(const dealii::SymmetricTensor<2, dim> &increment,
+                         const dealii::SymmetricTensor<2, dim> &stress)
+      {
+        const dealii::SymmetricTensor<2, dim> de = increment - last_increment;
+        const dealii::SymmetricTensor<2, dim> ds = stress - last_stress;
+        const double norm = de * de;
+        if (norm > 0)
+          tangent += dealii::outer_product(ds - tangent * de, de) / norm;
+        last_increment = increment;
+        last_stress = stress;
+      }
+
+      static dealii::SymmetricTensor<2, dim> stress_of(const dem::rve::MaterialPoint &point)
+      {
+        const Mat3 sigma = point.stress();
+        dealii::SymmetricTensor<2, dim> s;
+        for (unsigned int i = 0; i < dim; ++i)
+          for (unsigned int j = i; j < dim; ++j)
+            s[i][j] = sigma(i, j);
+        return s;
       }
 
       void write_snapshot(double time)
@@ -249,7 +287,9 @@ namespace fe2dem::coupling
       CommittedRecord record;
       double trial_stress_zz = 0;
       bool tangent_valid = false;
-      dealii::SymmetricTensor<4, dim> tangent;
+      dealii::SymmetricTensor<4, dim> tangent, committed_tangent;
+      // the secant update's last iterate (strain increment from the committed state, stress)
+      dealii::SymmetricTensor<2, dim> last_increment, last_stress, committed_stress;
       int snapshot = -1;
       std::unique_ptr<dem::io::PvdCollection> pvd;
     };

@@ -44,6 +44,9 @@ namespace fe2dem::coupling
     double max_strain_increment = 0; ///< > 0: larger increments are refused (the step is cut)
     RveTangent tangent = RveTangent::contact_network;
     dem::rve::TangentSettings perturbation;
+    /// Broyden's update of a point's tangent along each Newton iterate's strain change, so that
+    /// it reproduces the RVE's measured stress change along it (unsymmetric).
+    bool secant_update = false;
     RveHealing healing;
     RveSnapshots snapshots;
     unsigned int threads = 0; ///< of the RVE batches; 0: the cores / the ranks on this machine

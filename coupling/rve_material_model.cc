@@ -42,6 +42,12 @@ namespace fe2dem::coupling
                         "(the contact network of the prepared sample, never updated).");
       prm.declare_entry("Perturbation strain", "1e-5", Double(0), "Tangent = perturbation.");
       prm.declare_entry("Perturbation steps", "200", Integer(1), "Tangent = perturbation.");
+      prm.declare_entry("Secant update", "false", Bool(),
+                        "Broyden's update of each point's tangent along every Newton iterate's "
+                        "strain change (from the committed state for the first): the tangent then "
+                        "gives the stress change the RVE measured along it. Fewer iterations where "
+                        "the Tangent misjudges the sliding packing; unsymmetric: use Linear "
+                        "solver/Type = GMRES or direct.");
       prm.declare_entry("Threads", "0", Integer(0),
                         "Threads that run this rank's RVEs concurrently; 0: the machine's cores "
                         "divided by the ranks on it. Results do not depend on it.");
@@ -99,6 +105,7 @@ namespace fe2dem::coupling
                                             : RveTangent::contact_network;
       p.perturbation.strain = prm.get_double("Perturbation strain");
       p.perturbation.steps = prm.get_integer("Perturbation steps");
+      p.secant_update = prm.get_bool("Secant update");
       p.threads = prm.get_integer("Threads");
       prm.enter_subsection("Healing");
       const std::string trigger = prm.get("Trigger");

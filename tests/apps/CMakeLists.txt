@@ -193,6 +193,8 @@ add_test(NAME cli.fe2.bar_equals_curves
 add_test(NAME cli.macro.damaged_or_foreign_checkpoint_refused
          COMMAND ${HERE}/macro_damaged_checkpoint.sh ${FE2DEM}
                  ${PROJECT_SOURCE_DIR}/examples/macro/notched_bar.prm ${FE2_OUT}/damaged_checkpoint)
+add_test(NAME cli.fe2.secant_update_same_curve_fewer_iterations
+         COMMAND ${HERE}/fe2_secant_update.sh ${FE2DEM} ${PROJECT_SOURCE_DIR} ${FE2_OUT}/secant)
 add_test(NAME cli.fe2.killed_run_restarts_exactly
          COMMAND ${HERE}/fe2_kill_restart.sh ${FE2DEM} ${PROJECT_SOURCE_DIR} ${FE2_OUT}/kill)
 # scripts/calibrate_damage.py recovers the damage law's parameters from a curve it made
@@ -223,7 +225,8 @@ add_test(NAME cli.fe2.plot_fields
 set_tests_properties(cli.fe2.plot_fields PROPERTIES FIXTURES_REQUIRED fe2_notched_quick
                      PASS_REGULAR_EXPRESSION "wrote .*notched_fields.png")
 # the two share the sample cache (output/fe2/samples under their folders): one at a time
-set_tests_properties(cli.fe2.bar_equals_curves cli.fe2.killed_run_restarts_exactly PROPERTIES
+set_tests_properties(cli.fe2.bar_equals_curves cli.fe2.killed_run_restarts_exactly
+  cli.fe2.secant_update_same_curve_fewer_iterations PROPERTIES
   RESOURCE_LOCK fe2_samples)
 add_test(NAME cli.fe2.error.not_a_sample_file
          COMMAND ${CMAKE_COMMAND} -E env EXPECT_NO_OUTPUT=${FE2_OUT}/refused ${ERR}
