@@ -3,11 +3,10 @@
 # checkpointing every step) killed with SIGKILL in the middle of steps 2, 3 and 4 restarts from
 # its last checkpoint and ends with the curve of an uninterrupted run, row for row.
 set -euo pipefail
+here=$(cd "$(dirname "$0")" && pwd)
 fe2dem=$1 src=$2 out=$3
 rm -rf "$out"; mkdir -p "$out"; cd "$out"
-job=("$src/examples/fe2/bar.prm" --set "Material/RVE/Steps per increment=500"
-     --set "Load stepping/End time=0.125" --set "Output/Checkpoint interval=1"
-     --set "Output/VTU interval=0")
+source "$here/fe2_quick_bar.sh"
 "$fe2dem" macro "${job[@]}" --output whole > whole.log
 for step in 2 3 4; do
   dir=killed_$step

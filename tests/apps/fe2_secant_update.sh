@@ -5,11 +5,10 @@
 # with it restarts from a checkpoint bit for bit (the update starts afresh from each committed
 # state, so nothing of it needs checkpointing).
 set -euo pipefail
+here=$(cd "$(dirname "$0")" && pwd)
 fe2dem=$1 src=$2 work=$3
 rm -rf "$work"; mkdir -p "$work"; cd "$work"
-job=("$src/examples/fe2/bar.prm" --set "Material/RVE/Steps per increment=500"
-     --set "Load stepping/End time=0.125" --set "Output/VTU interval=0"
-     --set "Output/Checkpoint interval=1")
+source "$here/fe2_quick_bar.sh"
 "$fe2dem" macro "${job[@]}" --output plain > plain.log
 "$fe2dem" macro "${job[@]}" --set "Material/RVE/Secant update=true" --output secant > secant.log
 "$fe2dem" macro "${job[@]}" --set "Material/RVE/Secant update=true" \

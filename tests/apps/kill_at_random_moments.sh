@@ -6,6 +6,7 @@
 # left must be usable: the run is resumed the way a user would (from its state, its cached
 # samples, its checkpoint) and must end with the uninterrupted run's results, byte for byte.
 set -uo pipefail
+here=$(cd "$(dirname "$0")" && pwd)
 mode=$1 fe2dem=$2 src=$3 work=$4 kills=${5:-6}
 rm -rf "$work"; mkdir -p "$work"; cd "$work"
 seed=${KILL_SEED:-$RANDOM}; RANDOM=$seed
@@ -36,9 +37,8 @@ case $mode in
     resume() { command_for "$1"; "${cmd[@]}"; }
     results=(curves_compression.csv) ;;
   macro) # an FE^2 run checkpointing every step: the checkpoint survives every kill
-    job=(macro "$src/examples/fe2/bar.prm" --set "Material/RVE/Steps per increment=500"
-         --set "Load stepping/End time=0.125" --set "Output/Checkpoint interval=1"
-         --set "Output/VTU interval=0")
+    source "$here/fe2_quick_bar.sh"
+    job=(macro "${job[@]}")
     prepare() { :; }
     command_for() { cmd=("$fe2dem" "${job[@]}" --output "$1"); }
     resume() {
