@@ -1,7 +1,7 @@
 // Memory of the RVEs an FE^2 run holds (docs/performance.md, "Memory per RVE"): K material points
 // of one prepared sample, loaded and taken through one strain increment (apply + commit, as a
-// quadrature point holds them), measured from the allocator (glibc's mallinfo2: bytes in use),
-// against one bare SystemState of the same sample, so that the copies a point keeps show.
+// quadrature point holds them), measured from the allocator (glibc's mallinfo2: bytes in use, heap and mapped blocks),
+// against bare SystemStates of the same sample, so that the copies a point keeps show.
 // A benchmark-style report, not a test.
 //   rve_memory SAMPLE.h5... [--points K] [--steps S]
 // SAMPLE.h5: prepared periodic samples, e.g. output/fe2/samples/*.h5 of examples/fe2/run.sh.
@@ -18,7 +18,13 @@ using namespace fe2dem::dem;
 
 namespace
 {
-  double in_use() { return double(mallinfo2().uordblks); }
+  /// Bytes in use: the heap's and the large blocks malloc maps on their own (vectors of big
+  /// RVEs are such blocks).
+  double in_use()
+  {
+    const struct mallinfo2 m = mallinfo2();
+    return double(m.uordblks + m.hblkhd);
+  }
 } // namespace
 
 int main(int argc, char **argv)
@@ -43,8 +49,11 @@ int main(int argc, char **argv)
   for (const std::string &file : files)
   {
     double start = in_use();
-    const SystemState state = io::load_state(file);
-    const double state_bytes = in_use() - start;
+    std::vector<SystemState> states;
+    for (unsigned int k = 0; k < points; ++k)
+      states.push_back(io::load_state(file));
+    const double state_bytes = (in_use() - start) / points;
+    const SystemState &state = states.front();
     const double n = double(state.particles.size());
 
     std::vector<rve::MaterialPoint> rves;
