@@ -3,7 +3,9 @@
 // quadrature point holds them), measured from the allocator (glibc's mallinfo2: bytes in use, heap and mapped blocks),
 // against bare SystemStates of the same sample, so that the copies a point keeps show.
 // A benchmark-style report, not a test.
-//   rve_memory SAMPLE.h5... [--points K] [--steps S]
+//   rve_memory SAMPLE.h5... [--points K] [--steps S] [--increments M]
+// (M increments of S steps each, apply + commit, as FE2 calls them: under callgrind, two values
+// of M give the instructions per step with each burst's set-up included; docs/performance.md)
 // SAMPLE.h5: prepared periodic samples, e.g. output/fe2/samples/*.h5 of examples/fe2/run.sh.
 #include "dem/io/state_file.h"
 #include "dem/rve/material_point.h"
@@ -30,18 +32,19 @@ namespace
 int main(int argc, char **argv)
 {
   std::vector<std::string> files;
-  unsigned int points = 20, steps = 200;
+  unsigned int points = 20, steps = 200, increments = 1;
   for (int a = 1; a < argc; ++a)
   {
     const std::string arg = argv[a];
-    if ((arg == "--points" || arg == "--steps") && a + 1 < argc)
-      (arg == "--points" ? points : steps) = std::stoul(argv[++a]);
+    if ((arg == "--points" || arg == "--steps" || arg == "--increments") && a + 1 < argc)
+      (arg == "--points" ? points : arg == "--steps" ? steps : increments) = std::stoul(argv[++a]);
     else
       files.push_back(arg);
   }
   if (files.empty() || points == 0)
   {
-    std::fprintf(stderr, "usage: rve_memory SAMPLE.h5... [--points K] [--steps S]\n");
+    std::fprintf(stderr,
+                 "usage: rve_memory SAMPLE.h5... [--points K] [--steps S] [--increments M]\n");
     return 2;
   }
   std::printf("particles  pairs/particle  state B/particle  point B/particle (loaded, after an "
@@ -67,10 +70,11 @@ int main(int argc, char **argv)
     Mat3 dG = Mat3::Zero();
     dG(2, 2) = -1e-4;
     for (rve::MaterialPoint &p : rves)
-    {
-      p.apply(dG, load);
-      p.commit();
-    }
+      for (unsigned int k = 0; k < increments; ++k)
+      {
+        p.apply(dG, load);
+        p.commit();
+      }
     const double used = (in_use() - start) / points;
     std::printf("%9.0f  %14.2f  %16.0f  %16.0f  %16.0f  %19.2f  %10.1f\n", n,
                 double(state.neighbours.pairs.size()) / n, state_bytes / n, loaded / n, used / n,
