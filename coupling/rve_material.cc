@@ -84,7 +84,7 @@ namespace fe2dem::coupling
       {
         record.variables = material.sample_variables(sample);
         record.dem_step = rve.system().step_count();
-        committed_stress = last_stress = stress_of(rve);
+        committed_stress = last_stress = in_plane(rve.stress());
       }
 
       bool evaluate(const fem::EvaluationContext &,
@@ -115,9 +115,7 @@ namespace fe2dem::coupling
           }
           const std::uint64_t steps = rve.system().step_count() - record.dem_step;
           material.count(steps, rve.system().particles().size());
-          for (unsigned int i = 0; i < dim; ++i)
-            for (unsigned int j = i; j < dim; ++j)
-              response.stress[i][j] = sigma(i, j);
+          response.stress = in_plane(sigma);
           if (p.secant_update)
             update_secant(strain_increment, response.stress);
           response.tangent = tangent;
@@ -198,7 +196,7 @@ namespace fe2dem::coupling
         rve = dem::rve::MaterialPoint::from_bytes(bytes);
         sample = s;
         tangent_valid = false;
-        committed_stress = last_stress = stress_of(rve);
+        committed_stress = last_stress = in_plane(rve.stress());
         last_increment = 0;
       }
 
@@ -251,9 +249,9 @@ namespace fe2dem::coupling
         last_stress = stress;
       }
 
-      static dealii::SymmetricTensor<2, dim> stress_of(const dem::rve::MaterialPoint &point)
+      /// The macro model's part of an RVE stress (plane strain: the in-plane components).
+      static dealii::SymmetricTensor<2, dim> in_plane(const Mat3 &sigma)
       {
-        const Mat3 sigma = point.stress();
         dealii::SymmetricTensor<2, dim> s;
         for (unsigned int i = 0; i < dim; ++i)
           for (unsigned int j = i; j < dim; ++j)
