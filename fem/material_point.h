@@ -128,6 +128,10 @@ namespace fe2dem::fem
     /// rank); empty: nothing to say.
     virtual std::string summary() const { return {}; }
 
+    /// A line for the log after each converged step (called on every rank, collectively, e.g.
+    /// the work the step cost and how the points were evaluated); empty: nothing to say.
+    virtual std::string step_report() const { return {}; }
+
     /// Evaluate every point of this rank for one Newton iterate. The default evaluates them one by
     /// one; a material with expensive points overrides this to run them concurrently.
     virtual BatchStatus evaluate(const EvaluationContext &context,

@@ -625,6 +625,8 @@ namespace fe2dem::fem
         throw std::runtime_error("the initial state (time 0) does not converge: " +
                                  initial.failure);
       commit_step({0.0, 0.0});
+      if (const std::string line = material->step_report(); !line.empty())
+        pcout << "  " << line << std::endl;
       compute_boundary_results();
       record_curve(initial.residuals.size());
       if (prm.output.vtu_interval > 0)
@@ -673,6 +675,8 @@ namespace fe2dem::fem
       pcout << "  converged in " << report.residuals.size()
             << " iterations, |r| = " << report.residuals.back() << ", " << report.wall_seconds
             << " s" << std::endl;
+      if (const std::string line = material->step_report(); !line.empty())
+        pcout << "  " << line << std::endl;
       if (report.residuals.size() <= stepping.easy_iterations)
         step_size = std::min(stepping.max_step, step_size * stepping.growth_factor);
 
