@@ -4,6 +4,7 @@
 # An OBJECT library, as fem's: the material registers itself at static initialisation.
 add_library(fe2dem_coupling OBJECT
   dem_parameters.cc
+  elastic_range.cc
   sample_set.cc
   rve_material.cc
   rve_material_model.cc)

@@ -87,15 +87,26 @@ namespace fe2dem::coupling
         committed_stress = last_stress = in_plane(rve.stress());
       }
 
-      bool evaluate(const fem::EvaluationContext &,
+      bool evaluate(const fem::EvaluationContext &context,
                     const dealii::SymmetricTensor<2, dim> &strain_increment,
                     fem::MaterialResponse<dim> &response, std::string &reason) override
       {
         const RveMaterialParameters &p = material.get_parameters();
+        trial_strain = strain + strain_increment;
+        frozen_trial = may_freeze(context);
+        if (frozen_trial)
+        {
+          response.stress = range.predict(trial_strain);
+          response.tangent = range.model_stiffness();
+          return true;
+        }
+        // the RVE's increment: the strain frozen steps accumulated since it last ran, and this one
+        const dealii::SymmetricTensor<2, dim> increment =
+            frozen_steps == 0 ? strain_increment : (strain - rve_strain) + strain_increment;
         Mat3 dG = Mat3::Zero(); // plane strain: the third row and column stay zero
         for (unsigned int i = 0; i < dim; ++i)
           for (unsigned int j = 0; j < dim; ++j)
-            dG(i, j) = strain_increment[i][j];
+            dG(i, j) = increment[i][j];
         if (!dG.allFinite())
           return refuse(reason, "the strain increment is not finite");
         const double largest = dG.cwiseAbs().maxCoeff();
@@ -115,9 +126,10 @@ namespace fe2dem::coupling
           }
           const std::uint64_t steps = rve.system().step_count() - record.dem_step;
           material.count(steps, rve.system().particles().size());
-          response.stress = in_plane(sigma);
+          response.stress = trial_stress = in_plane(sigma);
+          rve_trial = true;
           if (p.secant_update)
-            update_secant(strain_increment, response.stress);
+            update_secant(increment, response.stress);
           response.tangent = tangent;
           trial_stress_zz = sigma(2, 2);
           return true;
@@ -131,14 +143,33 @@ namespace fe2dem::coupling
 
       bool commit(const fem::EvaluationContext &context) override
       {
+        ++record.commits;
+        strain = trial_strain;
+        if (frozen_trial)
+        {
+          if (rve_trial) // a DEM iterate earlier in this step
+            rollback_rve();
+          ++frozen_steps;
+          material.count_commit(true, -1);
+          write_snapshot(context.time);
+          return false;
+        }
         rve.commit();
         committed_stress = last_stress;
         last_increment = 0;
         record.stress_zz = trial_stress_zz;
         record.dem_step = rve.system().step_count();
-        ++record.commits;
         record.variables = rve.internal_variables();
         tangent_valid = false;
+        const AdaptivitySettings &adaptivity = material.get_parameters().adaptivity;
+        if (adaptivity.enabled)
+        {
+          const double error = range.observe(strain, trial_stress, tangent, adaptivity.tolerance);
+          material.count_commit(false, frozen_steps > 0 ? error : -1);
+        }
+        rve_strain = strain;
+        frozen_steps = 0;
+        rve_trial = false;
         const RveHealing &h = material.get_parameters().healing;
         bool healed_now = false;
         if (record.healed == 0 && healing_fires(h, context.time, record.variables))
@@ -147,19 +178,14 @@ namespace fe2dem::coupling
           rve.commit();
           record.healed = 1;
           record.variables = rve.internal_variables();
+          range.close(); // the healed sample answers differently
           healed_now = true;
         }
         write_snapshot(context.time);
         return healed_now;
       }
 
-      void rollback() override
-      {
-        rve.rollback();
-        last_increment = 0;
-        last_stress = committed_stress;
-        tangent = committed_tangent;
-      }
+      void rollback() override { rollback_rve(); }
 
       std::vector<double> internal_variables() const override
       {
@@ -168,6 +194,11 @@ namespace fe2dem::coupling
           v.push_back(record.stress_zz);
         v.push_back(record.healed);
         v.push_back(double(sample));
+        if (material.get_parameters().adaptivity.enabled)
+        {
+          v.push_back(frozen_steps == 0 ? 1.0 : 0.0);
+          v.push_back(double(frozen_steps));
+        }
         return v;
       }
 
@@ -179,6 +210,10 @@ namespace fe2dem::coupling
         out.write(bytes.data(), std::streamsize(n));
         out.write(reinterpret_cast<const char *>(&s), sizeof s);
         out.write(reinterpret_cast<const char *>(&record), sizeof record);
+        out.write(reinterpret_cast<const char *>(&strain), sizeof strain);
+        out.write(reinterpret_cast<const char *>(&rve_strain), sizeof rve_strain);
+        out.write(reinterpret_cast<const char *>(&frozen_steps), sizeof frozen_steps);
+        range.save(out);
       }
 
       void load(std::istream &in) override
@@ -191,8 +226,12 @@ namespace fe2dem::coupling
         in.read(bytes.data(), std::streamsize(n));
         in.read(reinterpret_cast<char *>(&s), sizeof s);
         in.read(reinterpret_cast<char *>(&record), sizeof record);
+        in.read(reinterpret_cast<char *>(&strain), sizeof strain);
+        in.read(reinterpret_cast<char *>(&rve_strain), sizeof rve_strain);
+        in.read(reinterpret_cast<char *>(&frozen_steps), sizeof frozen_steps);
         if (!in || s >= material.samples().size())
           throw std::runtime_error("checkpoint: a damaged RVE record");
+        range.load(in);
         rve = dem::rve::MaterialPoint::from_bytes(bytes);
         sample = s;
         tangent_valid = false;
@@ -204,6 +243,38 @@ namespace fe2dem::coupling
       void show_as_snapshot(unsigned int index) { snapshot = int(index); }
 
     private:
+      /// Whether the trial strain is answered by the elastic range's model, without DEM.
+      bool may_freeze(const fem::EvaluationContext &context) const
+      {
+        const RveMaterialParameters &p = material.get_parameters();
+        // once a step's iterate ran DEM, its later iterates do too: a point switching back and
+        // forth at its range's edge would make the response Newton iterates on jump each time
+        if (!p.adaptivity.enabled || rve_trial ||
+            frozen_steps >= p.adaptivity.max_frozen_steps || !range.covers(trial_strain))
+          return false;
+        // healing at a time changes the sample in commit: it must be up to date then
+        if (p.healing.trigger == RveHealingTrigger::time && record.healed == 0 &&
+            context.time >= p.healing.time)
+          return false;
+        // the strain it catches up with stays within what one increment may take, with room
+        // for the step that catches up
+        if (p.max_strain_increment > 0)
+          for (unsigned int i = 0; i < dim; ++i)
+            for (unsigned int j = i; j < dim; ++j)
+              if (std::abs(trial_strain[i][j] - rve_strain[i][j]) > 0.5 * p.max_strain_increment)
+                return false;
+        return true;
+      }
+
+      void rollback_rve()
+      {
+        rve.rollback();
+        rve_trial = false;
+        last_increment = 0;
+        last_stress = committed_stress;
+        tangent = committed_tangent;
+      }
+
       bool refuse(std::string &reason, const std::string &why) const
       {
         reason = where(to_3d(location), dim) + ": " + why;
@@ -283,6 +354,13 @@ namespace fe2dem::coupling
       std::size_t sample;
       dealii::Point<dim> location;
       CommittedRecord record;
+      // adaptivity: the macro strain of the committed state, of the RVE's committed state (they
+      // differ by the strain of the frozen steps since it last ran), the trial's
+      dealii::SymmetricTensor<2, dim> strain, rve_strain, trial_strain;
+      unsigned int frozen_steps = 0;                ///< converged steps since the RVE last ran
+      bool frozen_trial = false, rve_trial = false; ///< rve_trial: a DEM iterate left a trial
+      dealii::SymmetricTensor<2, dim> trial_stress;
+      ElasticRange<dim> range;
       double trial_stress_zz = 0;
       bool tangent_valid = false;
       dealii::SymmetricTensor<4, dim> tangent, committed_tangent;
@@ -451,6 +529,11 @@ namespace fe2dem::coupling
       names.push_back("stress_zz");
     names.push_back("healed");
     names.push_back("sample");
+    if (parameters.adaptivity.enabled)
+    {
+      names.push_back("mode"); // 1: DEM at the last converged step, 0: frozen
+      names.push_back("frozen_steps");
+    }
     return names;
   }
 
@@ -531,9 +614,40 @@ namespace fe2dem::coupling
   }
 
   template <int dim>
+  void RveMaterial<dim>::count_commit(const bool frozen, const double frozen_error) const
+  {
+    ++(frozen ? frozen_commits : dem_commits);
+    largest_frozen_error = std::max(largest_frozen_error, frozen_error);
+  }
+
+  template <int dim>
   RveStatistics RveMaterial<dim>::statistics() const
   {
-    return {updates.load(), dem_steps.load(), particle_steps.load(), evaluation_seconds};
+    return {updates.load(),     dem_steps.load(),      particle_steps.load(), evaluation_seconds,
+            dem_commits.load(), frozen_commits.load(), largest_frozen_error};
+  }
+
+  template <int dim>
+  std::string RveMaterial<dim>::step_report() const
+  {
+    if (!parameters.adaptivity.enabled)
+      return {};
+    const RveStatistics s = statistics();
+    double local[3] = {double(s.dem_commits - reported.dem_commits),
+                       double(s.frozen_commits - reported.frozen_commits),
+                       double(s.particle_steps - reported.particle_steps)},
+           sum[3], error = 0;
+    MPI_Allreduce(local, sum, 3, MPI_DOUBLE, MPI_SUM, context.comm);
+    MPI_Allreduce(&s.largest_frozen_error, &error, 1, MPI_DOUBLE, MPI_MAX, context.comm);
+    reported = s;
+    largest_frozen_error = -1;
+    std::ostringstream out;
+    out.precision(3);
+    out << "RVEs: " << sum[0] << " DEM, " << sum[1] << " frozen; " << sum[2]
+        << " particle-steps (this step and its cut tries)";
+    if (error >= 0)
+      out << "; frozen predictions checked by DEM: largest stress error " << error;
+    return out.str();
   }
 
   template <int dim>
@@ -546,10 +660,10 @@ namespace fe2dem::coupling
   std::string RveMaterial<dim>::summary() const
   {
     const RveStatistics s = statistics();
-    double local[4] = {double(s.updates), double(s.dem_steps), double(s.particle_steps),
-                       s.evaluation_seconds},
-           sum[4], slowest = 0;
-    MPI_Allreduce(local, sum, 4, MPI_DOUBLE, MPI_SUM, context.comm);
+    double local[6] = {double(s.updates),    double(s.dem_steps),   double(s.particle_steps),
+                       s.evaluation_seconds, double(s.dem_commits), double(s.frozen_commits)},
+           sum[6], slowest = 0;
+    MPI_Allreduce(local, sum, 6, MPI_DOUBLE, MPI_SUM, context.comm);
     MPI_Allreduce(&s.evaluation_seconds, &slowest, 1, MPI_DOUBLE, MPI_MAX, context.comm);
     std::ostringstream out;
     out.precision(3);
@@ -557,6 +671,8 @@ namespace fe2dem::coupling
         << " DEM steps each, " << sum[2] << " particle-steps in " << slowest
         << " s of RVE evaluation (slowest rank): " << (slowest > 0 ? sum[2] / slowest : 0)
         << " particle-steps/s";
+    if (parameters.adaptivity.enabled)
+      out << "; point-steps by DEM " << sum[4] << ", frozen " << sum[5];
     return out.str();
   }
 

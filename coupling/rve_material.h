@@ -5,6 +5,7 @@
 // (eps_i3 = 0) and sigma_33 is reported. The points of one batch run concurrently on threads;
 // each point's arithmetic is its own, so results do not depend on the thread count.
 // docs/fe2.md describes the parameters (Material/RVE) and the measured cost.
+#include "elastic_range.h"
 #include "fem/material_point.h"
 #include "fem/materials/registry.h"
 #include "rve_healing.h"
@@ -48,6 +49,9 @@ namespace fe2dem::coupling
     /// it reproduces the RVE's measured stress change along it (unsymmetric).
     bool secant_update = false;
     RveHealing healing;
+    /// Frozen points: a point inside its trusted elastic range answers from its linear model
+    /// without running DEM (docs/fe2.md, "Adaptive FE²"); off: every point runs DEM.
+    AdaptivitySettings adaptivity;
     RveSnapshots snapshots;
     unsigned int threads = 0; ///< of the RVE batches; 0: the cores / the ranks on this machine
   };
@@ -57,6 +61,11 @@ namespace fe2dem::coupling
   {
     std::uint64_t updates = 0, dem_steps = 0, particle_steps = 0;
     double evaluation_seconds = 0; ///< wall time inside evaluate(), all points of a batch
+    /// converged steps committed by DEM and frozen points (adaptivity)
+    std::uint64_t dem_commits = 0, frozen_commits = 0;
+    /// the largest relative stress error of a frozen point's prediction, observed when it ran
+    /// DEM again (the a-posteriori check), since the last step_report(); < 0: none
+    double largest_frozen_error = -1;
   };
 
   template <int dim>
@@ -75,6 +84,7 @@ namespace fe2dem::coupling
     fem::BatchStatus evaluate(const fem::EvaluationContext &context,
                               const std::vector<fem::EvaluationRequest<dim>> &batch) const override;
     std::string summary() const override;
+    std::string step_report() const override;
 
     /// The prepared samples, in the order of Sample/Files or counts x seeds.
     const std::vector<dem::rve::MaterialPoint> &samples() const { return prototypes; }
@@ -95,6 +105,9 @@ namespace fe2dem::coupling
       return prototype_variables[sample];
     }
     void count(std::uint64_t dem_steps, std::uint64_t particles) const;
+    /// A converged step of one point: by DEM or frozen; @p frozen_error: the relative error of
+    /// its frozen prediction seen by this DEM step (< 0: it was not frozen before).
+    void count_commit(bool frozen, double frozen_error) const;
     std::string snapshot_folder(unsigned int index) const;
 
   private:
@@ -109,6 +122,10 @@ namespace fe2dem::coupling
     mutable bool snapshots_selected = false;
     mutable std::atomic<std::uint64_t> updates{0}, dem_steps{0}, particle_steps{0};
     mutable double evaluation_seconds = 0;
+    mutable std::atomic<std::uint64_t> dem_commits{0}, frozen_commits{0};
+    mutable double largest_frozen_error = -1; ///< < 0: none; commits run one after another
+    /// the totals at the last step_report(), whose differences it reports
+    mutable RveStatistics reported;
   };
 
   /// Voigt 6x6 (11, 22, 33, 23, 13, 12; engineering shears) to the in-plane C_ijkl.

@@ -61,6 +61,19 @@ namespace fe2dem::coupling
       prm.declare_entry("Adhesion", "5e6", Double(0),
                         "Particle kc [N/m] after healing, of all contacts of the point's RVE.");
       prm.leave_subsection();
+      prm.enter_subsection("Adaptivity");
+      prm.declare_entry("Enabled", "false", Bool(),
+                        "Frozen points: a point whose strain stays in a range its RVE traversed "
+                        "and answered as a linear model predicted, a reversal included, answers "
+                        "from that model without running DEM (docs/fe2.md, \"Adaptive FE^2\"); "
+                        "false: every point runs DEM at every iterate.");
+      prm.declare_entry("Tolerance", "0.01", Double(0),
+                        "Relative stress error |sigma - predicted| / |sigma| a DEM state may "
+                        "have against the model to join a point's range.");
+      prm.declare_entry("Maximum frozen steps", "10", Integer(1),
+                        "A frozen point runs DEM (the strain it accumulated applied for real, "
+                        "and its prediction checked) at least every this many converged steps.");
+      prm.leave_subsection();
       prm.enter_subsection("Snapshots");
       prm.declare_entry("Points", "", Anything(),
                         "Positions ';'-separated, coordinates by spaces (e.g. '0.5 0.1; 1 0.2'): "
@@ -116,6 +129,11 @@ namespace fe2dem::coupling
       p.healing.time = prm.get_double("Time");
       p.healing.level = prm.get_double("Level");
       p.healing.adhesion = prm.get_double("Adhesion");
+      prm.leave_subsection();
+      prm.enter_subsection("Adaptivity");
+      p.adaptivity.enabled = prm.get_bool("Enabled");
+      p.adaptivity.tolerance = prm.get_double("Tolerance");
+      p.adaptivity.max_frozen_steps = prm.get_integer("Maximum frozen steps");
       prm.leave_subsection();
       prm.enter_subsection("Snapshots");
       p.snapshots.positions = parse_positions(prm.get("Points"));

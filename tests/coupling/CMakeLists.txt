@@ -3,6 +3,8 @@
 # the fem tests' main: MPI once, deal.II's own work on one thread
 add_executable(coupling_tests
   ${PROJECT_SOURCE_DIR}/tests/fem/main.cc
+  elastic_range_test.cc
+  rve_adaptivity_test.cc
   rve_material_test.cc
   rve_parallel_test.cc
   rve_bad_input_test.cc)

@@ -1,0 +1,131 @@
+#include "elastic_range.h"
+
+#include <algorithm>
+#include <istream>
+#include <limits>
+#include <ostream>
+#include <stdexcept>
+#include <type_traits>
+
+namespace fe2dem::coupling
+{
+  namespace
+  {
+    constexpr unsigned int components(int dim)
+    {
+      return dim == 2 ? 3 : 6;
+    }
+  } // namespace
+
+  template <int dim>
+  void ElasticRange<dim>::start(const Strain &strain, const Stress &s, const Stiffness &tangent,
+                                const bool at_reversal, const double tolerance)
+  {
+    is_open = true;
+    is_trusted = at_reversal;
+    lower = upper = strain;
+    stiffness = tangent;
+    const double stiffness_norm = tangent.norm();
+    slack = stiffness_norm > 0 ? tolerance * s.norm() / stiffness_norm : 0.0;
+    last = strain;
+    stress = s;
+  }
+
+  template <int dim>
+  double ElasticRange<dim>::observe(const Strain &strain, const Stress &s, const Stiffness &tangent,
+                                    const double tolerance)
+  {
+    if (!is_open)
+    {
+      start(strain, s, tangent, false, tolerance);
+      step = Strain();
+      return 0.0;
+    }
+    const Strain increment = strain - last;
+    const bool reversal = increment * step < 0;
+    const double scale = std::max(s.norm(), stress.norm());
+    const Stress miss = s - predict(strain);
+    const double error = scale > 0 ? miss.norm() / scale
+                                   : (miss.norm() > 0 ? std::numeric_limits<double>::max() : 0);
+    // Broyden: the model then reproduces this increment's stress change exactly (also when it
+    // missed it: the next range starts from what this increment measured)
+    const double norm = increment * increment;
+    if (norm > 0)
+      stiffness += dealii::outer_product(miss, increment) / norm;
+    if (error <= tolerance)
+    {
+      for (unsigned int c = 0; c < components(dim); ++c)
+      {
+        const auto index = Strain::unrolled_to_component_indices(c);
+        lower[index] = std::min(lower[index], strain[index]);
+        upper[index] = std::max(upper[index], strain[index]);
+      }
+      is_trusted = is_trusted || reversal;
+      last = strain;
+      stress = s;
+    }
+    else
+      start(strain, s, stiffness, reversal, tolerance);
+    step = increment;
+    return error;
+  }
+
+  template <int dim>
+  bool ElasticRange<dim>::covers(const Strain &strain) const
+  {
+    if (!is_open || !is_trusted)
+      return false;
+    for (unsigned int c = 0; c < components(dim); ++c)
+    {
+      const auto index = Strain::unrolled_to_component_indices(c);
+      if (strain[index] < lower[index] - slack || strain[index] > upper[index] + slack)
+        return false;
+    }
+    return true;
+  }
+
+  namespace
+  {
+    template <typename T>
+    void write(std::ostream &out, const T &value)
+    {
+      static_assert(std::is_trivially_copyable_v<T>);
+      out.write(reinterpret_cast<const char *>(&value), sizeof value);
+    }
+
+    template <typename T>
+    void read(std::istream &in, T &value)
+    {
+      in.read(reinterpret_cast<char *>(&value), sizeof value);
+    }
+  } // namespace
+
+  template <int dim>
+  void ElasticRange<dim>::save(std::ostream &out) const
+  {
+    const unsigned char flags[2] = {is_open, is_trusted};
+    write(out, flags);
+    for (const Strain *t : {&lower, &upper, &last, &step, &stress})
+      write(out, *t);
+    write(out, slack);
+    write(out, stiffness);
+  }
+
+  template <int dim>
+  void ElasticRange<dim>::load(std::istream &in)
+  {
+    unsigned char flags[2] = {};
+    read(in, flags);
+    for (Strain *t : {&lower, &upper, &last, &step, &stress})
+      read(in, *t);
+    read(in, slack);
+    read(in, stiffness);
+    if (!in || flags[0] > 1 || flags[1] > 1)
+      throw std::runtime_error("checkpoint: a damaged record of a point's elastic range");
+    is_open = flags[0];
+    is_trusted = flags[1];
+  }
+
+  template class ElasticRange<2>;
+  template class ElasticRange<3>;
+} // namespace fe2dem::coupling

@@ -1,0 +1,77 @@
+#pragma once
+// Adaptive FE², frozen points: the strain range in which a point's response is known well enough
+// to be predicted without running its DEM sample, and the prediction.
+//
+// The range is built from the point's DEM-evaluated, converged states (strain, stress). A linear
+// model, stiffness learned along them (Broyden's update from the point's tangent at its first
+// state), predicts each new DEM state from the one before; a state it predicts within the
+// tolerance (relative stress error) joins the range, one it does not starts a new range. A range is
+// *trusted* once it holds a reversal the model predicted (the point answered an unloading as it
+// answered the loading: elastic both ways), or when it began at a reversal the model did not
+// predict (an inelastic point's unloading branch, whose states the range then holds). Along a
+// monotonic path the model only shows that the curve is smooth, not that it is reversible: a
+// plastic or damaging point unloads stiffer than it loads, so a range of loading states alone is
+// never trusted.
+//
+// A trial strain inside a trusted range (the box of its states' strain components, widened by
+// tolerance x |stress| / |stiffness|: a strain change whose stress error stays within the
+// tolerance whatever the true stiffness between zero and the model's) is answered by the model
+// from the last DEM state. docs/fe2.md, "Adaptive FE²", states the rule and measures it.
+#include <deal.II/base/symmetric_tensor.h>
+
+#include <iosfwd>
+
+namespace fe2dem::coupling
+{
+  /// Material/RVE/Adaptivity.
+  struct AdaptivitySettings
+  {
+    bool enabled = false;
+    /// Relative stress error |sigma - predicted| / |sigma| allowed of the linear model: steers
+    /// which states join a range (and so which points freeze).
+    double tolerance = 1e-2;
+    /// A frozen point runs its DEM sample (the accumulated strain applied for real) at least
+    /// every this many converged steps.
+    unsigned int max_frozen_steps = 10;
+  };
+
+  template <int dim>
+  class ElasticRange
+  {
+  public:
+    using Strain = dealii::SymmetricTensor<2, dim>;
+    using Stress = dealii::SymmetricTensor<2, dim>;
+    using Stiffness = dealii::SymmetricTensor<4, dim>;
+
+    /// A DEM-evaluated converged state: its strain, stress and the point's tangent there (the
+    /// model's first stiffness if this is the first state). Returns the relative error of the
+    /// model's prediction of this state (0 for the first state).
+    double observe(const Strain &strain, const Stress &stress, const Stiffness &tangent,
+                   double tolerance);
+
+    /// Forget every state (the point's response changed, e.g. it healed).
+    void close() { *this = ElasticRange(); }
+
+    /// Whether @p strain lies in the trusted range.
+    bool covers(const Strain &strain) const;
+
+    /// The model's stress at @p strain, from the last DEM state.
+    Stress predict(const Strain &strain) const { return stress + stiffness * (strain - last); }
+    const Stiffness &model_stiffness() const { return stiffness; }
+    bool trusted() const { return is_trusted; }
+
+    void save(std::ostream &out) const;
+    void load(std::istream &in);
+
+  private:
+    void start(const Strain &strain, const Stress &stress, const Stiffness &tangent,
+               bool at_reversal, double tolerance);
+
+    bool is_open = false, is_trusted = false;
+    Strain lower, upper; ///< box of the range's strains, componentwise
+    double slack = 0;    ///< its widening, per component
+    Strain last, step;   ///< strain of the last DEM state and the increment that reached it
+    Stress stress;       ///< stress of the last DEM state
+    Stiffness stiffness; ///< the model's
+  };
+} // namespace fe2dem::coupling

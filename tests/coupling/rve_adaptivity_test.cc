@@ -1,0 +1,224 @@
+// Adaptive FE², frozen points (Material/RVE/Adaptivity): off and on-but-never-trusting are the
+// full FE² run bit for bit; a bar compressed into plasticity, unloaded and reloaded past its
+// largest strain freezes its points on the traversed unloading branch only, runs DEM again in the
+// step that leaves it, and stays within the tolerance of the full run; a restart inside a frozen
+// stretch and a run on two ranks continue exactly.
+#include "coupling/rve_material.h"
+#include "helpers.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <regex>
+
+using namespace fe2dem;
+using namespace fe2dem::coupling::testing;
+
+namespace
+{
+  /// The 2 x 1 bar of pulled_bar() compressed along x by the piecewise linear displacement
+  /// @p program of face 1 in steps of 0.05.
+  std::string cycled_bar(const std::string &program, const std::string &length = "2")
+  {
+    std::string bar = pulled_bar();
+    bar.replace(bar.find("1: x: 0 0, 1 4e-4"), 17, "1: x: " + program);
+    bar.replace(bar.find("set Length = 2"), 14, "set Length = " + length);
+    for (const std::string step : {"Initial step = ", "Maximum step = "})
+      bar.replace(bar.find(step + "0.25"), step.size() + 4, step + "0.05");
+    return bar;
+  }
+
+  // -1.5 % axial strain (plastic) at t = 0.4, unloaded to -1 % at t = 0.7, reloaded past -1.5 %
+  // from t = 0.85 on
+  const std::string into_plasticity = "0 0, 0.4 -3e-2, 0.7 -2e-2, 1 -4.5e-2";
+
+  std::string adaptivity(const std::string &tolerance)
+  {
+    return "  subsection Adaptivity\n   set Enabled = true\n   set Tolerance = " + tolerance +
+           "\n  end\n";
+  }
+
+  /// Per converged step (from step 1): how many points ran DEM and how many were frozen.
+  std::vector<std::pair<int, int>> modes(const std::string &log)
+  {
+    std::vector<std::pair<int, int>> steps;
+    const std::regex line(R"(RVEs: (\d+) DEM, (\d+) frozen)");
+    for (std::sregex_iterator m(log.begin(), log.end(), line), end; m != end; ++m)
+      steps.emplace_back(std::stoi((*m)[1]), std::stoi((*m)[2]));
+    return steps;
+  }
+
+  std::vector<double> column(const std::string &curve_csv, const std::string &name)
+  {
+    std::istringstream in(read_file(curve_csv));
+    std::string header, row;
+    std::getline(in, header);
+    std::size_t index = 0, at = 0;
+    for (std::size_t c;
+         (c = header.find(',', at)) != std::string::npos && header.substr(at, c - at) != name;
+         at = c + 1)
+      ++index;
+    std::vector<double> values;
+    while (std::getline(in, row))
+    {
+      std::istringstream cells(row);
+      std::string cell;
+      for (std::size_t k = 0; k <= index; ++k)
+        std::getline(cells, cell, ',');
+      values.push_back(std::stod(cell));
+    }
+    return values;
+  }
+} // namespace
+
+TEST(Adaptivity, OffAndZeroToleranceAreTheFullRunBitForBit)
+{
+  const std::string bar = cycled_bar(into_plasticity);
+  const fem::Parameters full_job = job(bar, rve_material(), ".full");
+  fem::Solid<2> full(full_job, MPI_COMM_SELF, quiet());
+  ASSERT_TRUE(full.run().completed);
+  std::ostringstream log;
+  const fem::Parameters never = job(bar, rve_material(adaptivity("0")), ".never");
+  fem::Solid<2> adaptive(never, MPI_COMM_SELF, log);
+  ASSERT_TRUE(adaptive.run().completed);
+  for (const auto &[dem, frozen] : modes(log.str()))
+    EXPECT_EQ(frozen, 0); // no DEM state is predicted exactly: no range is ever trusted
+  EXPECT_EQ(stresses(adaptive), stresses(full));
+  EXPECT_TRUE(read_file(never.output.directory + "/curve.csv") ==
+              read_file(full_job.output.directory + "/curve.csv"));
+}
+
+TEST(Adaptivity, OnlyTheTraversedUnloadingBranchFreezesAndLeavingItRunsDEMInThatStep)
+{
+  const std::string bar = cycled_bar(into_plasticity);
+  const fem::Parameters full_job = job(bar, rve_material(), ".full");
+  fem::Solid<2> full(full_job, MPI_COMM_SELF, quiet());
+  ASSERT_TRUE(full.run().completed);
+  std::ostringstream log;
+  const fem::Parameters adaptive_job = job(bar, rve_material(adaptivity("0.01")), ".adaptive");
+  fem::Solid<2> adaptive(adaptive_job, MPI_COMM_SELF, log);
+  ASSERT_TRUE(adaptive.run().completed);
+  const auto steps = modes(log.str());
+  ASSERT_EQ(steps.size(), 21u);
+  // Step 0 (the initial state) and steps 1-14 (t = 0.05-0.7): the plastic loading (monotonic: never
+  // trusted) and the unloading (which opens the range): DEM. Steps 15, 16 (t = 0.75, 0.8) reload
+  // inside the unloading branch: frozen. Step 17 (t = 0.85) passes its largest strain: DEM, as
+  // every step after.
+  for (std::size_t k = 0; k < steps.size(); ++k)
+  {
+    const bool frozen = k == 15 || k == 16;
+    EXPECT_EQ(steps[k], std::make_pair(frozen ? 0 : 8, frozen ? 8 : 0)) << "step " << k;
+  }
+  // The force within the tolerance of the full run (measured: 0.35 % of the peak)
+  const auto f = column(adaptive_job.output.directory + "/curve.csv", "F1_x");
+  const auto f_full = column(full_job.output.directory + "/curve.csv", "F1_x");
+  ASSERT_EQ(f.size(), f_full.size());
+  const double peak = std::abs(*std::min_element(f_full.begin(), f_full.end()));
+  for (std::size_t k = 0; k < f.size(); ++k)
+  {
+    EXPECT_LE(std::abs(f[k] - f_full[k]), 0.01 * peak) << "step " << k;
+    if (k <= 14)
+      EXPECT_EQ(f[k], f_full[k]) << "step " << k; // before the first frozen step: the same run
+  }
+}
+
+TEST(Adaptivity, ARestartInAFrozenStretchContinuesBitForBit)
+{
+  const std::string bar = cycled_bar(into_plasticity);
+  const fem::Parameters whole_job = job(bar, rve_material(adaptivity("0.01")), ".whole");
+  fem::Solid<2> whole(whole_job, MPI_COMM_SELF, quiet());
+  ASSERT_TRUE(whole.run().completed);
+  fem::Parameters first = job(bar, rve_material(adaptivity("0.01")), ".first");
+  // the first frozen step (its strain pending), at the time the whole run sums to
+  first.stepping.end_time = 0;
+  for (int step = 0; step < 15; ++step)
+    first.stepping.end_time += 0.05;
+  {
+    fem::Solid<2> solid(first, MPI_COMM_SELF, quiet());
+    ASSERT_TRUE(solid.run().completed);
+    for (const auto &v : solid.point_internal_variables()) // ..., mode, frozen_steps
+    {
+      EXPECT_EQ(v[v.size() - 2], 0); // frozen
+      EXPECT_EQ(v.back(), 1);
+    }
+  }
+  fem::Parameters second = job(bar, rve_material(adaptivity("0.01")), ".second");
+  second.output.restart_from = first.output.directory + "/checkpoint";
+  fem::Solid<2> continued(second, MPI_COMM_SELF, quiet());
+  ASSERT_TRUE(continued.run().completed);
+  EXPECT_EQ(stresses(continued), stresses(whole));
+  EXPECT_EQ(bits(continued.point_internal_variables()), bits(whole.point_internal_variables()));
+  EXPECT_TRUE(read_file(second.output.directory + "/curve.csv") ==
+              read_file(whole_job.output.directory + "/curve.csv"));
+}
+
+TEST(Ranks, AdaptiveRunOnTwoRanksEqualsOneRankBitForBit)
+{
+  const int rank = int(dealii::Utilities::MPI::this_mpi_process(MPI_COMM_WORLD));
+  if (dealii::Utilities::MPI::n_mpi_processes(MPI_COMM_WORLD) < 2)
+    GTEST_SKIP() << "run with mpirun -np 2 (ctest coupling.Ranks)";
+  const std::string bar = cycled_bar("0 0, 0.4 -6e-2, 0.7 -4e-2, 1 -9e-2", "4"); // 4 cells
+  const fem::Parameters world = job(bar, rve_material(adaptivity("0.01")), ".world");
+  std::ostringstream log;
+  fem::Solid<2> distributed(world, MPI_COMM_WORLD, log);
+  ASSERT_TRUE(distributed.run().completed);
+  const fem::Parameters alone =
+      job(bar, rve_material(adaptivity("0.01")), ".rank" + std::to_string(rank));
+  fem::Solid<2> serial(alone, MPI_COMM_SELF, quiet());
+  ASSERT_TRUE(serial.run().completed);
+  if (rank == 0)
+  {
+    int frozen = 0;
+    for (const auto &step : modes(log.str()))
+      frozen += step.second;
+    EXPECT_GT(frozen, 0); // the comparison covers frozen points
+  }
+  EXPECT_EQ(distributed.boundary_results()[1].force, serial.boundary_results()[1].force);
+  MPI_Barrier(MPI_COMM_WORLD);
+  EXPECT_EQ(read_file(world.output.directory + "/curve.csv"),
+            read_file(alone.output.directory + "/curve.csv"));
+}
+
+TEST(Adaptivity, AStepThatRanDEMRunsItInItsLaterIteratesToo)
+{
+  const fem::Parameters p = job(pulled_bar(), rve_material(adaptivity("0.01")));
+  const auto material = p.material.factory->create_2d({MPI_COMM_SELF, p.output.directory});
+  const auto &rve = dynamic_cast<const coupling::RveMaterial<2> &>(*material);
+  const auto point = material->create_point({dealii::Point<2>(0.3, 0.3), 1.0});
+  double committed = 0;
+  auto axial = [&](const double e)
+  {
+    dealii::SymmetricTensor<2, 2> de;
+    de[0][0] = e - committed;
+    return de;
+  };
+  fem::MaterialResponse<2> response;
+  std::string reason;
+  auto dem_runs = [&](const double e)
+  {
+    const auto before = rve.statistics().updates;
+    EXPECT_TRUE(point->evaluate({}, axial(e), response, reason)) << reason;
+    return rve.statistics().updates - before;
+  };
+  auto step = [&](const double e)
+  {
+    const auto runs = dem_runs(e);
+    point->commit({});
+    committed = e;
+    return runs;
+  };
+  // loaded in uniaxial strain: every step outside any range runs DEM
+  for (const double e : {0.0, -3e-3, -6e-3, -9e-3, -1.2e-2, -1.5e-2})
+    EXPECT_EQ(step(e), 1u) << e;
+  // unloaded: a trusted range opens (predicted or not, the reversal makes it trusted)
+  for (const double e : {-1.3e-2, -1.1e-2, -0.9e-2})
+    step(e);
+  // a reloading step inside it freezes ...
+  EXPECT_EQ(dem_runs(-1.1e-2), 0u);
+  point->rollback();
+  // ... but not once an iterate of the step ran DEM (outside it, past -1.5e-2)
+  EXPECT_EQ(dem_runs(-1.6e-2), 1u);
+  EXPECT_EQ(dem_runs(-1.1e-2), 1u);
+  point->rollback();
+  EXPECT_EQ(dem_runs(-1.1e-2), 0u); // a new try of the step starts afresh
+}
