@@ -1,0 +1,68 @@
+#!/usr/bin/env bash
+# Adaptive FE², frozen points (docs/fe2.md, "Adaptive FE²"): accuracy against cost of
+# Material/RVE/Adaptivity/Tolerance. The quick notched bar of examples/fe2 (26 cells, 104 RVEs of
+# 64 spheres, 300 DEM steps per increment) under two load programmes, each run in full FE² and
+# with adaptivity at several tolerances:
+#   cyclic     pulled to 2.2e-3, unloaded to 4e-4, reloaded, unloaded, reloaded to 2.4e-3 (before
+#              the notch roots fail), 32 steps;
+#   monotonic  pulled to 2.4e-3 in 24 steps (nothing unloads: every point stays in DEM).
+# Prints per run: the largest force error against full FE² (relative to its peak), the share of
+# point-steps answered by DEM, the particle-steps, Newton iterations and wall time; writes
+# OUT/adaptivity.csv for scripts/plot_adaptivity.py.
+# Usage: bench/fe2_adaptivity.sh [OUT=output/fe2_adaptivity] (FE2DEM=path/to/fe2dem if not
+# build/fe2dem; TOLERANCES="0.002 0.005 0.01 0.02 0.05" by default).
+set -euo pipefail
+cd "$(dirname "$0")/.."
+fe2dem=${FE2DEM:-build/fe2dem}
+out=${1:-output/fe2_adaptivity}
+tolerances=${TOLERANCES:-0.002 0.005 0.01 0.02 0.05}
+mkdir -p "$out"
+base=(examples/fe2/notched_bar.prm --set "Mesh/Length=0.7"
+      --set "Material/RVE/Sample/Particle counts=64" --set "Material/RVE/Steps per increment=300"
+      --set "Load stepping/Initial step=0.025" --set "Load stepping/Maximum step=0.025"
+      --set "Material/RVE/Sample/Cache folder=$out/samples" --set "Output/VTU interval=0"
+      --set "Material/RVE/Snapshots/Interval=0" --set "Material/RVE/Threads=2")
+declare -A programme=(
+  [cyclic]="0 0, 0.2 2.2e-3, 0.35 4e-4, 0.5 2.2e-3, 0.65 4e-4, 0.8 2.4e-3"
+  [monotonic]="0 0, 0.6 2.4e-3")
+declare -A end_time=([cyclic]=0.8 [monotonic]=0.6)
+echo "load,tolerance,force_error,dem_share,particle_steps,newton,wall_s" > "$out/adaptivity.csv"
+run() { # load, tolerance (full: adaptivity off)
+  local load=$1 tolerance=$2 name="$1_$2" t0 t1
+  local a=()
+  [ "$tolerance" != full ] && a=(--set "Material/RVE/Adaptivity/Enabled=true"
+                                 --set "Material/RVE/Adaptivity/Tolerance=$tolerance")
+  t0=$(date +%s.%N)
+  "$fe2dem" macro "${base[@]}" --set "Load stepping/End time=${end_time[$load]}" \
+    --set "Boundary conditions/Displacement=0: y: 0; 1: x: ${programme[$load]}" \
+    ${a[@]+"${a[@]}"} --output "$out/$name" > "$out/$name.log" 2>&1 || true
+  t1=$(date +%s.%N)
+  /usr/bin/python3 - "$out" "$load" "$tolerance" "$t0" "$t1" <<'PY'
+import csv, re, sys
+out, load, tolerance, t0, t1 = sys.argv[1], sys.argv[2], sys.argv[3], float(sys.argv[4]), float(sys.argv[5])
+def curve(name):
+    rows = list(csv.DictReader(open(f"{out}/{name}/curve.csv")))
+    return [float(r["F1_x"]) for r in rows], sum(int(r["iterations"]) for r in rows[1:])
+force, newton = curve(f"{load}_{tolerance}")
+full, _ = curve(f"{load}_full")
+peak = max(abs(f) for f in full)
+error = max(abs(a - b) for a, b in zip(force, full)) / peak if len(force) == len(full) else float("nan")
+log = open(f"{out}/{load}_{tolerance}.log").read()
+work = re.search(r"RVEs: \S+ updates, \S+ DEM steps each, (\S+) particle-steps", log)
+modes = re.search(r"point-steps by DEM (\S+), frozen (\S+)", log)
+share = float(modes.group(1)) / (float(modes.group(1)) + float(modes.group(2))) if modes else 1.0
+steps = float(work.group(1)) if work else float("nan")
+print(f"{load:9s} tolerance {tolerance:>6s}: force error {100 * error:6.3f} % of the peak, "
+      f"DEM point-steps {100 * share:5.1f} %, particle-steps {steps:9.3g}, newton {newton:4d}, "
+      f"wall {t1 - t0:6.1f} s")
+with open(f"{out}/adaptivity.csv", "a") as f:
+    f.write(f"{load},{tolerance},{error},{share},{steps},{newton},{t1 - t0}\n")
+PY
+}
+echo "load before: $(cut -d' ' -f1-3 /proc/loadavg)"
+for load in cyclic monotonic; do
+  run "$load" full
+  for tolerance in $tolerances; do
+    run "$load" "$tolerance"
+  done
+done
