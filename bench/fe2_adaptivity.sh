@@ -9,6 +9,8 @@
 # Prints per run: the largest force error against full FE² (relative to its peak), the share of
 # point-steps answered by DEM, the particle-steps, Newton iterations and wall time; writes
 # OUT/adaptivity.csv for scripts/plot_adaptivity.py.
+# PARALLEL=1 runs instead the cyclic load, full and at the default tolerance, on 1 rank and on 2
+# ranks of 1 RVE thread each, interleaved twice: wall times and each rank's idle share.
 # Usage: bench/fe2_adaptivity.sh [OUT=output/fe2_adaptivity] (FE2DEM=path/to/fe2dem if not
 # build/fe2dem; TOLERANCES="0.002 0.005 0.01 0.02 0.05" by default).
 set -euo pipefail
@@ -60,6 +62,29 @@ with open(f"{out}/adaptivity.csv", "a") as f:
 PY
 }
 echo "load before: $(cut -d' ' -f1-3 /proc/loadavg)"
+if [ -n "${PARALLEL:-}" ]; then
+  mpirun=(mpirun -np 2)
+  if [ "$(id -u)" = 0 ]; then mpirun+=(--allow-run-as-root --oversubscribe); fi
+  for round in 1 2; do
+    for adaptive in false true; do
+      for ranks in 1 2; do
+        launch=("$fe2dem")
+        [ "$ranks" = 2 ] && launch=("${mpirun[@]}" "$fe2dem")
+        t0=$(date +%s.%N)
+        "${launch[@]}" macro "${base[@]}" --set "Material/RVE/Threads=1" \
+          --set "Load stepping/End time=${end_time[cyclic]}" \
+          --set "Boundary conditions/Displacement=0: y: 0; 1: x: ${programme[cyclic]}" \
+          --set "Material/RVE/Adaptivity/Enabled=$adaptive" \
+          --output "$out/parallel_${adaptive}_$ranks" > "$out/parallel_${adaptive}_$ranks.log" 2>&1
+        t1=$(date +%s.%N)
+        printf "round %s, adaptivity %-5s, %s rank(s) x 1 thread: %6.1f s  %s\n" "$round" "$adaptive" \
+          "$ranks" "$(awk -v a="$t0" -v b="$t1" 'BEGIN { print b - a }')" \
+          "$(grep -o "idle per rank.*" "$out/parallel_${adaptive}_$ranks.log" || true)"
+      done
+    done
+  done
+  exit 0
+fi
 for load in cyclic monotonic; do
   run "$load" full
   for tolerance in $tolerances; do

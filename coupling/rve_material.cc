@@ -597,7 +597,12 @@ namespace fe2dem::coupling
         },
         1);
     dealii::MultithreadInfo::set_thread_limit(solver_threads);
-    evaluation_seconds += timer.wall_time();
+    const double seconds = timer.wall_time();
+    evaluation_seconds += seconds;
+    // the ranks wait for the slowest one's RVEs before the solver goes on: its idle time
+    double slowest = 0;
+    MPI_Allreduce(&seconds, &slowest, 1, MPI_DOUBLE, MPI_MAX, this->context.comm);
+    idle_seconds += slowest - seconds;
     fem::BatchStatus status;
     for (std::size_t i = 0; i < batch.size() && status.accepted; ++i)
       if (!accepted[i])
@@ -673,6 +678,25 @@ namespace fe2dem::coupling
         << " particle-steps/s";
     if (parameters.adaptivity.enabled)
       out << "; point-steps by DEM " << sum[4] << ", frozen " << sum[5];
+    int ranks = 1;
+    MPI_Comm_size(context.comm, &ranks);
+    if (ranks > 1)
+    {
+      // idle: waiting for the slowest rank's RVEs, as a share of the RVE evaluation's wall time
+      // and each rank's share of the particle-steps: the imbalance of the work itself, which
+      // the machine's noise does not blur
+      std::vector<double> gathered(2 * ranks);
+      const double mine = s.evaluation_seconds + idle_seconds;
+      const double own[2] = {mine > 0 ? idle_seconds / mine : 0,
+                             sum[2] > 0 ? double(s.particle_steps) / sum[2] : 0};
+      MPI_Gather(own, 2, MPI_DOUBLE, gathered.data(), 2, MPI_DOUBLE, 0, context.comm);
+      out << "; idle per rank (waiting for the slowest RVEs):";
+      for (int r = 0; r < ranks; ++r)
+        out << (r ? ", " : " ") << 100 * gathered[2 * r] << " %";
+      out << "; particle-steps per rank:";
+      for (int r = 0; r < ranks; ++r)
+        out << (r ? ", " : " ") << 100 * gathered[2 * r + 1] << " %";
+    }
     return out.str();
   }
 

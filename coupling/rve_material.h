@@ -122,6 +122,7 @@ namespace fe2dem::coupling
     mutable bool snapshots_selected = false;
     mutable std::atomic<std::uint64_t> updates{0}, dem_steps{0}, particle_steps{0};
     mutable double evaluation_seconds = 0;
+    mutable double idle_seconds = 0; ///< waiting in evaluate() for the slowest rank's batch
     mutable std::atomic<std::uint64_t> dem_commits{0}, frozen_commits{0};
     mutable double largest_frozen_error = -1; ///< < 0: none; commits run one after another
     /// the totals at the last step_report(), whose differences it reports
