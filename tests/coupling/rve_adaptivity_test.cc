@@ -71,34 +71,51 @@ namespace
   }
 } // namespace
 
+namespace
+{
+  /// The bar loaded into plasticity, unloaded and reloaded, in full FE² and with adaptivity at
+  /// @p tolerance: both runs' jobs, stresses and the adaptive run's log.
+  struct FullAndAdaptive
+  {
+    fem::Parameters full_job, adaptive_job;
+    std::vector<double> full, adaptive;
+    std::string log;
+  };
+
+  FullAndAdaptive full_and_adaptive(const std::string &tolerance)
+  {
+    const std::string bar = cycled_bar(into_plasticity);
+    FullAndAdaptive r{job(bar, rve_material(), ".full"),
+                      job(bar, rve_material(adaptivity(tolerance)), ".adaptive"),
+                      {},
+                      {},
+                      {}};
+    fem::Solid<2> full(r.full_job, MPI_COMM_SELF, quiet());
+    EXPECT_TRUE(full.run().completed);
+    std::ostringstream log;
+    fem::Solid<2> adaptive(r.adaptive_job, MPI_COMM_SELF, log);
+    EXPECT_TRUE(adaptive.run().completed);
+    r.full = stresses(full);
+    r.adaptive = stresses(adaptive);
+    r.log = log.str();
+    return r;
+  }
+} // namespace
+
 TEST(Adaptivity, OffAndZeroToleranceAreTheFullRunBitForBit)
 {
-  const std::string bar = cycled_bar(into_plasticity);
-  const fem::Parameters full_job = job(bar, rve_material(), ".full");
-  fem::Solid<2> full(full_job, MPI_COMM_SELF, quiet());
-  ASSERT_TRUE(full.run().completed);
-  std::ostringstream log;
-  const fem::Parameters never = job(bar, rve_material(adaptivity("0")), ".never");
-  fem::Solid<2> adaptive(never, MPI_COMM_SELF, log);
-  ASSERT_TRUE(adaptive.run().completed);
-  for (const auto &[dem, frozen] : modes(log.str()))
+  const FullAndAdaptive r = full_and_adaptive("0");
+  for (const auto &[dem, frozen] : modes(r.log))
     EXPECT_EQ(frozen, 0); // no DEM state is predicted exactly: no range is ever trusted
-  EXPECT_EQ(stresses(adaptive), stresses(full));
-  EXPECT_TRUE(read_file(never.output.directory + "/curve.csv") ==
-              read_file(full_job.output.directory + "/curve.csv"));
+  EXPECT_EQ(r.adaptive, r.full);
+  EXPECT_TRUE(read_file(r.adaptive_job.output.directory + "/curve.csv") ==
+              read_file(r.full_job.output.directory + "/curve.csv"));
 }
 
 TEST(Adaptivity, OnlyTheTraversedUnloadingBranchFreezesAndLeavingItRunsDEMInThatStep)
 {
-  const std::string bar = cycled_bar(into_plasticity);
-  const fem::Parameters full_job = job(bar, rve_material(), ".full");
-  fem::Solid<2> full(full_job, MPI_COMM_SELF, quiet());
-  ASSERT_TRUE(full.run().completed);
-  std::ostringstream log;
-  const fem::Parameters adaptive_job = job(bar, rve_material(adaptivity("0.01")), ".adaptive");
-  fem::Solid<2> adaptive(adaptive_job, MPI_COMM_SELF, log);
-  ASSERT_TRUE(adaptive.run().completed);
-  const auto steps = modes(log.str());
+  const FullAndAdaptive r = full_and_adaptive("0.01");
+  const auto steps = modes(r.log);
   ASSERT_EQ(steps.size(), 21u);
   // Step 0 (the initial state) and steps 1-14 (t = 0.05-0.7): the plastic loading (monotonic: never
   // trusted) and the unloading (which opens the range): DEM. Steps 15, 16 (t = 0.75, 0.8) reload
@@ -110,8 +127,8 @@ TEST(Adaptivity, OnlyTheTraversedUnloadingBranchFreezesAndLeavingItRunsDEMInThat
     EXPECT_EQ(steps[k], std::make_pair(frozen ? 0 : 8, frozen ? 8 : 0)) << "step " << k;
   }
   // The force within the tolerance of the full run (measured: 0.35 % of the peak)
-  const auto f = column(adaptive_job.output.directory + "/curve.csv", "F1_x");
-  const auto f_full = column(full_job.output.directory + "/curve.csv", "F1_x");
+  const auto f = column(r.adaptive_job.output.directory + "/curve.csv", "F1_x");
+  const auto f_full = column(r.full_job.output.directory + "/curve.csv", "F1_x");
   ASSERT_EQ(f.size(), f_full.size());
   const double peak = std::abs(*std::min_element(f_full.begin(), f_full.end()));
   for (std::size_t k = 0; k < f.size(); ++k)
