@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # calibrate_damage_recovers.sh FE2DEM SOURCE_DIR WORKDIR: scripts/calibrate_damage.py recovers
-# the parameters of a uniaxial-stress curve that the damage material itself produced (one 3D
-# element of fe2dem macro pulled past its peak into softening), within 0.5 %.
+# the parameters of uniaxial-stress curves that the damage material itself produced (one 3D
+# element of fe2dem macro pulled past its peak into softening, and the same healed part-way),
+# within 0.5 %.
 set -euo pipefail
 fe2dem=$1 src=$2 work=$3
 rm -rf "$work"; mkdir -p "$work"; cd "$work"
@@ -40,22 +41,37 @@ subsection Output
 end
 PRM
 "$fe2dem" macro bar.prm --output run > run.log
+# the same bar pulled twice as far and healed at the first step's end past t = 0.25 (t = 0.26,
+# e = 1.04e-3, virgin damage 0.90; its row still shows the stress before healing): 70 % of the
+# damage removed, a healed law elastic to 1.5e-3, peaking at 2.5e-3
+sed -e 's/1 2e-3/1 4e-3/' -e 's/    set Maximum damage = 0.9999/&\
+    set Healing trigger = time\
+    set Healing time = 0.25\
+    set Healing fraction = 0.7\
+    set Healed threshold strain = 1.5e-3\
+    set Healed peak strain = 2.5e-3\
+    set Healed softening strain = 2e-3/' bar.prm > healed.prm
+"$fe2dem" macro healed.prm --output healed > healed.log
 # the unit cube's face 1 (x = 1) and face 3 (y = 1) give the axial and lateral strains
 /usr/bin/python3 - <<'PY'
 import numpy as np
-d = np.genfromtxt("run/curve.csv", delimiter=",", names=True)
-with open("curve_as_curves.csv", "w") as f:
-    f.write("control_strain,control_stress,eps_xx,eps_yy,eps_zz\n")
-    for r in d:
-        f.write(f"{r['u1_x']:.17g},{r['F1_x']:.17g},{r['u1_x']:.17g},{r['u3_y']:.17g},{r['u3_y']:.17g}\n")
+for run, name in (("run", "curve_as_curves.csv"), ("healed", "healed_as_curves.csv")):
+    d = np.genfromtxt(f"{run}/curve.csv", delimiter=",", names=True)
+    with open(name, "w") as f:
+        f.write("control_strain,control_stress,eps_xx,eps_yy,eps_zz\n")
+        for r in d:
+            f.write(f"{r['u1_x']:.17g},{r['F1_x']:.17g},{r['u1_x']:.17g},{r['u3_y']:.17g},{r['u3_y']:.17g}\n")
 PY
-/usr/bin/python3 "$src/scripts/calibrate_damage.py" curve_as_curves.csv --prm fit.prm --plot fit.png
+/usr/bin/python3 "$src/scripts/calibrate_damage.py" curve_as_curves.csv --healed healed_as_curves.csv \
+  --healing-strain 1.04e-3 --prm fit.prm --plot fit.png
 /usr/bin/python3 - <<'PY'
 import re
 text = open("fit.prm").read()
 get = lambda name: float(re.search(rf"set {name}\s*=\s*(\S+)", text).group(1))
 known = {"Young's modulus": 2e9, "Poisson's ratio": 0.2, "Threshold strain": 1e-4,
-         "Peak strain": 4e-4, "Softening strain": 1e-3}
+         "Peak strain": 4e-4, "Softening strain": 1e-3, "Healing fraction": 0.7,
+         "Healed threshold strain": 1.5e-3, "Healed peak strain": 2.5e-3,
+         "Healed softening strain": 2e-3}
 for name, value in known.items():
     assert abs(get(name) / value - 1) < 5e-3, (name, get(name), value)
 print("recovered", {name: get(name) for name in known})
