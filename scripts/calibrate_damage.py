@@ -4,7 +4,8 @@ damage.h) to a homogenised uniaxial-stress curve in tension, writes the fitted p
 .prm fragment to include in the job's `subsection Material`, and plots the fit.
 
 usage: /usr/bin/python3 scripts/calibrate_damage.py TENSION.csv [--compression COMPRESSION.csv]
-           [--healed HEALED.csv --healing-strain EH] [--prm FILE.prm] [--plot FILE.png]
+           [--healed HEALED.csv --healing-strain EH [--healing-model residual|phase]]
+           [--prm FILE.prm] [--plot FILE.png]
 TENSION.csv, COMPRESSION.csv: curves of `fe2dem curves` (curves_<path>.csv of a uniaxial-stress
 path; several samples of one size give the mean, which is fitted, and the band, which is drawn),
 with columns control_strain and control_stress (tension positive) and, where present, the strain
@@ -18,12 +19,13 @@ strains. The law is symmetric in tension and compression: given a compression cu
 says by how much its peak differs from the law's prediction.
 
 HEALED.csv: the same loading healed at the control strain EH (a healing path of fe2dem curves).
-The law heals by keeping the residual damage d_r = (1 - eta) d(EH) and restarting its softening
-with the healed parameters, so past EH (loading on):
-  s - s0 = (1 - d_r) E e (1 - w_healed(e))
 eta (Healing fraction) and the healed k0, kp, ks are fitted to the curve past EH, with E and the
-virgin parameters from TENSION.csv; the script says how the healed curve's first slope compares
-with the law's (1 - d_r) E (the law cannot raise the stiffness above the virgin one).
+virgin parameters from TENSION.csv and d = d(EH), for the law's Healing model:
+  residual (residual damage): the damage drops to d_r = (1 - eta) d and restarts its softening,
+      s - s0 = (1 - d_r) E e (1 - w_healed(e))             (a stress jump at EH)
+  phase (healed phase): a stress-free phase of stiffness eta d E forms at EH,
+      s - s0 = (1 - d) E e + eta d E (e - EH) (1 - w_healed(e - EH))
+The script says how the healed curve's first slope compares with the law's.
 """
 import argparse
 
@@ -75,28 +77,36 @@ def fit(strain, stress):
     return parameters(result.x)
 
 
-def fit_healed(strain, stress, E, d):
-    """eta, k0, kp, ks healed through the curve past the healing strain (s - s0), where the
-    virgin damage is d."""
+def fit_healed(strain, stress, E, d, eh, phase):
+    """eta, k0, kp, ks healed through the curve past the healing strain eh (s - s0), where the
+    virgin damage is d; phase: the healed-phase model, else the residual-damage one."""
     def parameters(x):
         eta = 1 / (1 + np.exp(-x[0]))  # in (0, 1)
         k0, a, ks = np.exp(x[1:])
         return eta, k0, k0 + a, ks
 
     def model(e, eta, k0, kp, ks):
+        if phase:
+            return (1 - d) * E * e + eta * d * law(e - eh, E, k0, kp, ks)
         return (1 - (1 - eta) * d) * law(e, E, k0, kp, ks)
 
     peak = np.argmax(stress)
     kp0 = strain[peak] if peak > 0 else strain[-1]
+    if phase:  # the phase's parameters are strains since eh
+        strain_scale = strain - eh
+        kp0 = max(kp0 - eh, strain_scale[-1] / 2)
+    else:
+        strain_scale = strain
     scale = max(np.max(np.abs(stress)), 1e-300)
     best = None
     starts = [(eta0, f) for eta0 in (0.2, 0.5, 0.8) for f in (0.8, 1.5)]
     for eta0, f in starts:  # the logistic's flat ends and the threshold's kink: several starts
-        k00 = f * strain[0]
+        k00 = f * strain_scale[0]
         guess = [np.log(eta0 / (1 - eta0)), np.log(k00),
-                 np.log(max(kp0 - k00, 0.1 * strain[0])), np.log(kp0)]
-        r = least_squares(lambda x: (model(strain, *parameters(x)) - stress) / scale, guess,
-                          method="lm", xtol=1e-14, ftol=1e-14, max_nfev=20000)
+                 np.log(max(kp0 - k00, 0.1 * strain_scale[0])), np.log(kp0)]
+        with np.errstate(over="ignore", invalid="ignore"):  # the search's far excursions
+            r = least_squares(lambda x: (model(strain, *parameters(x)) - stress) / scale, guess,
+                              method="lm", xtol=1e-14, ftol=1e-14, max_nfev=20000)
         if best is None or r.cost < best.cost:
             best = r
     return parameters(best.x), model
@@ -120,6 +130,8 @@ def main():
     parser.add_argument("--compression")
     parser.add_argument("--healed", help="the tension curve healed at --healing-strain")
     parser.add_argument("--healing-strain", type=float)
+    parser.add_argument("--healing-model", choices=("residual", "phase"), default="residual",
+                        help="the law's Healing model to fit (residual damage or healed phase)")
     parser.add_argument("--prm", default="damage_fit.prm")
     parser.add_argument("--plot", default="damage_fit.png")
     args = parser.parse_args()
@@ -165,22 +177,26 @@ def main():
         if np.count_nonzero(past) < 5:
             raise SystemExit(f"{args.healed}: fewer than 5 rows past the healing strain {eh}")
         d = 1 - one_minus_w(np.array([eh]), k0, kp, ks)[0]
-        (eta, hk0, hkp, hks), model = fit_healed(he[past], hs[past], E, d)
+        phase = args.healing_model == "phase"
+        (eta, hk0, hkp, hks), model = fit_healed(he[past], hs[past], E, d, eh, phase)
+        law_slope = (1 - (1 - eta) * d) * E
         hfit = model(he[past], eta, hk0, hkp, hks)
         hpeak = np.max(hs[past])
         hrms = np.sqrt(np.mean((hfit - hs[past]) ** 2)) / hpeak
         first = np.argmax(past)  # the first row past the healing, and the next: the healed slope
         slope = (hs[first + 1] - hs[first]) / (he[first + 1] - he[first])
-        lines += [f"healed at e = {eh:.4g} (virgin damage {d:.3g}): healing fraction eta = "
+        lines += [f"healed at e = {eh:.4g} (virgin damage {d:.3g}), {args.healing_model} model: "
+                  f"healing fraction eta = "
                   f"{eta:.4g}, healed k0 = {hk0:.6g}, kp = {hkp:.6g}, ks = {hks:.6g}",
                   f"healed rms misfit {100 * hrms:.2f} % of the healed peak {hpeak:.4g} Pa "
                   f"(virgin peak {peak:.4g} Pa: recovered x{hpeak / peak:.3g})",
                   f"first slope after healing {slope:.4g} Pa against the law's "
-                  f"(1 - d_r) E = {(1 - (1 - eta) * d) * E:.4g} Pa (virgin E {E:.4g} Pa)"]
+                  f"(1 - (1 - eta) d) E = {law_slope:.4g} Pa (virgin E {E:.4g} Pa)"]
         healed = (eta, hk0, hkp, hks)
         ax.plot(he, hs, "^", markersize=3, label=f"{args.healed} (healed at {eh:g})")
         eh_grid = np.linspace(eh, he.max(), 300)
-        ax.plot(eh_grid, model(eh_grid, *healed), "-", label="fitted healed law")
+        ax.plot(eh_grid, model(eh_grid, *healed), "-",
+                label=f"fitted healed law ({args.healing_model} model)")
     ax.set_xlabel("axial strain")
     ax.set_ylabel("axial stress above the confinement [Pa]")
     ax.grid(alpha=0.3)
@@ -202,6 +218,8 @@ def main():
         out.write(f"  set Softening strain = {ks:.9g}\n")
         if healed:
             out.write("  # healed branch (choose the Healing trigger: time or damage level)\n")
+            out.write("  set Healing model = "
+                      f"{'healed phase' if phase else 'residual damage'}\n")
             out.write(f"  set Healing fraction = {healed[0]:.9g}\n")
             out.write(f"  set Healed threshold strain = {healed[1]:.9g}\n")
             out.write(f"  set Healed peak strain = {healed[2]:.9g}\n")

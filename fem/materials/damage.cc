@@ -19,6 +19,9 @@ namespace fe2dem::fem
       double residual_damage = 0.0;
       double damage = 0.0;
       double healed = 0.0; // 0 or 1 (a double keeps the state POD)
+      // the healed phase (HealingModel::healed_phase): the strain it formed at, its history
+      SymmetricTensor<2, 3> healed_strain;
+      double phase_kappa = 0.0;
     };
 
     template <int dim>
@@ -59,6 +62,11 @@ namespace fe2dem::fem
                     MaterialResponse<dim> &response, std::string &) override
       {
         const SymmetricTensor<2, dim> strain = from_3d<dim>(committed.strain) + strain_increment;
+        if (committed.healed != 0.0 && parameters.healing_model == HealingModel::healed_phase)
+        {
+          evaluate_phase(strain, response);
+          return true;
+        }
         const SymmetricTensor<2, dim> elastic_stress = stiffness * strain;
         const double E = parameters.youngs_modulus;
         const double eps_eq = std::sqrt(std::max(0.0, strain * elastic_stress / E));
@@ -95,7 +103,15 @@ namespace fe2dem::fem
       {
         committed = trial;
         const bool heals = committed.healed == 0.0 && heals_now(context);
-        if (heals)
+        if (heals && parameters.healing_model == HealingModel::healed_phase)
+        {
+          committed.residual_damage = committed.damage; // the skeleton's, held
+          committed.damage *= 1.0 - parameters.healing_fraction;
+          committed.healed_strain = committed.strain;
+          committed.phase_kappa = parameters.healed.threshold_strain;
+          committed.healed = 1.0;
+        }
+        else if (heals)
         {
           committed.residual_damage = (1.0 - parameters.healing_fraction) * committed.damage;
           committed.damage = committed.residual_damage;
@@ -124,6 +140,39 @@ namespace fe2dem::fem
       }
 
     private:
+      /// HealingModel::healed_phase, once healed: the held skeleton plus the healed phase.
+      void evaluate_phase(const SymmetricTensor<2, dim> &strain, MaterialResponse<dim> &response)
+      {
+        const double E = parameters.youngs_modulus, d_h = committed.residual_damage;
+        const double share = parameters.healing_fraction * d_h; // the phase's stiffness share
+        const SymmetricTensor<2, dim> phase_strain = strain - from_3d<dim>(committed.healed_strain);
+        const SymmetricTensor<2, dim> phase_stress = stiffness * phase_strain;
+        const double eps_eq = std::sqrt(std::max(0.0, phase_strain * phase_stress / E));
+        const bool loading = eps_eq > committed.phase_kappa;
+        trial = committed;
+        trial.strain = to_3d(strain);
+        trial.phase_kappa = loading ? eps_eq : committed.phase_kappa;
+        const auto [w, dw] = DamageMaterial<dim>::softening(parameters.healed, parameters.max_damage,
+                                                            trial.phase_kappa, softening_scale);
+        trial.damage = d_h - share * (1.0 - w); // the stiffness lost, of the virgin one
+        response.stress = (1.0 - d_h) * (stiffness * strain) + share * (1.0 - w) * phase_stress;
+        switch (parameters.tangent)
+        {
+        case TangentKind::consistent:
+          response.tangent = (1.0 - d_h + share * (1.0 - w)) * stiffness;
+          if (loading && dw > 0.0)
+            response.tangent -= share * dw / (E * eps_eq) *
+                                dealii::outer_product(phase_stress, phase_stress);
+          break;
+        case TangentKind::secant:
+          response.tangent = (1.0 - d_h + share * (1.0 - w)) * stiffness;
+          break;
+        case TangentKind::elastic:
+          response.tangent = stiffness;
+          break;
+        }
+      }
+
       const SofteningParameters &current_law() const
       {
         return committed.healed != 0.0 ? parameters.healed : parameters.virgin;
@@ -252,6 +301,13 @@ namespace fe2dem::fem
                         "Damage that triggers healing (trigger damage level).");
       prm.declare_entry("Healing fraction", "1", Double(0.0, 1.0),
                         "eta: fraction of the damage removed by healing.");
+      prm.declare_entry("Healing model", "residual damage",
+                        Selection("residual damage|healed phase"),
+                        "residual damage: the damage drops to (1 - eta) d and restarts with the "
+                        "healed law (the stress jumps if the point is strained); healed phase: a "
+                        "stress-free phase of stiffness eta d C forms at the strain of healing "
+                        "and follows the healed law on the strain since then, the old skeleton "
+                        "held at its damage d (no jump; fem/materials/damage.h).");
       prm.declare_entry("Healed threshold strain", "1e-4", positive, "k0 after healing.");
       prm.declare_entry("Healed peak strain", "1e-3", positive, "kp after healing.");
       prm.declare_entry("Healed softening strain", "1e-3", positive, "ks after healing.");
@@ -280,6 +336,8 @@ namespace fe2dem::fem
       d.healing_time = prm.get_double("Healing time");
       d.healing_level = prm.get_double("Healing level");
       d.healing_fraction = prm.get_double("Healing fraction");
+      d.healing_model = prm.get("Healing model") == "healed phase" ? HealingModel::healed_phase
+                                                                   : HealingModel::residual_damage;
       d.healed.threshold_strain = prm.get_double("Healed threshold strain");
       d.healed.peak_strain = prm.get_double("Healed peak strain");
       d.healed.softening_strain = prm.get_double("Healed softening strain");

@@ -15,11 +15,19 @@
 // of cells of size h; using ks * l / h there makes the energy dissipated per unit crack area
 // (about sigma_p ks l) independent of the mesh, as if the band were l wide.
 //
-// Healing (e.g. re-sintering) is applied on commit: the current damage becomes a residual damage
-// d_r = (1 - eta) d, the softening history restarts (kappa = k0_healed) and later damage follows
-// w with the healed parameters (k0, kp, ks healed). Trigger: at a chosen time for every point,
-// or for each point once its damage passes a level. Healing is meant for (nearly) unloaded states:
-// the healed material is stress-free only at zero strain.
+// Healing (e.g. re-sintering) is applied on commit, by one of two models:
+//  * residual damage (default): the current damage becomes a residual damage d_r = (1 - eta) d,
+//    the softening history restarts (kappa = k0_healed) and later damage follows w with the healed
+//    parameters (k0, kp, ks healed). Meant for (nearly) unloaded states: the healed material is
+//    stress-free only at zero strain, so healing a strained point makes its stress jump.
+//  * healed phase: new material forms stress-free in the strained state eps_h, restoring the
+//    fraction eta of the lost stiffness: with the damage d_h at healing (the old skeleton's, held
+//    from then on),
+//      stress = (1 - d_h) C : eps + eta d_h (1 - w_healed(kappa_h)) C : (eps - eps_h),
+//    kappa_h the history of the equivalent strain of eps - eps_h. No stress jump at healing; the
+//    stiffness right after it is 1 - (1 - eta) d_h, as in the other model (the DEM samples heal
+//    this way: docs/curves.md).
+// Trigger: at a chosen time for every point, or for each point once its damage passes a level.
 #include "../material_point.h"
 
 namespace fe2dem::fem
@@ -29,6 +37,12 @@ namespace fe2dem::fem
     none,        ///< never heals
     time,        ///< every point heals at the first commit with time >= healing time
     damage_level ///< a point heals at the first commit with damage >= healing level
+  };
+
+  enum class HealingModel
+  {
+    residual_damage, ///< the damage drops to (1 - eta) d and restarts with the healed law
+    healed_phase     ///< a stress-free healed phase of stiffness eta d_h C forms at the strain then
   };
 
   struct SofteningParameters
@@ -51,6 +65,7 @@ namespace fe2dem::fem
     double healing_time = 0.0;
     double healing_level = 0.5;
     double healing_fraction = 1.0; ///< eta: 1 heals completely, 0 not at all
+    HealingModel healing_model = HealingModel::residual_damage;
     SofteningParameters healed;
   };
 

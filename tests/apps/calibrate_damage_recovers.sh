@@ -1,8 +1,8 @@
 #!/usr/bin/env bash
 # calibrate_damage_recovers.sh FE2DEM SOURCE_DIR WORKDIR: scripts/calibrate_damage.py recovers
 # the parameters of uniaxial-stress curves that the damage material itself produced (one 3D
-# element of fe2dem macro pulled past its peak into softening, and the same healed part-way),
-# within 0.5 %.
+# element of fe2dem macro pulled past its peak into softening, and the same healed part-way by
+# either healing model), within 0.5 %.
 set -euo pipefail
 fe2dem=$1 src=$2 work=$3
 rm -rf "$work"; mkdir -p "$work"; cd "$work"
@@ -52,10 +52,16 @@ sed -e 's/1 2e-3/1 4e-3/' -e 's/    set Maximum damage = 0.9999/&\
     set Healed peak strain = 2.5e-3\
     set Healed softening strain = 2e-3/' bar.prm > healed.prm
 "$fe2dem" macro healed.prm --output healed > healed.log
+# and healed by the healed-phase model (its strains count from the strain of healing)
+sed -e 's/set Healing fraction = 0.7/&\
+    set Healing model = healed phase/' -e 's/Healed threshold strain = 1.5e-3/Healed threshold strain = 5e-4/' \
+    -e 's/Healed peak strain = 2.5e-3/Healed peak strain = 1.5e-3/' healed.prm > phase.prm
+"$fe2dem" macro phase.prm --output phase > phase.log
 # the unit cube's face 1 (x = 1) and face 3 (y = 1) give the axial and lateral strains
 /usr/bin/python3 - <<'PY'
 import numpy as np
-for run, name in (("run", "curve_as_curves.csv"), ("healed", "healed_as_curves.csv")):
+for run, name in (("run", "curve_as_curves.csv"), ("healed", "healed_as_curves.csv"),
+                  ("phase", "phase_as_curves.csv")):
     d = np.genfromtxt(f"{run}/curve.csv", delimiter=",", names=True)
     with open(name, "w") as f:
         f.write("control_strain,control_stress,eps_xx,eps_yy,eps_zz\n")
@@ -64,15 +70,18 @@ for run, name in (("run", "curve_as_curves.csv"), ("healed", "healed_as_curves.c
 PY
 /usr/bin/python3 "$src/scripts/calibrate_damage.py" curve_as_curves.csv --healed healed_as_curves.csv \
   --healing-strain 1.04e-3 --prm fit.prm --plot fit.png
+/usr/bin/python3 "$src/scripts/calibrate_damage.py" curve_as_curves.csv --healed phase_as_curves.csv \
+  --healing-strain 1.04e-3 --healing-model phase --prm fit_phase.prm --plot fit_phase.png
 /usr/bin/python3 - <<'PY'
 import re
-text = open("fit.prm").read()
-get = lambda name: float(re.search(rf"set {name}\s*=\s*(\S+)", text).group(1))
-known = {"Young's modulus": 2e9, "Poisson's ratio": 0.2, "Threshold strain": 1e-4,
-         "Peak strain": 4e-4, "Softening strain": 1e-3, "Healing fraction": 0.7,
-         "Healed threshold strain": 1.5e-3, "Healed peak strain": 2.5e-3,
-         "Healed softening strain": 2e-3}
-for name, value in known.items():
-    assert abs(get(name) / value - 1) < 5e-3, (name, get(name), value)
-print("recovered", {name: get(name) for name in known})
+virgin = {"Young's modulus": 2e9, "Poisson's ratio": 0.2, "Threshold strain": 1e-4,
+          "Peak strain": 4e-4, "Softening strain": 1e-3, "Healing fraction": 0.7,
+          "Healed softening strain": 2e-3}
+for prm, healed in (("fit.prm", {"Healed threshold strain": 1.5e-3, "Healed peak strain": 2.5e-3}),
+                    ("fit_phase.prm", {"Healed threshold strain": 5e-4, "Healed peak strain": 1.5e-3})):
+    text = open(prm).read()
+    get = lambda name: float(re.search(rf"set {name}\s*=\s*(\S+)", text).group(1))
+    for name, value in {**virgin, **healed}.items():
+        assert abs(get(name) / value - 1) < 5e-3, (prm, name, get(name), value)
+    print(prm, "recovered", {name: get(name) for name in {**virgin, **healed}})
 PY

@@ -186,6 +186,64 @@ TEST(DamageMaterial, HealingAtATimeRestoresStiffnessAndUsesHealedLaw)
   EXPECT_NEAR(point->internal_variables()[0], 0.25 * d, 1e-14);
 }
 
+TEST(DamageMaterial, AHealedPhaseFormsStressFreeAtTheStrainOfHealing)
+{
+  auto p = damage_parameters(TangentKind::consistent);
+  p.healing_trigger = HealingTrigger::time;
+  p.healing_time = 2.0;
+  p.healing_fraction = 0.7;
+  p.healing_model = HealingModel::healed_phase;
+  p.healed = {2e-4, 1e-3, 2e-3};
+  DamageMaterial<2> material(p);
+  auto point = material.create_point({});
+  const auto C = isotropic_stiffness<2>(p.youngs_modulus, p.poisson_ratio);
+  SymmetricTensor<2, 2> strain;
+  strain[0][0] = 6e-4;
+  strain[1][1] = -1e-4;
+  const auto before = evaluate(*point, strain);
+  point->commit({1.0, 1.0});
+  const double d = point->internal_variables()[0];
+  ASSERT_GT(d, 0.2);
+  EXPECT_TRUE(point->commit({2.0, 1.0})); // heals, strained
+  EXPECT_NEAR(point->internal_variables()[0], 0.3 * d, 1e-14); // the stiffness lost now
+  // no stress jump (the residual-damage model would jump to (1 - 0.3 d) C : eps)
+  const auto after = evaluate(*point, SymmetricTensor<2, 2>());
+  EXPECT_NEAR((after.stress - before.stress).norm(), 0.0, 1e-9 * before.stress.norm());
+  // a small step (the phase below its threshold) sees the stiffness 1 - (1 - eta) d
+  SymmetricTensor<2, 2> small;
+  small[0][0] = 1e-5;
+  const auto step = evaluate(*point, small);
+  EXPECT_NEAR((step.stress - before.stress - (1 - 0.3 * d) * (C * small)).norm(), 0.0,
+              1e-9 * before.stress.norm());
+  // far past the phase's threshold: skeleton + softened phase, as the formula says
+  SymmetricTensor<2, 2> far;
+  far[0][0] = 1.5e-3;
+  far[0][1] = 2e-4;
+  const auto r = evaluate(*point, far);
+  const SymmetricTensor<2, 2> phase_strain = far;
+  const double eq = std::sqrt(phase_strain * (C * phase_strain) / p.youngs_modulus);
+  const double w = DamageMaterial<2>::softening(p.healed, p.max_damage, eq).first;
+  const auto expected = (1 - d) * (C * (strain + far)) + 0.7 * d * (1 - w) * (C * phase_strain);
+  EXPECT_NEAR((r.stress - expected).norm(), 0.0, 1e-9 * expected.norm());
+  // and its consistent tangent against central differences
+  const double h = 1e-9;
+  for (unsigned int k = 0; k < 3; ++k)
+  {
+    const auto idx = SymmetricTensor<2, 2>::unrolled_to_component_indices(k);
+    SymmetricTensor<2, 2> e = far;
+    e[idx] += h;
+    const auto plus = evaluate(*point, e);
+    e[idx] -= 2 * h;
+    const auto minus = evaluate(*point, e);
+    const double factor = idx[0] == idx[1] ? 1.0 : 2.0;
+    for (unsigned int i = 0; i < 2; ++i)
+      for (unsigned int j = 0; j < 2; ++j)
+        EXPECT_NEAR((plus.stress[i][j] - minus.stress[i][j]) / (2 * h),
+                    factor * r.tangent[i][j][idx[0]][idx[1]], 1e-5 * 2e9)
+            << i << j << " / " << idx[0] << idx[1];
+  }
+}
+
 TEST(DamageMaterial, HealingByDamageLevelOnlyWherePassed)
 {
   auto p = damage_parameters(TangentKind::secant);
