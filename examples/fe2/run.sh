@@ -1,11 +1,12 @@
 #!/usr/bin/env bash
 # The FE^2 examples (docs/fe2.md): each writes output/fe2/<name>[_quick]/ and a PNG there.
-# Usage: examples/fe2/run.sh [--quick] [--ranks N] [bar|biaxial|notched|all] [-- MACRO ARGS...]
+# Usage: examples/fe2/run.sh [--quick] [--ranks N] [bar|biaxial|notched|cyclic|all] [-- MACRO ARGS...]
 #   (default: all; MACRO ARGS are added to every fe2dem macro call, e.g.
 #    -- --set "Output/Restart from=output/fe2/biaxial/checkpoint" to continue a run)
 #   bar      one 3D element in uniaxial stress against fe2dem curves on the same sample
 #   biaxial  plane-strain biaxial compression of a 2:1 block (FEMxDEM's biaxialSmooth size)
 #   notched  notched bar in tension: no healing, healing of every point, healing by damage level
+#   cyclic   the notched bar pulled and unloaded twice: adaptive FE² (frozen points) against full
 # --quick runs each in well under a minute (smaller meshes, RVEs and loadings).
 # FE2DEM=path/to/fe2dem if the program is not build/fe2dem; FE2_OUTPUT=DIR instead of output/fe2
 # (the samples are cached in DIR/samples). Run from anywhere.
@@ -17,8 +18,8 @@ while [ $# -gt 0 ]; do
     --) shift; extra=("$@"); break ;;
     --quick) quick=true ;;
     --ranks) ranks=$2; shift ;;
-    bar|biaxial|notched|all) which=$1 ;;
-    *) echo "usage: $0 [--quick] [--ranks N] [bar|biaxial|notched|all] [-- MACRO ARGS...]" >&2
+    bar|biaxial|notched|cyclic|all) which=$1 ;;
+    *) echo "usage: $0 [--quick] [--ranks N] [bar|biaxial|notched|cyclic|all] [-- MACRO ARGS...]" >&2
        exit 2 ;;
   esac
   shift
@@ -83,4 +84,17 @@ if [ "$which" = notched ] || [ "$which" = all ]; then
     "$base/healing_damaged/curve.csv" --boundary 1 \
     --labels "no healing" "every point healed at t = 0.15" "points with damage > 0.02 healed" \
     --output "$base/notched_bar.png"
+fi
+
+if [ "$which" = cyclic ] || [ "$which" = all ]; then
+  base=$root/notched_cyclic$suffix
+  q=()
+  $quick && q=(--set "Mesh/Length=0.7" --set "Material/RVE/Sample/Particle counts=64"
+               --set "Material/RVE/Steps per increment=300" --set "Load stepping/End time=0.5")
+  macro examples/fe2/notched_cyclic.prm --output "$base/adaptive" "${q[@]}"
+  macro examples/fe2/notched_cyclic.prm --output "$base/full" "${q[@]}" \
+    --set "Material/RVE/Adaptivity/Enabled=false"
+  $python scripts/plot_macro.py "$base/full/curve.csv" "$base/adaptive/curve.csv" --boundary 1 \
+    --labels "full FE2" "adaptive FE2 (frozen points, tolerance 0.01)" \
+    --output "$base/notched_cyclic.png"
 fi

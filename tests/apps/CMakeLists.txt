@@ -217,6 +217,12 @@ add_test(NAME cli.fe2.example.notched_quick
          COMMAND ${CMAKE_COMMAND} -E env FE2DEM=${FE2DEM} FE2_OUTPUT=${FE2_OUT}/examples
                  ${FE2}/run.sh --quick notched)
 set_tests_properties(cli.fe2.example.notched_quick PROPERTIES FIXTURES_SETUP fe2_notched_quick)
+# the adaptive FE² example (frozen points against full FE², with its plot); after the notched
+# example, whose 64-sphere samples it shares
+add_test(NAME cli.fe2.example.cyclic_quick
+         COMMAND ${CMAKE_COMMAND} -E env FE2DEM=${FE2DEM} FE2_OUTPUT=${FE2_OUT}/examples
+                 ${FE2}/run.sh --quick cyclic)
+set_tests_properties(cli.fe2.example.cyclic_quick PROPERTIES FIXTURES_REQUIRED fe2_notched_quick)
 # scripts/plot_fields.py decodes deal.II's compressed VTU: the last step's fields of the notched bar
 add_test(NAME cli.fe2.plot_fields
          COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/scripts/plot_fields.py
