@@ -42,16 +42,24 @@ namespace fe2dem::coupling
       return 0.0;
     }
     const Strain increment = strain - last;
-    const bool reversal = increment * step < 0;
+    // A reversal proves reversibility only if it is large enough for a stiffness change of 10 %
+    // on reversing (a plastic point's) to show above the tolerance: |d eps| >= 10 x the widening.
+    double largest = 0;
+    for (unsigned int c = 0; c < components(dim); ++c)
+      largest = std::max(largest, std::abs(increment[Strain::unrolled_to_component_indices(c)]));
+    const bool reversal = increment * step < 0 && largest >= 10 * slack;
     const double scale = std::max(s.norm(), stress.norm());
     const Stress miss = s - predict(strain);
     const double error = scale > 0 ? miss.norm() / scale
                                    : (miss.norm() > 0 ? std::numeric_limits<double>::max() : 0);
-    // Broyden: the model then reproduces this increment's stress change exactly (also when it
-    // missed it: the next range starts from what this increment measured)
+    // Powell's symmetric Broyden update: the model then reproduces this increment's stress change
+    // exactly (also when it missed it: the next range starts from what this increment measured)
+    // and stays symmetric if the point's tangent was (a frozen point's tangent goes to CG)
     const double norm = increment * increment;
     if (norm > 0)
-      stiffness += dealii::outer_product(miss, increment) / norm;
+      stiffness +=
+          (dealii::outer_product(miss, increment) + dealii::outer_product(increment, miss)) / norm -
+          (miss * increment) / (norm * norm) * dealii::outer_product(increment, increment);
     if (error <= tolerance)
     {
       for (unsigned int c = 0; c < components(dim); ++c)
@@ -66,7 +74,8 @@ namespace fe2dem::coupling
     }
     else
       start(strain, s, stiffness, reversal, tolerance);
-    step = increment;
+    if (largest > 0) // a held step leaves the direction a reversal is measured against
+      step = increment;
     return error;
   }
 

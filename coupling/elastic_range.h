@@ -3,10 +3,11 @@
 // to be predicted without running its DEM sample, and the prediction.
 //
 // The range is built from the point's DEM-evaluated, converged states (strain, stress). A linear
-// model, stiffness learned along them (Broyden's update from the point's tangent at its first
-// state), predicts each new DEM state from the one before; a state it predicts within the
-// tolerance (relative stress error) joins the range, one it does not starts a new range. A range is
-// *trusted* once it holds a reversal the model predicted (the point answered an unloading as it
+// model, stiffness learned along them (Powell's symmetric Broyden update from the point's tangent
+// at its first state), predicts each new DEM state from the one before; a state it predicts
+// within the tolerance (relative stress error) joins the range, one it does not starts a new one. A
+// range is *trusted* once it holds a reversal (of at least 10x the widening below: large enough for
+// a 10 % stiffness change to show) the model predicted (the point answered an unloading as it
 // answered the loading: elastic both ways), or when it began at a reversal the model did not
 // predict (an inelastic point's unloading branch, whose states the range then holds). Along a
 // monotonic path the model only shows that the curve is smooth, not that it is reversible: a

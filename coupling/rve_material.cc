@@ -100,13 +100,11 @@ namespace fe2dem::coupling
           response.tangent = range.model_stiffness();
           return true;
         }
-        // the RVE's increment: the strain frozen steps accumulated since it last ran, and this one
-        const dealii::SymmetricTensor<2, dim> increment =
-            frozen_steps == 0 ? strain_increment : (strain - rve_strain) + strain_increment;
-        Mat3 dG = Mat3::Zero(); // plane strain: the third row and column stay zero
-        for (unsigned int i = 0; i < dim; ++i)
-          for (unsigned int j = 0; j < dim; ++j)
-            dG(i, j) = increment[i][j];
+        // the strain of the frozen steps is converged history: the RVE runs it first, once
+        if (frozen_steps > 0 && !catch_up(reason))
+          return false;
+        const dealii::SymmetricTensor<2, dim> &increment = strain_increment;
+        const Mat3 dG = to_cell(increment);
         if (!dG.allFinite())
           return refuse(reason, "the strain increment is not finite");
         const double largest = dG.cwiseAbs().maxCoeff();
@@ -164,8 +162,9 @@ namespace fe2dem::coupling
         const AdaptivitySettings &adaptivity = material.get_parameters().adaptivity;
         if (adaptivity.enabled)
         {
-          const double error = range.observe(strain, trial_stress, tangent, adaptivity.tolerance);
-          material.count_commit(false, frozen_steps > 0 ? error : -1);
+          range.observe(strain, trial_stress, tangent, adaptivity.tolerance);
+          material.count_commit(false, catch_up_error);
+          catch_up_error = -1;
         }
         rve_strain = strain;
         frozen_steps = 0;
@@ -243,25 +242,72 @@ namespace fe2dem::coupling
       void show_as_snapshot(unsigned int index) { snapshot = int(index); }
 
     private:
+      /// plane strain: the third row and column stay zero
+      static Mat3 to_cell(const dealii::SymmetricTensor<2, dim> &strain)
+      {
+        Mat3 dG = Mat3::Zero();
+        for (unsigned int i = 0; i < dim; ++i)
+          for (unsigned int j = 0; j < dim; ++j)
+            dG(i, j) = strain[i][j];
+        return dG;
+      }
+
+      /// Applies the strain the frozen steps accumulated to the RVE (at the loading rate of the
+      /// increments it stands for) and commits it; the frozen prediction of that state is
+      /// checked (its error reported with the step). A failure refuses the step's increment.
+      bool catch_up(std::string &reason)
+      {
+        const RveMaterialParameters &p = material.get_parameters();
+        dem::rve::LoadSettings load = p.load;
+        if (!(load.strain_rate > 0))
+          load.steps *= frozen_steps;
+        try
+        {
+          const Mat3 sigma = rve.apply(to_cell(strain - rve_strain), load);
+          if (!sigma.allFinite())
+          {
+            rve.rollback();
+            return refuse(reason, "the stress is not finite (the frozen steps' strain caught up)");
+          }
+          material.count(rve.system().step_count() - record.dem_step,
+                         rve.system().particles().size());
+          rve.commit();
+          record.dem_step = rve.system().step_count();
+          const auto stress = in_plane(sigma);
+          catch_up_error = range.observe(strain, stress, tangent, p.adaptivity.tolerance);
+          rve_strain = strain;
+          frozen_steps = 0;
+          tangent_valid = false;
+          committed_stress = last_stress = stress;
+          last_increment = 0;
+          return true;
+        }
+        catch (const std::exception &e) // the RVE is back at its committed state
+        {
+          return refuse(reason, std::string("catching up the frozen steps' strain: ") + e.what());
+        }
+      }
+
       /// Whether the trial strain is answered by the elastic range's model, without DEM.
       bool may_freeze(const fem::EvaluationContext &context) const
       {
         const RveMaterialParameters &p = material.get_parameters();
+        if (!(p.adaptivity.tolerance > 0)) // no range is trusted: full FE²
+          return false;
         // once a step's iterate ran DEM, its later iterates do too: a point switching back and
         // forth at its range's edge would make the response Newton iterates on jump each time
-        if (!p.adaptivity.enabled || rve_trial ||
-            frozen_steps >= p.adaptivity.max_frozen_steps || !range.covers(trial_strain))
+        if (!p.adaptivity.enabled || rve_trial || frozen_steps >= p.adaptivity.max_frozen_steps ||
+            !range.covers(trial_strain))
           return false;
         // healing at a time changes the sample in commit: it must be up to date then
         if (p.healing.trigger == RveHealingTrigger::time && record.healed == 0 &&
             context.time >= p.healing.time)
           return false;
-        // the strain it catches up with stays within what one increment may take, with room
-        // for the step that catches up
+        // the strain it will catch up with stays within what one increment may take
         if (p.max_strain_increment > 0)
           for (unsigned int i = 0; i < dim; ++i)
             for (unsigned int j = i; j < dim; ++j)
-              if (std::abs(trial_strain[i][j] - rve_strain[i][j]) > 0.5 * p.max_strain_increment)
+              if (std::abs(trial_strain[i][j] - rve_strain[i][j]) > p.max_strain_increment)
                 return false;
         return true;
       }
@@ -361,6 +407,7 @@ namespace fe2dem::coupling
       bool frozen_trial = false, rve_trial = false; ///< rve_trial: a DEM iterate left a trial
       dealii::SymmetricTensor<2, dim> trial_stress;
       ElasticRange<dim> range;
+      double catch_up_error = -1; ///< of the frozen prediction checked this step; < 0: none
       double trial_stress_zz = 0;
       bool tangent_valid = false;
       dealii::SymmetricTensor<4, dim> tangent, committed_tangent;

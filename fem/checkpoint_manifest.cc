@@ -16,7 +16,8 @@ namespace fe2dem::fem
   namespace
   {
     const std::string manifest_name = "manifest.txt";
-    const std::string format_line = "fe2dem checkpoint 1";
+    // 2: the FE² points' adaptive state and the damage law's healed phase joined the states
+    const std::string format_line = "fe2dem checkpoint 2";
 
     struct FileRecord
     {

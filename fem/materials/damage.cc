@@ -136,6 +136,8 @@ namespace fe2dem::fem
       void load(std::istream &in) override
       {
         in.read(reinterpret_cast<char *>(&committed), sizeof(committed));
+        if (!in)
+          throw std::runtime_error("checkpoint: a damaged record of a damage material point");
         trial = committed;
       }
 

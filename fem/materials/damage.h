@@ -26,7 +26,10 @@
 //      stress = (1 - d_h) C : eps + eta d_h (1 - w_healed(kappa_h)) C : (eps - eps_h),
 //    kappa_h the history of the equivalent strain of eps - eps_h. No stress jump at healing; the
 //    stiffness right after it is 1 - (1 - eta) d_h, as in the other model (the DEM samples heal
-//    this way: docs/curves.md).
+//    this way: docs/curves.md). The skeleton is held: once the phase has softened the point
+//    carries (1 - d_h) C : eps, however far it is strained (it cannot fail again; a skeleton
+//    damaging on with the virgin law cannot follow the DEM's healed curve, whose healing raises
+//    the adhesion of the old contacts too: docs/curves.md).
 // Trigger: at a chosen time for every point, or for each point once its damage passes a level.
 #include "../material_point.h"
 

@@ -74,7 +74,8 @@ namespace
 namespace
 {
   /// The bar loaded into plasticity, unloaded and reloaded, in full FE² and with adaptivity at
-  /// @p tolerance: both runs' jobs, stresses and the adaptive run's log.
+  /// @p tolerance (@p extra: lines of Material/RVE for both): both runs' jobs, stresses and the
+  /// adaptive run's log.
   struct FullAndAdaptive
   {
     fem::Parameters full_job, adaptive_job;
@@ -82,11 +83,11 @@ namespace
     std::string log;
   };
 
-  FullAndAdaptive full_and_adaptive(const std::string &tolerance)
+  FullAndAdaptive full_and_adaptive(const std::string &tolerance, const std::string &extra = "")
   {
     const std::string bar = cycled_bar(into_plasticity);
-    FullAndAdaptive r{job(bar, rve_material(), ".full"),
-                      job(bar, rve_material(adaptivity(tolerance)), ".adaptive"),
+    FullAndAdaptive r{job(bar, rve_material(extra), ".full"),
+                      job(bar, rve_material(extra + adaptivity(tolerance)), ".adaptive"),
                       {},
                       {},
                       {}};
@@ -104,28 +105,34 @@ namespace
 
 TEST(Adaptivity, OffAndZeroToleranceAreTheFullRunBitForBit)
 {
-  const FullAndAdaptive r = full_and_adaptive("0");
+  // steps cut too (refused increments above 1.5e-3): a cut re-evaluates every point at its
+  // committed strain, the one place a zero-width range would cover
+  const FullAndAdaptive r = full_and_adaptive("0", "  set Maximum strain increment = 1.5e-3\n");
+  EXPECT_NE(r.log.find("cutting the step"), std::string::npos);
   for (const auto &[dem, frozen] : modes(r.log))
-    EXPECT_EQ(frozen, 0); // no DEM state is predicted exactly: no range is ever trusted
+    EXPECT_EQ(frozen, 0); // tolerance 0 trusts no range
   EXPECT_EQ(r.adaptive, r.full);
   EXPECT_TRUE(read_file(r.adaptive_job.output.directory + "/curve.csv") ==
               read_file(r.full_job.output.directory + "/curve.csv"));
 }
 
-TEST(Adaptivity, OnlyTheTraversedUnloadingBranchFreezesAndLeavingItRunsDEMInThatStep)
+TEST(Adaptivity, LoadingRunsDEMReloadingInsideTheRangeFreezesAndLeavingItRunsDEMInThatStep)
 {
   const FullAndAdaptive r = full_and_adaptive("0.01");
   const auto steps = modes(r.log);
   ASSERT_EQ(steps.size(), 21u);
-  // Step 0 (the initial state) and steps 1-14 (t = 0.05-0.7): the plastic loading (monotonic: never
-  // trusted) and the unloading (which opens the range): DEM. Steps 15, 16 (t = 0.75, 0.8) reload
-  // inside the unloading branch: frozen. Step 17 (t = 0.85) passes its largest strain: DEM, as
-  // every step after.
-  for (std::size_t k = 0; k < steps.size(); ++k)
-  {
-    const bool frozen = k == 15 || k == 16;
-    EXPECT_EQ(steps[k], std::make_pair(frozen ? 0 : 8, frozen ? 8 : 0)) << "step " << k;
-  }
+  const std::pair<int, int> dem{8, 0}, frozen{0, 8};
+  // Step 0 (the initial state) and steps 1-8 (t = 0.05-0.4), the plastic loading: monotonic,
+  // never trusted, DEM, the full run's results bit for bit.
+  for (std::size_t k = 0; k <= 8; ++k)
+    EXPECT_EQ(steps[k], dem) << "step " << k;
+  // Steps 9-14 unload (a point whose reversal the model predicts within the tolerance may
+  // freeze there already); steps 15, 16 (t = 0.75, 0.8) reload inside the range: frozen; step 17
+  // (t = 0.85) passes the largest strain reached: DEM, as every step after.
+  EXPECT_EQ(steps[15], frozen);
+  EXPECT_EQ(steps[16], frozen);
+  for (std::size_t k = 17; k < steps.size(); ++k)
+    EXPECT_EQ(steps[k], dem) << "step " << k;
   // The force within the tolerance of the full run (measured: 0.35 % of the peak)
   const auto f = column(r.adaptive_job.output.directory + "/curve.csv", "F1_x");
   const auto f_full = column(r.full_job.output.directory + "/curve.csv", "F1_x");
@@ -134,8 +141,10 @@ TEST(Adaptivity, OnlyTheTraversedUnloadingBranchFreezesAndLeavingItRunsDEMInThat
   for (std::size_t k = 0; k < f.size(); ++k)
   {
     EXPECT_LE(std::abs(f[k] - f_full[k]), 0.01 * peak) << "step " << k;
-    if (k <= 14)
-      EXPECT_EQ(f[k], f_full[k]) << "step " << k; // before the first frozen step: the same run
+    if (k <= 8)
+    {
+      EXPECT_EQ(f[k], f_full[k]) << "step " << k; // before any point could freeze: the same run
+    }
   }
 }
 
@@ -233,8 +242,14 @@ TEST(Adaptivity, AStepThatRanDEMRunsItInItsLaterIteratesToo)
   // a reloading step inside it freezes ...
   EXPECT_EQ(dem_runs(-1.1e-2), 0u);
   point->rollback();
-  // ... but not once an iterate of the step ran DEM (outside it, past -1.5e-2)
-  EXPECT_EQ(dem_runs(-1.6e-2), 1u);
+  // ... but not once an iterate of the step ran DEM (outside it, past -1.5e-2). The unloading
+  // froze too (its reversal was predicted): the RVE first catches up with those steps' strain,
+  // at their loading rate (200 DEM steps each), and commits it.
+  const auto frozen = std::size_t(point->internal_variables().back()); // frozen_steps
+  ASSERT_GT(frozen, 0u);
+  const auto steps_before = rve.statistics().dem_steps;
+  EXPECT_EQ(dem_runs(-1.6e-2), 2u);
+  EXPECT_EQ(rve.statistics().dem_steps - steps_before, (frozen + 1) * 200);
   EXPECT_EQ(dem_runs(-1.1e-2), 1u);
   point->rollback();
   EXPECT_EQ(dem_runs(-1.1e-2), 0u); // a new try of the step starts afresh

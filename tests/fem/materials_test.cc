@@ -215,6 +215,11 @@ TEST(DamageMaterial, AHealedPhaseFormsStressFreeAtTheStrainOfHealing)
   const auto step = evaluate(*point, small);
   EXPECT_NEAR((step.stress - before.stress - (1 - 0.3 * d) * (C * small)).norm(), 0.0,
               1e-9 * before.stress.norm());
+  // unloading: the secant of both, the stiffness 1 - (1 - eta) d (the phase unloads through its
+  // own zero at the strain of healing)
+  const auto back = evaluate(*point, SymmetricTensor<2, 2>(-small));
+  EXPECT_NEAR((back.stress - before.stress + (1 - 0.3 * d) * (C * small)).norm(), 0.0,
+              1e-9 * before.stress.norm());
   // far past the phase's threshold: skeleton + softened phase, as the formula says
   SymmetricTensor<2, 2> far;
   far[0][0] = 1.5e-3;
