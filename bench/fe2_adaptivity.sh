@@ -28,7 +28,6 @@ declare -A programme=(
   [cyclic]="0 0, 0.2 2.2e-3, 0.35 4e-4, 0.5 2.2e-3, 0.65 4e-4, 0.8 2.4e-3"
   [monotonic]="0 0, 0.6 2.4e-3")
 declare -A end_time=([cyclic]=0.8 [monotonic]=0.6)
-echo "load,tolerance,force_error,dem_share,particle_steps,newton,wall_s" > "$out/adaptivity.csv"
 run() { # load, tolerance (full: adaptivity off)
   local load=$1 tolerance=$2 name="$1_$2" t0 t1
   local a=()
@@ -85,6 +84,7 @@ if [ -n "${PARALLEL:-}" ]; then
   done
   exit 0
 fi
+echo "load,tolerance,force_error,dem_share,particle_steps,newton,wall_s" > "$out/adaptivity.csv"
 for load in cyclic monotonic; do
   run "$load" full
   for tolerance in $tolerances; do
