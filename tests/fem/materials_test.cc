@@ -34,6 +34,30 @@ namespace
     EXPECT_TRUE(point.evaluate(at_time_one, de, r, reason));
     return r;
   }
+
+  /// The tangent @p r of the increment @p increment against central differences of the stress.
+  void expect_tangent_matches_central_differences(MaterialPoint<2> &point,
+                                                  const SymmetricTensor<2, 2> &increment,
+                                                  const MaterialResponse<2> &r)
+  {
+    const double h = 1e-9;
+    for (unsigned int k = 0; k < 3; ++k)
+    {
+      const auto idx = SymmetricTensor<2, 2>::unrolled_to_component_indices(k);
+      SymmetricTensor<2, 2> e = increment;
+      e[idx] += h;
+      const auto plus = evaluate(point, e);
+      e[idx] -= 2 * h;
+      const auto minus = evaluate(point, e);
+      // d sigma / d eps_kl for a symmetric perturbation of an off-diagonal pair counts twice.
+      const double factor = idx[0] == idx[1] ? 1.0 : 2.0;
+      for (unsigned int i = 0; i < 2; ++i)
+        for (unsigned int j = 0; j < 2; ++j)
+          EXPECT_NEAR((plus.stress[i][j] - minus.stress[i][j]) / (2 * h),
+                      factor * r.tangent[i][j][idx[0]][idx[1]], 1e-5 * 2e9)
+              << "component " << i << j << " / " << idx[0] << idx[1];
+    }
+  }
 } // namespace
 
 TEST(ElasticMaterial, UniaxialStressGivesYoungsModulusAndPoisson)
@@ -116,24 +140,8 @@ TEST(DamageMaterial, ConsistentTangentMatchesFiniteDifferences)
     strain[0][0] = 3e-4 * scale;
     strain[1][1] = -0.5e-4 * scale;
     strain[0][1] = 1e-4 * scale;
-    const auto r = evaluate(*point, strain);
-    const double h = 1e-9;
-    for (unsigned int k = 0; k < 3; ++k)
-    {
-      const auto idx = SymmetricTensor<2, 2>::unrolled_to_component_indices(k);
-      SymmetricTensor<2, 2> e = strain;
-      e[idx] += h;
-      const auto plus = evaluate(*point, e);
-      e[idx] -= 2 * h;
-      const auto minus = evaluate(*point, e);
-      // d sigma / d eps_kl for a symmetric perturbation of an off-diagonal pair counts twice.
-      const double factor = idx[0] == idx[1] ? 1.0 : 2.0;
-      for (unsigned int i = 0; i < 2; ++i)
-        for (unsigned int j = 0; j < 2; ++j)
-          EXPECT_NEAR((plus.stress[i][j] - minus.stress[i][j]) / (2 * h),
-                      factor * r.tangent[i][j][idx[0]][idx[1]], 1e-5 * 2e9)
-              << "component " << i << j << " / " << idx[0] << idx[1] << ", scale " << scale;
-    }
+    SCOPED_TRACE("scale " + std::to_string(scale));
+    expect_tangent_matches_central_differences(*point, strain, evaluate(*point, strain));
   }
 }
 
@@ -231,22 +239,7 @@ TEST(DamageMaterial, AHealedPhaseFormsStressFreeAtTheStrainOfHealing)
   const auto expected = (1 - d) * (C * (strain + far)) + 0.7 * d * (1 - w) * (C * phase_strain);
   EXPECT_NEAR((r.stress - expected).norm(), 0.0, 1e-9 * expected.norm());
   // and its consistent tangent against central differences
-  const double h = 1e-9;
-  for (unsigned int k = 0; k < 3; ++k)
-  {
-    const auto idx = SymmetricTensor<2, 2>::unrolled_to_component_indices(k);
-    SymmetricTensor<2, 2> e = far;
-    e[idx] += h;
-    const auto plus = evaluate(*point, e);
-    e[idx] -= 2 * h;
-    const auto minus = evaluate(*point, e);
-    const double factor = idx[0] == idx[1] ? 1.0 : 2.0;
-    for (unsigned int i = 0; i < 2; ++i)
-      for (unsigned int j = 0; j < 2; ++j)
-        EXPECT_NEAR((plus.stress[i][j] - minus.stress[i][j]) / (2 * h),
-                    factor * r.tangent[i][j][idx[0]][idx[1]], 1e-5 * 2e9)
-            << i << j << " / " << idx[0] << idx[1];
-  }
+  expect_tangent_matches_central_differences(*point, far, r);
 }
 
 TEST(DamageMaterial, HealingByDamageLevelOnlyWherePassed)
