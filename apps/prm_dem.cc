@@ -2,6 +2,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <set>
 #include <sstream>
 #include <stdexcept>
 
@@ -28,9 +29,65 @@ namespace fe2dem::apps
       return v;
     }
 
+    std::size_t parse_material(const std::string &text, std::size_t materials,
+                               const std::string &entry)
+    {
+      std::size_t end = 0;
+      unsigned long m = 0;
+      try
+      {
+        m = std::stoul(text, &end);
+      }
+      catch (const std::exception &)
+      {
+        end = 0;
+      }
+      if (end == 0 || end != text.size() || m >= materials)
+        throw std::invalid_argument(
+            entry + ": '" + text + "' is not a material of the scene (0 to " +
+            std::to_string(materials - 1) + ", one per Particles/Density entry)");
+      return m;
+    }
+
+    std::pair<std::size_t, std::size_t> parse_material_pair(const std::string &pair,
+                                                            std::size_t materials)
+    {
+      const std::string entry = "Contact/Own laws for pairs";
+      const auto dash = pair.find('-');
+      if (dash == std::string::npos)
+        throw std::invalid_argument(entry + ": '" + pair +
+                                    "' is not a pair of materials a-b (e.g. 0-1)");
+      return {parse_material(pair.substr(0, dash), materials, entry),
+              parse_material(pair.substr(dash + 1), materials, entry)};
+    }
   } // namespace
 
-  void declare_rve_parameters(ParameterHandler &prm)
+  SpeciesSections read_species_sections(const std::string &file,
+                                        const std::vector<std::string> &overrides)
+  {
+    ParameterHandler prm;
+    declare_rve_parameters(prm);
+    read_parameters(prm, file, overrides, true);
+    SpeciesSections s;
+    prm.enter_subsection("Contact");
+    s.pairs = coupling::list_entries(prm.get("Own laws for pairs"));
+    prm.leave_subsection();
+    prm.enter_subsection("Wall contact");
+    s.materials = coupling::list_entries(prm.get("Own laws for materials"));
+    prm.leave_subsection();
+    const auto twice = [](const std::vector<std::string> &names, const std::string &entry)
+    {
+      for (std::size_t a = 0; a < names.size(); ++a)
+        for (std::size_t b = a + 1; b < names.size(); ++b)
+          if (names[a] == names[b])
+            throw std::invalid_argument(entry + " lists '" + names[a] + "' twice");
+    };
+    twice(s.pairs, "Contact/Own laws for pairs");
+    twice(s.materials, "Wall contact/Own laws for materials");
+    return s;
+  }
+
+  void declare_rve_parameters(ParameterHandler &prm, const SpeciesSections &species)
   {
     prm.enter_subsection("Simulation");
     declare_step_parameters(prm);
@@ -86,11 +143,33 @@ namespace fe2dem::apps
 
     prm.enter_subsection("Contact");
     declare_contact_parameters(prm);
+    prm.declare_entry("Own laws for pairs", "", List(Anything()),
+                      "Species: pairs of particle materials a-b (0-based, as Particles/Density; "
+                      "e.g. 0-1, 1-1) that contact by a law of their own, given in a section "
+                      "'Contact a-b' beside this one. Every pair not listed contacts by this "
+                      "section's law. The pairs must agree on the normal law's kind (all plastic, "
+                      "or all linear springs).");
     prm.leave_subsection();
+    for (const std::string &pair : species.pairs)
+    {
+      prm.enter_subsection("Contact " + pair);
+      declare_contact_parameters(prm);
+      prm.leave_subsection();
+    }
 
     prm.enter_subsection("Wall contact");
     declare_contact_parameters(prm);
+    prm.declare_entry("Own laws for materials", "", List(Anything()),
+                      "Species: particle materials m (0-based) that meet the walls of 'Contact "
+                      "law = walls' by a law of their own, given in a section 'Wall contact m' "
+                      "beside this one; the other materials meet them by this section's law.");
     prm.leave_subsection();
+    for (const std::string &m : species.materials)
+    {
+      prm.enter_subsection("Wall contact " + m);
+      declare_contact_parameters(prm);
+      prm.leave_subsection();
+    }
 
     prm.enter_subsection("Walls");
     for (const char *face : kFaces)
@@ -111,8 +190,10 @@ namespace fe2dem::apps
       prm.declare_entry("Maximum speed", "0", Double(0),
                         "Servo speed cap [m/s]; 0: 1 % of the mean radius per contact time.");
       prm.declare_entry("Contact law", "walls", Selection("walls|particles|own"),
-                        "walls: the top-level Wall contact law; particles: the particle-particle "
-                        "law; own: the Contact subsection of this wall.");
+                        "walls: the top-level Wall contact law (and its Wall contact m sections); "
+                        "particles: the particle-particle law (with species: material m meets the "
+                        "wall by the law of pair m-m); own: the Contact subsection of this wall, "
+                        "for every material.");
       prm.declare_entry("Adhesion", "-1", Double(-1),
                         "kc [N/m] of this wall's contacts, replacing its contact law's; -1: the "
                         "law's. (The study: 20 k2 on the two axial walls from the sintering on, "
@@ -179,10 +260,41 @@ namespace fe2dem::apps
 
     prm.enter_subsection("Contact");
     s.contact = parse_contact_parameters(prm);
+    const std::vector<std::string> pairs = coupling::list_entries(prm.get("Own laws for pairs"));
     prm.leave_subsection();
+    const std::size_t materials = s.densities.size();
+    s.pair_laws =
+        pairs.empty() ? dem::ContactTable(s.contact) : dem::ContactTable(materials, s.contact);
+    std::set<std::pair<std::size_t, std::size_t>> seen;
+    for (const std::string &pair : pairs)
+    {
+      const auto [a, b] = parse_material_pair(pair, materials);
+      if (!seen.insert({std::min(a, b), std::max(a, b)}).second)
+        throw std::invalid_argument("Contact/Own laws for pairs names the pair of materials " +
+                                    std::to_string(a) + " and " + std::to_string(b) + " twice");
+      prm.enter_subsection("Contact " + pair);
+      s.pair_laws.set(a, b, parse_contact_parameters(prm));
+      prm.leave_subsection();
+    }
     prm.enter_subsection("Wall contact");
     const dem::ContactParameters wall_law = parse_contact_parameters(prm);
+    const std::vector<std::string> wall_materials =
+        coupling::list_entries(prm.get("Own laws for materials"));
     prm.leave_subsection();
+    std::vector<dem::ContactParameters> wall_laws;
+    if (!wall_materials.empty())
+      wall_laws.assign(materials, wall_law);
+    for (const std::string &m : wall_materials)
+    {
+      prm.enter_subsection("Wall contact " + m);
+      wall_laws.at(parse_material(m, materials, "Wall contact/Own laws for materials")) =
+          parse_contact_parameters(prm);
+      prm.leave_subsection();
+    }
+    std::vector<dem::ContactParameters> pair_diagonal;
+    if (!s.pair_laws.uniform())
+      for (std::size_t m = 0; m < materials; ++m)
+        pair_diagonal.push_back(s.pair_laws.law(m, m));
 
     prm.enter_subsection("Walls");
     for (int f = 0; f < 6; ++f)
@@ -209,9 +321,16 @@ namespace fe2dem::apps
         w.contact = law == "own"     ? parse_contact_parameters(prm)
                     : law == "walls" ? wall_law
                                      : s.contact;
+        w.material_contact = law == "own"     ? std::vector<dem::ContactParameters>{}
+                             : law == "walls" ? wall_laws
+                                              : pair_diagonal;
         prm.leave_subsection();
         if (const double kc = prm.get_double("Adhesion"); kc >= 0)
+        {
           w.contact.kc = kc;
+          for (dem::ContactParameters &m : w.material_contact)
+            m.kc = kc;
+        }
         s.walls.push_back(w);
       }
       prm.leave_subsection();

@@ -3,6 +3,7 @@
 // documentation, ranges) and translation into the DEM engine's plain config structs.
 #include "coupling/dem_parameters.h"
 #include "dem/contact_parameters.h"
+#include "dem/contact_table.h"
 #include "dem/generate.h"
 #include "dem/runner.h"
 #include "dem/system.h"
@@ -24,7 +25,8 @@ namespace fe2dem::apps
     std::vector<double> material_fractions; ///< per material, when generating
     dem::Box box;
     std::vector<dem::Wall> walls;
-    dem::ContactParameters contact;
+    dem::ContactParameters contact; ///< the Contact section: pairs without a law of their own
+    dem::ContactTable pair_laws;    ///< every pair of materials' law (species)
     dem::SimulationSettings settings;
     double time_step_fraction = 0;   ///< of tc, used when settings.time_step == 0
     bool time_step_of_pairs = false; ///< that tc of the particle pairs only (else walls too)
@@ -36,7 +38,20 @@ namespace fe2dem::apps
     std::string restart_file;
   };
 
-  void declare_rve_parameters(dealii::ParameterHandler &prm);
+  /// The contact sections a scene names for its species: `Contact a-b` for each pair of
+  /// Contact/Own laws for pairs, `Wall contact m` for each of Wall contact/Own laws for materials.
+  struct SpeciesSections
+  {
+    std::vector<std::string> pairs;     ///< "a-b" as listed
+    std::vector<std::string> materials; ///< "m" as listed
+  };
+
+  /// Declares a scene's parameters; `species` adds the sections it names (read them first with
+  /// read_species_sections).
+  void declare_rve_parameters(dealii::ParameterHandler &prm, const SpeciesSections &species = {});
+  /// The species sections named in `file` and `overrides` (a first pass over the parameters).
+  SpeciesSections read_species_sections(const std::string &file,
+                                        const std::vector<std::string> &overrides);
   RveScene parse_rve_parameters(dealii::ParameterHandler &prm);
 
   // The contact, radius and stepping pieces are shared with the FE^2 material (coupling/).

@@ -67,7 +67,7 @@ namespace fe2dem::apps
         return scene.settings.time_step;
       const std::vector<dem::Wall> none;
       return scene.time_step_fraction *
-             dem::shortest_contact_time(P, scene.contact,
+             dem::shortest_contact_time(P, scene.pair_laws,
                                         scene.time_step_of_pairs ? none : scene.walls)
                  .tc;
     }
@@ -108,9 +108,13 @@ namespace fe2dem::apps
       std::cerr << kUsage;
       return 2;
     }
-    read_parameters(prm, file, overrides);
-    RveScene scene = parse_rve_parameters(prm);
-    const ProtocolScene protocol = parse_protocol_parameters(prm);
+    // The species' contact sections are named in the file: a first pass reads their names.
+    dealii::ParameterHandler job;
+    declare_rve_parameters(job, read_species_sections(file, overrides));
+    declare_protocol_parameters(job);
+    read_parameters(job, file, overrides);
+    RveScene scene = parse_rve_parameters(job);
+    const ProtocolScene protocol = parse_protocol_parameters(job);
     // data files named in the scene are relative to the scene file
     const std::filesystem::path folder = file.empty()
                                              ? std::filesystem::current_path()
@@ -145,7 +149,7 @@ namespace fe2dem::apps
     scene.settings.time_step = time_step(scene, particles);
     scene.settings.skin = scene.skin_in_radii * particles.min_radius();
     scene.settings.local_adhesion = protocol.heals_locally();
-    dem::System system(std::move(particles), scene.box, scene.walls, scene.contact, scene.settings);
+    dem::System system(std::move(particles), scene.box, scene.walls, scene.pair_laws, scene.settings);
     if (!system.time_step_warning().empty())
       std::cerr << "fe2dem rve: " << system.time_step_warning() << '\n';
 

@@ -3,11 +3,13 @@
 // of steps from it for several effect sets. A benchmark, not a test: it prints figures.
 //
 //   bench_a [--steps N] [--repeats R] [--state FILE] [--skin S]
-//           [--variants full,normal,rt,rt0,linear,energy,periodic]
+//           [--variants full,normal,rt,rt0,linear,energy,periodic,species]
 // Variants: full = Luding + viscosity + sliding friction (the bench-A law); normal = without
 // friction; rt0 = rolling/torsion springs given but mu_r = mu_o = 0; rt = mu_r = mu_o = 0.1;
 // linear = the peers' linear spring-dashpot + sliding; energy = full with the energy ledger;
-// periodic = full in a periodic cell of the dense box instead of its walls.
+// periodic = full in a periodic cell of the dense box instead of its walls; species = full with
+// the particles alternating between two materials whose pair laws are the same but given per
+// pair (an inactive rolling spring tells them apart): the cost of the species lookup alone.
 // S: neighbour skin in units of the smallest radius (default 0.1).
 #include "dem/generate.h"
 #include "dem/io/state_file.h"
@@ -186,7 +188,8 @@ namespace
   {
     Box box = loose_box();
     Particles P = loose_particles(box); // same radii and order as the saved state
-    const ContactParameters p = law(variant == "periodic" ? "full" : variant);
+    const ContactParameters p =
+        law(variant == "periodic" || variant == "species" ? "full" : variant);
     SimulationSettings s;
     s.time_step = kDt;
     s.skin = skin * P.min_radius();
@@ -202,6 +205,22 @@ namespace
       System periodic(std::move(Q), PeriodicCell::box(upper - lower), p, s);
       periodic.restore(settled_periodic(periodic, periodic_state_path));
       return periodic;
+    }
+    if (variant == "species")
+    {
+      ContactParameters listed = p;
+      listed.rolling.k = 1; // mu = 0: the same forces, another table entry
+      ContactTable table(2, p);
+      table.set(0, 1, listed);
+      for (std::size_t i = 0; i < P.size(); ++i)
+        P.material[i] = std::uint8_t(i % 2);
+      System system(std::move(P), box, box_walls(p, box), table, s);
+      system.restore(dense, /*adapt_effects=*/true);
+      for (std::size_t i = 0; i < system.particles().size(); ++i)
+        system.particles().material[i] = std::uint8_t(i % 2);
+      for (Wall &w : system.walls())
+        w.programme.control = WallControl::fixed;
+      return system;
     }
     System system(std::move(P), box, box_walls(p, box), p, s);
     system.restore(dense, /*adapt_effects=*/true);
@@ -240,7 +259,7 @@ int main(int argc, char **argv)
   std::uint64_t steps = 20000;
   int repeats = 3;
   std::string state_path = "bench_a_dense.h5";
-  std::string variants = "full,normal,rt0,rt,linear,energy,periodic";
+  std::string variants = "full,normal,rt0,rt,linear,energy,periodic,species";
   double skin = 0.1;
   for (int a = 1; a + 1 < argc; a += 2)
   {

@@ -1,11 +1,13 @@
 # fe2dem_dem: the DEM engine. Eigen and HDF5 only, never deal.II.
 add_library(fe2dem_dem
   contact_parameters.cc
+  contact_table.cc
   generate.cc
   initial_scene.cc
   neighbour_list.cc
   observables.cc
   pair_kernels.cc
+  pair_kernels_species.cc
   particles.cc
   periodic_cell.cc
   progress.cc

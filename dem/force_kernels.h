@@ -13,21 +13,32 @@
 
 namespace fe2dem::dem
 {
-  /// Pair kernels have one more compiled-in effect than contact laws: the periodic cell (image
-  /// shifts of the pair vectors, the affine velocity L d in the relative velocity).
-  inline constexpr unsigned kPeriodic = kAllEffectBits, kAllPairKernelBits = 2 * kAllEffectBits;
+  /// Pair kernels have two more compiled-in effects than contact laws: the periodic cell (image
+  /// shifts of the pair vectors, the affine velocity L d in the relative velocity) and species
+  /// (the law looked up per contact from the materials of its particles).
+  inline constexpr unsigned kPeriodic = kAllEffectBits, kSpecies = 2 * kAllEffectBits,
+                            kAllPairKernelBits = 4 * kAllEffectBits;
+  /// Wall kernels have one: species (the wall's law for the particle's material).
+  inline constexpr unsigned kWallSpecies = kAllEffectBits, kAllWallKernelBits = 2 * kAllEffectBits;
+
+  /// The laws a kernel reads: laws[0] without species; with species laws[a * materials + b] for
+  /// a particle of material a against one of material b (pairs), laws[a] (walls).
+  struct KernelLaws
+  {
+    const ContactParameters *laws;
+    std::size_t materials;
+  };
 
   /// Adds the contact forces and torques of all touching listed pairs to particles.force/torque,
   /// deletes the history of pairs that separated (counting them in `broken`). The cell is read
   /// by the periodic kernels only.
-  using PairKernel = void (*)(const ContactParameters &, PairList &, Particles &,
-                              const PeriodicCell &, double dt, ContactTally &,
-                              std::uint64_t &broken);
+  using PairKernel = void (*)(const KernelLaws &, PairList &, Particles &, const PeriodicCell &,
+                              double dt, ContactTally &, std::uint64_t &broken);
 
   /// Same against one wall; also accumulates the wall's normal force.
-  using WallKernel = void (*)(const ContactParameters &, WallList &, Wall &, Particles &, double dt,
+  using WallKernel = void (*)(const KernelLaws &, WallList &, Wall &, Particles &, double dt,
                               ContactTally &, std::uint64_t &broken);
 
-  PairKernel select_pair_kernel(const Effects &effects, bool measure, bool periodic);
-  WallKernel select_wall_kernel(const Effects &effects, bool measure);
+  PairKernel select_pair_kernel(const Effects &effects, bool measure, bool periodic, bool species);
+  WallKernel select_wall_kernel(const Effects &effects, bool measure, bool species);
 } // namespace fe2dem::dem

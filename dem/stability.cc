@@ -68,25 +68,54 @@ namespace fe2dem::dem
     }
   } // namespace
 
-  ContactTime shortest_contact_time(const Particles &particles, const ContactParameters &pairs,
+  ContactTime shortest_contact_time(const Particles &particles, const ContactTable &pairs,
                                     const std::vector<Wall> &walls)
   {
     ContactTime result;
     if (particles.size() == 0)
       return result;
-    // The lightest particle is also the one with the largest inverse inertia per radius^2.
-    std::size_t lightest = 0;
-    for (std::size_t p = 1; p < particles.size(); ++p)
-      if (particles.mass[p] < particles.mass[lightest])
-        lightest = p;
-    const Body small{particles.radius[lightest], particles.inv_mass[lightest],
-                     particles.inv_inertia[lightest]};
-    if (particles.size() > 1)
-      check_contact(result, pairs, small, small, "two smallest particles");
+    // The lightest particle is also the one with the largest inverse inertia per radius^2. With
+    // one law for every pair (and every wall) the lightest of all is the one to check.
+    bool species = !pairs.uniform();
     for (const Wall &w : walls)
-      check_contact(result, w.contact, small, Body{0, 0, 0},
-                    "smallest particle on wall " + w.name());
+      species = species || kernel_laws(w.laws(pairs.materials())).size() > 1;
+    const std::size_t groups = species ? pairs.materials() : 1;
+    std::vector<std::size_t> lightest(groups, particles.size()), count(groups, 0);
+    for (std::size_t p = 0; p < particles.size(); ++p)
+    {
+      const std::size_t g = species ? particles.material[p] : 0;
+      if (g >= groups)
+        continue; // a material without a law of its own is refused by the scene
+      ++count[g];
+      if (lightest[g] == particles.size() || particles.mass[p] < particles.mass[lightest[g]])
+        lightest[g] = p;
+    }
+    const auto body = [&](std::size_t g)
+    {
+      const std::size_t p = lightest[g];
+      return Body{particles.radius[p], particles.inv_mass[p], particles.inv_inertia[p]};
+    };
+    const auto of_material = [&](std::size_t g)
+    { return species ? " of material " + std::to_string(g) : std::string(); };
+    for (std::size_t a = 0; a < groups; ++a)
+      for (std::size_t b = a; b < groups; ++b)
+        if (count[a] > 0 && count[b] > (a == b ? 1u : 0u))
+          check_contact(result, pairs.law(a, b), body(a), body(b),
+                        species ? "smallest particles of materials " + std::to_string(a) + " and " +
+                                      std::to_string(b)
+                                : std::string("two smallest particles"));
+    for (const Wall &w : walls)
+      for (std::size_t g = 0; g < groups; ++g)
+        if (count[g] > 0)
+          check_contact(result, w.law(g), body(g), Body{0, 0, 0},
+                        "smallest particle" + of_material(g) + " on wall " + w.name());
     return result;
+  }
+
+  ContactTime shortest_contact_time(const Particles &particles, const ContactParameters &pairs,
+                                    const std::vector<Wall> &walls)
+  {
+    return shortest_contact_time(particles, ContactTable(pairs), walls);
   }
 
   std::string check_time_step(double dt, const ContactTime &tc)

@@ -1,6 +1,7 @@
 #pragma once
 // The shortest contact time of a scene, which bounds the explicit time step.
 #include "contact_parameters.h"
+#include "contact_table.h"
 #include "particles.h"
 #include "walls.h"
 
@@ -20,6 +21,12 @@ namespace fe2dem::dem
   /// branch's negative stiffness grows perturbations at the same rate), sliding with the
   /// rotational inertia, rolling and torsion. Damping is ignored (it only lengthens tc), but a
   /// mode damped over-critically (no contact time at all) throws std::invalid_argument.
+  /// With several materials whose pairs have laws of their own, every pair of materials present
+  /// is checked on the smallest particles of its two materials (and each wall on the smallest
+  /// particle of each material).
+  ContactTime shortest_contact_time(const Particles &particles, const ContactTable &pairs,
+                                    const std::vector<Wall> &walls);
+  /// One law for all particle pairs.
   ContactTime shortest_contact_time(const Particles &particles, const ContactParameters &pairs,
                                     const std::vector<Wall> &walls);
 

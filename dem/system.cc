@@ -10,11 +10,11 @@ namespace fe2dem::dem
 {
   namespace
   {
-    std::vector<Effects> wall_effects(const std::vector<Wall> &walls)
+    std::vector<Effects> wall_effects(const std::vector<Wall> &walls, std::size_t materials)
     {
       std::vector<Effects> e;
       for (const Wall &w : walls)
-        e.push_back(Effects::of(w.contact));
+        e.push_back(effects_of_any(w.laws(materials), false));
       return e;
     }
 
@@ -34,21 +34,21 @@ namespace fe2dem::dem
   } // namespace
 
   System::System(Particles particles, const Box &box, std::vector<Wall> walls,
-                 const ContactParameters &pair_contact, const SimulationSettings &settings)
+                 const ContactTable &pair_laws, const SimulationSettings &settings)
       : particles_(std::move(particles))
       , box_(box)
       , walls_(std::move(walls))
-      , pair_contact_(pair_contact)
+      , pair_laws_(pair_laws)
       , settings_(settings)
   {
     check_inside_walls(particles_, walls_);
     start();
   }
 
-  System::System(Particles particles, const PeriodicCell &cell,
-                 const ContactParameters &pair_contact, const SimulationSettings &settings)
+  System::System(Particles particles, const PeriodicCell &cell, const ContactTable &pair_laws,
+                 const SimulationSettings &settings)
       : particles_(std::move(particles))
-      , pair_contact_(pair_contact)
+      , pair_laws_(pair_laws)
       , settings_(settings)
       , periodic_(true)
       , cell_(cell)
@@ -71,23 +71,45 @@ namespace fe2dem::dem
           << particles_.mass[i] << " kg: every particle needs a radius > 0 and a density > 0";
         throw std::invalid_argument(s.str());
       }
-    pair_contact_.check("particle contact");
+    pair_laws_.check("particle contact");
+    const std::size_t materials = pair_laws_.materials();
     for (const Wall &w : walls_)
-      w.contact.check(("wall " + w.name()).c_str());
+    {
+      if (w.material_contact.size() > std::max<std::size_t>(materials, 1) && materials > 1)
+        throw std::invalid_argument(
+            "wall " + w.name() + " has laws for " + std::to_string(w.material_contact.size()) +
+            " materials, the particle pairs for " + std::to_string(materials));
+      const std::string where = "wall " + w.name();
+      for (const ContactParameters &law : w.laws(w.material_contact.size()))
+        law.check(where.c_str());
+      check_same_normal_kind(w.laws(w.material_contact.size()), where.c_str(),
+                             "its laws for the materials");
+    }
+    if (materials > 1)
+      for (std::size_t i = 0; i < particles_.size(); ++i)
+        if (particles_.material[i] >= materials)
+          throw std::invalid_argument("particle " + std::to_string(i) + " is of material " +
+                                      std::to_string(particles_.material[i]) +
+                                      ", but the contact laws are given for materials 0 to " +
+                                      std::to_string(materials - 1));
     if (!(settings_.time_step > 0))
       throw std::invalid_argument("the time step must be > 0");
-    contact_time_ = shortest_contact_time(particles_, pair_contact_, walls_);
+    contact_time_ = shortest_contact_time(particles_, pair_laws_, walls_);
     dt_warning_ = check_time_step(settings_.time_step, contact_time_);
     mean_radius_ = particles_.mean_radius();
     if (settings_.skin <= 0)
       settings_.skin = 0.1 * particles_.min_radius();
 
-    if (settings_.local_adhesion && !pair_contact_.plastic())
+    if (settings_.local_adhesion && !pair_contact().plastic())
       throw std::invalid_argument("local adhesion needs the plastic normal law (k1 < k2 and "
                                   "phi_f > 0)");
-    neighbours_.init(settings_.skin, Effects::of(pair_contact_, settings_.local_adhesion),
-                     wall_effects(walls_));
-    neighbours_.pairs.history.new_kc = pair_contact_.kc;
+    if (settings_.local_adhesion && !pair_laws_.uniform())
+      throw std::invalid_argument(
+          "local adhesion (a kc per contact, for local healing) is not available with a contact "
+          "law per pair of materials yet: give all pairs one law, or heal all contacts");
+    neighbours_.init(settings_.skin, pair_laws_.effects(settings_.local_adhesion),
+                     wall_effects(walls_, materials));
+    neighbours_.pairs.history.new_kc = pair_contact().kc;
     if (periodic_)
       neighbours_.build(particles_, cell_);
     else
@@ -114,26 +136,56 @@ namespace fe2dem::dem
     return m / volume();
   }
 
+  /// The kernels for the effects chosen at construction, with the species lookup where the laws
+  /// differ between materials; redone when laws change.
   void System::select_kernels()
   {
     const Effects pair_effects = neighbours_.pairs.history.effects;
-    pair_kernel_ = select_pair_kernel(pair_effects, false, periodic_);
-    pair_kernel_measure_ = select_pair_kernel(pair_effects, true, periodic_);
+    pair_kernel_laws_ = kernel_laws(pair_laws_.laws());
+    const bool species = pair_kernel_laws_.size() > 1;
+    pair_kernel_ = select_pair_kernel(pair_effects, false, periodic_, species);
+    pair_kernel_measure_ = select_pair_kernel(pair_effects, true, periodic_, species);
     wall_kernels_.clear();
     wall_kernels_measure_.clear();
-    for (const WallList &list : neighbours_.walls)
+    wall_kernel_laws_.clear();
+    for (std::size_t w = 0; w < walls_.size(); ++w)
     {
-      wall_kernels_.push_back(select_wall_kernel(list.history.effects, false));
-      wall_kernels_measure_.push_back(select_wall_kernel(list.history.effects, true));
+      const Effects &effects = neighbours_.walls[w].history.effects;
+      wall_kernel_laws_.push_back(kernel_laws(walls_[w].laws(pair_laws_.materials())));
+      const bool wall_species = wall_kernel_laws_.back().size() > 1;
+      wall_kernels_.push_back(select_wall_kernel(effects, false, wall_species));
+      wall_kernels_measure_.push_back(select_wall_kernel(effects, true, wall_species));
     }
+  }
+
+  void System::set_pair_laws(const ContactTable &laws)
+  {
+    if (laws.materials() != pair_laws_.materials())
+      throw std::invalid_argument("set_pair_laws: the table is for " +
+                                  std::to_string(laws.materials()) + " materials, the scene has " +
+                                  std::to_string(pair_laws_.materials()));
+    laws.check("particle contact");
+    const Effects have = neighbours_.pairs.history.effects, want = laws.effects(false);
+    if ((want.plastic != have.plastic) || (want.sliding && !have.sliding) ||
+        (want.rolling && !have.rolling) || (want.torsion && !have.torsion) ||
+        (want.viscous && !have.viscous))
+      throw std::invalid_argument("set_pair_laws: the new laws switch on an effect the scene was "
+                                  "built without (its kernels and contact history are chosen at "
+                                  "construction)");
+    if (have.local_adhesion && !laws.uniform())
+      throw std::invalid_argument("set_pair_laws: local adhesion needs one law for all pairs");
+    pair_laws_ = laws;
+    select_kernels();
+    update_contact_time();
   }
 
   void System::set_pair_adhesion(double kc)
   {
-    ContactParameters law = pair_contact_;
-    law.kc = kc;
-    law.check("particle contact");
-    pair_contact_ = law;
+    ContactTable laws = pair_laws_;
+    laws.modify_all([kc](ContactParameters &p) { p.kc = kc; });
+    laws.check("particle contact");
+    pair_laws_ = laws;
+    select_kernels();
     ContactHistory &h = neighbours_.pairs.history;
     h.new_kc = kc;
     std::fill(h.kc.begin(), h.kc.end(), kc);
@@ -145,8 +197,11 @@ namespace fe2dem::dem
     if (mu > 0 && !neighbours_.pairs.history.effects.sliding)
       throw std::invalid_argument("sliding friction > 0 needs the sliding mode in the scene "
                                   "(a sliding stiffness and friction > 0 in its contact law)");
-    pair_contact_.sliding.mu = mu;
-    pair_contact_.check("particle contact");
+    ContactTable laws = pair_laws_;
+    laws.modify_all([mu](ContactParameters &p) { p.sliding.mu = mu; });
+    laws.check("particle contact");
+    pair_laws_ = laws;
+    select_kernels();
   }
 
   std::size_t System::heal_pairs(double kc, const std::vector<std::uint8_t> &selected)
@@ -174,20 +229,25 @@ namespace fe2dem::dem
   /// The time-step check after an adhesion change, on the stiffest adhesion in force.
   void System::update_contact_time()
   {
-    ContactParameters stiffest = pair_contact_;
+    double local_kc = 0;
     for (double kc : neighbours_.pairs.history.kc)
-      stiffest.kc = std::max(stiffest.kc, kc);
+      local_kc = std::max(local_kc, kc);
+    ContactTable stiffest = pair_laws_;
+    stiffest.modify_all([local_kc](ContactParameters &p) { p.kc = std::max(p.kc, local_kc); });
     contact_time_ = shortest_contact_time(particles_, stiffest, walls_);
     dt_warning_ = check_time_step(settings_.time_step, contact_time_);
   }
 
   void System::set_wall_adhesion(std::size_t w, double kc)
   {
-    Wall &wall = walls_.at(w);
-    ContactParameters law = wall.contact;
-    law.kc = kc;
-    law.check(("wall " + wall.name()).c_str());
-    wall.contact = law;
+    Wall wall = walls_.at(w);
+    wall.contact.kc = kc;
+    for (ContactParameters &law : wall.material_contact)
+      law.kc = kc;
+    for (const ContactParameters &law : wall.laws(wall.material_contact.size()))
+      law.check(("wall " + wall.name()).c_str());
+    walls_[w] = wall;
+    select_kernels();
     update_contact_time();
   }
 
@@ -220,11 +280,13 @@ namespace fe2dem::dem
       std::fill(contacts_of_.begin(), contacts_of_.end(), 0);
       tally_.reset();
     }
-    (measure ? pair_kernel_measure_ : pair_kernel_)(pair_contact_, neighbours_.pairs, P, cell_, dt,
+    const KernelLaws pair_laws{pair_kernel_laws_.data(), pair_laws_.materials()};
+    (measure ? pair_kernel_measure_ : pair_kernel_)(pair_laws, neighbours_.pairs, P, cell_, dt,
                                                     tally_, broken_);
     for (std::size_t w = 0; w < walls_.size(); ++w)
-      (measure ? wall_kernels_measure_ : wall_kernels_)[w](walls_[w].contact, neighbours_.walls[w],
-                                                           walls_[w], P, dt, tally_, broken_);
+      (measure ? wall_kernels_measure_
+               : wall_kernels_)[w](KernelLaws{wall_kernel_laws_[w].data(), 1}, neighbours_.walls[w],
+                                   walls_[w], P, dt, tally_, broken_);
   }
 
   void System::step(bool measure)
@@ -236,9 +298,9 @@ namespace fe2dem::dem
     measure =
         measure || settings_.track_energy || (periodic_ && cell_.control.any_stress_control());
     if (periodic_) // the stress only matters to (and is only measured for) a servo
-      cell_.update_velocity_gradient(
-          cell_.control.any_stress_control() ? stress() : Mat3::Zero(), dt, mean_radius_,
-          std::max(pair_contact_.k2_max, pair_contact_.kc), contact_time_.tc);
+      cell_.update_velocity_gradient(cell_.control.any_stress_control() ? stress() : Mat3::Zero(),
+                                     dt, mean_radius_, pair_laws_.stiffest_normal(),
+                                     contact_time_.tc);
 
     double max_speed_sq = 0;
     for (std::size_t i = 0; i < n; ++i)

@@ -3,6 +3,7 @@
 // velocity-Verlet step. It holds no file or parameter-format knowledge; scenes are assembled by
 // the caller.
 #include "contact_parameters.h"
+#include "contact_table.h"
 #include "contact_tally.h"
 #include "energy_ledger.h"
 #include "force_kernels.h"
@@ -63,12 +64,23 @@ namespace fe2dem::dem
   public:
     /// Validates the scene (parameters, time step against the contact time, particles inside the
     /// walls) and computes the initial forces.
+    /// `pair_laws`: the law of each pair of particle materials (species), or one law for all.
     System(Particles particles, const Box &box, std::vector<Wall> walls,
-           const ContactParameters &pair_contact, const SimulationSettings &settings);
+           const ContactTable &pair_laws, const SimulationSettings &settings);
     /// A periodic scene: particles (unwrapped positions, fluctuation velocities) in `cell`, which
     /// then deforms as its control says.
-    System(Particles particles, const PeriodicCell &cell, const ContactParameters &pair_contact,
+    System(Particles particles, const PeriodicCell &cell, const ContactTable &pair_laws,
            const SimulationSettings &settings);
+    System(Particles particles, const Box &box, std::vector<Wall> walls,
+           const ContactParameters &pair_contact, const SimulationSettings &settings)
+        : System(std::move(particles), box, std::move(walls), ContactTable(pair_contact), settings)
+    {
+    }
+    System(Particles particles, const PeriodicCell &cell, const ContactParameters &pair_contact,
+           const SimulationSettings &settings)
+        : System(std::move(particles), cell, ContactTable(pair_contact), settings)
+    {
+    }
 
     /// One velocity-Verlet step. With `measure` (always when tracking energy) the contact tally
     /// of the step is kept for observe().
@@ -88,7 +100,10 @@ namespace fe2dem::dem
     /// Love-Weber stress of the last measured step (compression positive) [Pa]: contact part
     /// from the tally, kinetic part from the (fluctuation) velocities now.
     Mat3 stress() const;
-    const ContactParameters &pair_contact() const { return pair_contact_; }
+    /// The law of particle pairs of material 0 (in a scene of one law: of all pairs).
+    const ContactParameters &pair_contact() const { return pair_laws_.law(0, 0); }
+    /// The law of every pair of materials.
+    const ContactTable &pair_laws() const { return pair_laws_; }
     const SimulationSettings &settings() const { return settings_; }
     const ContactTime &contact_time() const { return contact_time_; }
     const std::string &time_step_warning() const { return dt_warning_; }
@@ -103,14 +118,18 @@ namespace fe2dem::dem
     const std::string &protocol_stage() const { return protocol_stage_; }
     void set_protocol_stage(const std::string &stage) { protocol_stage_ = stage; }
 
-    /// Changes the particle-particle adhesion kc of all contacts, existing and new (healing);
-    /// the history is kept. Effects stay those chosen at construction.
+    /// Changes the particle-particle adhesion kc of all contacts (of every pair of materials),
+    /// existing and new (healing); the history is kept. Effects stay those chosen at construction.
     void set_pair_adhesion(double kc);
+    /// Replaces the laws of the pairs of materials (same materials; the effects stay those chosen
+    /// at construction: a law may switch a mode off, e.g. friction while unloading, not on).
+    void set_pair_laws(const ContactTable &laws);
     /// Local healing (needs SimulationSettings::local_adhesion): listed pair c gets adhesion kc
     /// where selected[c] (a flag per pair of neighbours().pairs), and its broken flag is reset.
     /// Returns the number of pairs changed.
     std::size_t heal_pairs(double kc, const std::vector<std::uint8_t> &selected);
-    /// Changes the particle-particle sliding friction mu (e.g. frictionless while a stage unloads);
+    /// Changes the particle-particle sliding friction mu of every pair of materials (e.g.
+    /// frictionless while a stage unloads; set_pair_laws restores a table of several);
     /// mu > 0 needs the sliding mode in the scene (its kernel is chosen at construction).
     void set_pair_sliding_friction(double mu);
     /// Changes the adhesion kc of wall w (e.g. the loading walls that pull the end layers in
@@ -143,7 +162,9 @@ namespace fe2dem::dem
     Particles particles_;
     Box box_;
     std::vector<Wall> walls_;
-    ContactParameters pair_contact_;
+    ContactTable pair_laws_;
+    std::vector<ContactParameters> pair_kernel_laws_; ///< as the pair kernels read them
+    std::vector<std::vector<ContactParameters>> wall_kernel_laws_; ///< per wall
     SimulationSettings settings_;
     bool periodic_ = false;
     PeriodicCell cell_;

@@ -8,12 +8,21 @@ namespace fe2dem::dem
     template <unsigned Bits>
     struct WallForces
     {
-      using Law = ContactLaw<Bits>;
+      using Law = ContactLaw<Bits &(kAllEffectBits - 1)>;
+      static constexpr bool species = Bits & kWallSpecies;
 
-      static void run(const ContactParameters &p, WallList &list, Wall &wall, Particles &P,
-                      double dt, ContactTally &tally, std::uint64_t &broken)
+      static void run(const KernelLaws &laws, WallList &list, Wall &wall, Particles &P, double dt,
+                      ContactTally &tally, std::uint64_t &broken)
       {
-        const Law law{p};
+        const ContactParameters *const table = laws.laws; // a local: no reload per contact
+        [[maybe_unused]] const std::uint8_t *const material = P.material.data();
+        const auto law_of = [&]([[maybe_unused]] std::uint32_t i)
+        {
+          if constexpr (species)
+            return Law{table[material[i]]};
+          else
+            return Law{table[0]};
+        };
         ContactHistory &history = list.history;
         const Vec3 n = wall.normal();
         const Vec3 wall_velocity = wall.velocity * Vec3::Unit(wall.axis);
@@ -21,6 +30,7 @@ namespace fe2dem::dem
         for (std::size_t c = 0; c < list.size(); ++c)
         {
           const std::uint32_t i = list.particle[c];
+          const Law law = law_of(i);
           const double a = P.radius[i];
           const double distance = wall.side * (P.position[i][wall.axis] - wall.position);
           if (distance >= a)
@@ -78,8 +88,9 @@ namespace fe2dem::dem
     };
   } // namespace
 
-  WallKernel select_wall_kernel(const Effects &effects, bool measure)
+  WallKernel select_wall_kernel(const Effects &effects, bool measure, bool species)
   {
-    return select_kernel<WallKernel, WallForces, kAllEffectBits>(effect_bits(effects, measure));
+    return select_kernel<WallKernel, WallForces, kAllWallKernelBits>(effect_bits(effects, measure) |
+                                                                     (species ? kWallSpecies : 0));
   }
 } // namespace fe2dem::dem

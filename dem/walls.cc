@@ -10,6 +10,14 @@ namespace fe2dem::dem
     return std::string(1, "xyz"[axis]) + (side > 0 ? "-" : "+");
   }
 
+  std::vector<ContactParameters> Wall::laws(std::size_t materials) const
+  {
+    std::vector<ContactParameters> l;
+    for (std::size_t m = 0; m < std::max<std::size_t>(materials, 1); ++m)
+      l.push_back(law(m));
+    return l;
+  }
+
   Vec3 Box::extents(const std::vector<Wall> &walls) const
   {
     Vec3 lo = lower, hi = upper;
@@ -60,7 +68,9 @@ namespace fe2dem::dem
                        double contact_time)
     {
       const WallProgramme &p = w.programme;
-      const double k = std::max({w.contact.k2_max, w.contact.kc});
+      double k = std::max(w.contact.k2_max, w.contact.kc);
+      for (const ContactParameters &m : w.material_contact)
+        k = std::max({k, m.k2_max, m.kc});
       const double damping = p.servo_damping > 0
                                  ? p.servo_damping
                                  : 4.0 * k * dt * area / (4.0 * mean_radius * mean_radius);

@@ -36,7 +36,9 @@ namespace fe2dem::dem
   {
     int axis = 0;
     int side = 1;
-    ContactParameters contact;
+    ContactParameters contact; ///< the law for particles of every material not listed below
+    /// Species: the law for particles of material m, where m < size (empty: `contact` for all).
+    std::vector<ContactParameters> material_contact;
     WallProgramme programme;
 
     // dynamic state
@@ -53,6 +55,13 @@ namespace fe2dem::dem
       n[axis] = side;
       return n;
     }
+    /// The law for a particle of material m.
+    const ContactParameters &law(std::size_t m) const
+    {
+      return m < material_contact.size() ? material_contact[m] : contact;
+    }
+    /// Its law for each of `materials` materials.
+    std::vector<ContactParameters> laws(std::size_t materials) const;
     /// Inward displacement since the programme's start.
     double displacement() const { return side * (position - start_position); }
     std::string name() const;

@@ -16,7 +16,7 @@ namespace fe2dem::dem::protocols
       throw std::invalid_argument("the relaxation ramp time must be >= 0");
     system.set_pair_adhesion(c.pair_kc);
     system.set_protocol_stage("relax");
-    const double scene_friction = system.pair_contact().sliding.mu;
+    const ContactTable scene_laws = system.pair_laws(); // friction comes back after unloading
     if (!std::isnan(c.sliding_friction))
       system.set_pair_sliding_friction(c.sliding_friction);
     std::vector<double> start;
@@ -48,7 +48,7 @@ namespace fe2dem::dem::protocols
     StageOutcome out =
         run_until_static(system, c.until, {"relax", NAN, c.pair_kc}, c.output_interval, recorder);
     out.steps += n;
-    system.set_pair_sliding_friction(scene_friction);
+    system.set_pair_laws(scene_laws);
     return out;
   }
 } // namespace fe2dem::dem::protocols

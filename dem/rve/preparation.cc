@@ -61,7 +61,7 @@ namespace fe2dem::dem::rve
     out.sintered = system.state();
 
     system.set_pair_adhesion(s.relaxed_kc);
-    const double scene_friction = system.pair_contact().sliding.mu;
+    const ContactTable scene_laws = system.pair_laws(); // friction comes back after unloading
     if (!std::isnan(s.relaxed_sliding_friction))
       system.set_pair_sliding_friction(s.relaxed_sliding_friction);
     const double dt = system.settings().time_step, t0 = system.time();
@@ -78,7 +78,7 @@ namespace fe2dem::dem::rve
     out.relax =
         protocols::run_until_static(system, s.until, {"relax", NAN, s.relaxed_kc}, 0, recorder);
     out.relax.steps += ramp_steps;
-    system.set_pair_sliding_friction(scene_friction);
+    system.set_pair_laws(scene_laws);
     out.relaxed = system.state();
     return out;
   }

@@ -17,6 +17,10 @@ add_test(NAME cli.rve.example.random_packing_short
          COMMAND ${FE2DEM} rve ${EX}/random_packing.prm --set "Simulation/Number of steps=2000"
                  --output ${CMAKE_CURRENT_BINARY_DIR}/random_packing)
 
+add_test(NAME cli.rve.example.two_phase_short
+         COMMAND ${FE2DEM} rve ${EX}/two_phase.prm --set "Simulation/Number of steps=2000"
+                 --output ${CMAKE_CURRENT_BINARY_DIR}/two_phase)
+
 add_test(NAME cli.rve.restart_continues_exactly
          COMMAND ${HERE}/restart_continues.sh ${FE2DEM} ${EX}/random_packing.prm
                  ${CMAKE_CURRENT_BINARY_DIR}/restart)
@@ -75,6 +79,18 @@ fe2dem_refused_scene(cli.rve.error.zero_density_of_a_second_material
   "Particles/Density: material 1 has density 0"
   rve ${EX}/random_packing.prm ${SHORT} --set "Particles/Density=2000, 0"
   --set "Particles/Generate/Material fractions=1, 1")
+fe2dem_refused_scene(cli.rve.error.species_pair_of_an_unknown_material
+  "Contact/Own laws for pairs: '2' is not a material of the scene \\(0 to 1"
+  rve ${EX}/two_phase.prm ${SHORT} --set "Contact/Own laws for pairs=0-1, 1-1, 1-2")
+fe2dem_refused_scene(cli.rve.error.species_pair_named_twice
+  "Contact/Own laws for pairs names the pair of materials 1 and 0 twice"
+  rve ${EX}/two_phase.prm ${SHORT} --set "Contact/Own laws for pairs=0-1, 1-1, 1-0")
+fe2dem_refused_scene(cli.rve.error.species_with_plastic_and_linear_pairs
+  "particle contact: the pairs of materials mix plastic normal laws"
+  rve ${EX}/two_phase.prm ${SHORT} --set "Contact 1-1/phi_f=0" --set "Contact 1-1/kc=0")
+fe2dem_refused_scene(cli.rve.error.species_law_checked_naming_its_pair
+  "particle contact, materials 1-1: adhesion kc > 0 needs the plastic normal law"
+  rve ${EX}/two_phase.prm ${SHORT} --set "Contact 1-1/phi_f=0")
 fe2dem_refused_scene(cli.rve.error.particle_overlaps_a_wall
   "particle 0 overlaps wall z- by 4e-06 m \\(80 % of its radius\\).*Allow initial overlaps"
   rve ${EX}/wall_impact.prm --set "Particles/File=${HERE}/wall_overlap.csv")

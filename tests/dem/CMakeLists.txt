@@ -9,6 +9,7 @@ add_executable(dem_tests
   periodic_test.cc
   protocol_test.cc
   rve_test.cc
+  species_test.cc
 )
 target_link_libraries(dem_tests fe2dem_dem GTest::gtest_main)
 target_compile_definitions(dem_tests PRIVATE FE2DEM_TEST_DATA="${PROJECT_SOURCE_DIR}/tests/data")

@@ -65,10 +65,10 @@ TEST(LocalAdhesion, IsCompiledInOnlyWhenAskedForAndCostsNoMemoryOtherwise)
   const ContactParameters law = luding_law(1e4, 0.5, 2e3, 0.05);
   for (bool measure : {false, true})
   {
-    EXPECT_EQ(select_pair_kernel(Effects::of(law, false), measure, false),
-              select_pair_kernel(Effects::of(law), measure, false));
-    EXPECT_NE(select_pair_kernel(Effects::of(law, true), measure, false),
-              select_pair_kernel(Effects::of(law), measure, false));
+    EXPECT_EQ(select_pair_kernel(Effects::of(law, false), measure, false, false),
+              select_pair_kernel(Effects::of(law), measure, false, false));
+    EXPECT_NE(select_pair_kernel(Effects::of(law, true), measure, false, false),
+              select_pair_kernel(Effects::of(law), measure, false, false));
   }
   // without the plastic law there is no adhesion to keep per contact
   EXPECT_FALSE(Effects::of(linear_law(1e4), true).local_adhesion);

@@ -218,15 +218,15 @@ TEST(Effects, VanishingFrictionModesCompileToTheSameKernelAsAbsentOnes)
   without.rolling = without.torsion = SliderParameters{};
   for (bool measure : {false, true})
   {
-    EXPECT_EQ(select_pair_kernel(Effects::of(with_zero_mu), measure, false),
-              select_pair_kernel(Effects::of(without), measure, false));
-    EXPECT_EQ(select_wall_kernel(Effects::of(with_zero_mu), measure),
-              select_wall_kernel(Effects::of(without), measure));
+    EXPECT_EQ(select_pair_kernel(Effects::of(with_zero_mu), measure, false, false),
+              select_pair_kernel(Effects::of(without), measure, false, false));
+    EXPECT_EQ(select_wall_kernel(Effects::of(with_zero_mu), measure, false),
+              select_wall_kernel(Effects::of(without), measure, false));
   }
   ContactParameters rolling = with_zero_mu;
   rolling.rolling.mu = 0.1;
-  EXPECT_NE(select_pair_kernel(Effects::of(rolling), false, false),
-            select_pair_kernel(Effects::of(without), false, false));
+  EXPECT_NE(select_pair_kernel(Effects::of(rolling), false, false, false),
+            select_pair_kernel(Effects::of(without), false, false, false));
 }
 
 namespace
