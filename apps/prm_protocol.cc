@@ -127,6 +127,27 @@ namespace fe2dem::apps
       dem::io::PvdCollection pvd_;
       std::chrono::steady_clock::time_point start_;
     };
+    /// "any" or a material index.
+    int parse_healing_material(const std::string &text)
+    {
+      if (text == "any")
+        return -1;
+      std::size_t end = 0;
+      int m = -1;
+      try
+      {
+        m = std::stoi(text, &end);
+      }
+      catch (const std::exception &)
+      {
+        end = 0;
+      }
+      if (end == 0 || end != text.size() || m < 0 || m > 255)
+        throw std::invalid_argument("Protocol/Uniaxial/Healing/Material: '" + text +
+                                    "' is neither 'any' nor a material index (0-based, one per "
+                                    "Particles/Density entry)");
+      return m;
+    }
   } // namespace
 
   void declare_protocol_parameters(ParameterHandler &prm)
@@ -197,6 +218,10 @@ namespace fe2dem::apps
     prm.declare_entry("Region from", "0", Double(0, 1),
                       "Lower slab bound, as a fraction of the sample's extent along the axis.");
     prm.declare_entry("Region to", "1", Double(0, 1), "Upper slab bound (fraction).");
+    prm.declare_entry("Material", "any", Anything(),
+                      "Species: heal only the contacts (among those Where selects) that have a "
+                      "particle of this material, e.g. 1 for the healing agent's (local healing, "
+                      "at once); any: every material.");
     prm.leave_subsection();
     prm.leave_subsection();
     prm.leave_subsection();
@@ -252,12 +277,13 @@ namespace fe2dem::apps
                                   "comma-separated numbers");
     }
     prm.enter_subsection("Healing");
+    const int healing_material = parse_healing_material(prm.get("Material"));
     if (prm.get("Trigger") != "none")
       u.healing.push_back({pr::parse_healing_trigger(prm.get("Trigger")), prm.get_double("At"),
                            prm.get_double("Adhesion"), prm.get_double("Ramp time"),
                            pr::parse_healing_where(prm.get("Where")),
                            int(prm.get("Region axis")[0] - 'x'), prm.get_double("Region from"),
-                           prm.get_double("Region to")});
+                           prm.get_double("Region to"), healing_material});
     prm.leave_subsection();
     prm.leave_subsection();
     prm.leave_subsection();

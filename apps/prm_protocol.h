@@ -26,7 +26,7 @@ namespace fe2dem::apps
     bool heals_locally() const
     {
       for (const auto &e : uniaxial.healing)
-        if (e.where != dem::protocols::HealingWhere::all)
+        if (e.local())
           return true;
       return false;
     }

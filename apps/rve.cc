@@ -115,6 +115,12 @@ namespace fe2dem::apps
     read_parameters(job, file, overrides);
     RveScene scene = parse_rve_parameters(job);
     const ProtocolScene protocol = parse_protocol_parameters(job);
+    for (const auto &e : protocol.uniaxial.healing)
+      if (e.material >= int(scene.densities.size()))
+        throw std::invalid_argument(
+            "Protocol/Uniaxial/Healing/Material = " + std::to_string(e.material) +
+            ": the scene has " + std::to_string(scene.densities.size()) +
+            " materials (0-based, one per Particles/Density entry)");
     // data files named in the scene are relative to the scene file
     const std::filesystem::path folder = file.empty()
                                              ? std::filesystem::current_path()
@@ -149,7 +155,8 @@ namespace fe2dem::apps
     scene.settings.time_step = time_step(scene, particles);
     scene.settings.skin = scene.skin_in_radii * particles.min_radius();
     scene.settings.local_adhesion = protocol.heals_locally();
-    dem::System system(std::move(particles), scene.box, scene.walls, scene.pair_laws, scene.settings);
+    dem::System system(std::move(particles), scene.box, scene.walls, scene.pair_laws,
+                       scene.settings);
     if (!system.time_step_warning().empty())
       std::cerr << "fe2dem rve: " << system.time_step_warning() << '\n';
 

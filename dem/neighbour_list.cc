@@ -81,12 +81,16 @@ namespace fe2dem::dem
       }
     };
 
-    /// Moves the history of entries present in both the old and the new sorted key lists.
-    template <class Key>
-    void carry_history(const std::vector<Key> &old_keys, const ContactHistory &old_history,
-                       const std::vector<Key> &new_keys, ContactHistory &new_history)
+    /// Moves the history of entries present in both the old and the new sorted key lists;
+    /// `start` sets up each new entry first (its adhesion), before the carried ones are copied.
+    template <class Key, class Start = void (*)(ContactHistory &)>
+    void carry_history(
+        const std::vector<Key> &old_keys, const ContactHistory &old_history,
+        const std::vector<Key> &new_keys, ContactHistory &new_history,
+        Start start = [](ContactHistory &) {})
     {
       new_history.resize(new_keys.size());
+      start(new_history);
       std::size_t o = 0;
       for (std::size_t n = 0; n < new_keys.size() && o < old_keys.size(); ++n)
       {
@@ -127,14 +131,23 @@ namespace fe2dem::dem
     };
 
     /// Replaces the pair list by `keys` (sorted), carrying the history of pairs listed before.
-    void set_pairs(PairList &pairs, const std::vector<PairKey> &keys, bool periodic)
+    /// With local adhesion and `new_kc` (one per pair of materials, row by row), a pair entering
+    /// the list takes the adhesion of its materials' law, otherwise history.new_kc.
+    void set_pairs(PairList &pairs, const std::vector<PairKey> &keys, bool periodic,
+                   const std::vector<double> &new_kc, std::size_t n, const Particles &P)
     {
       std::vector<PairKey> old_keys(pairs.size());
       for (std::size_t c = 0; c < pairs.size(); ++c)
         old_keys[c] = PairKey::of(pairs.i[c], pairs.j[c],
                                   pairs.image.empty() ? Image{0, 0, 0} : pairs.image[c]);
       ContactHistory history = pairs.history.empty_like();
-      carry_history(old_keys, pairs.history, keys, history);
+      carry_history(old_keys, pairs.history, keys, history,
+                    [&](ContactHistory &h)
+                    {
+                      if (h.effects.local_adhesion && !new_kc.empty())
+                        for (std::size_t c = 0; c < keys.size(); ++c)
+                          h.kc[c] = new_kc[P.material[keys[c].i()] * n + P.material[keys[c].j()]];
+                    });
       pairs.history = std::move(history);
       pairs.i.resize(keys.size());
       pairs.j.resize(keys.size());
@@ -190,7 +203,7 @@ namespace fe2dem::dem
           new_keys.push_back(PairKey::of(i, j, {0, 0, 0}));
       }
     }
-    set_pairs(pairs, new_keys, false);
+    set_pairs(pairs, new_keys, false, new_pair_kc, materials, particles);
 
     // walls
     for (std::size_t w = 0; w < wall_list.size(); ++w)
@@ -319,7 +332,7 @@ namespace fe2dem::dem
       std::sort(found.begin(), found.end());
       new_keys.insert(new_keys.end(), found.begin(), found.end());
     }
-    set_pairs(pairs, new_keys, true);
+    set_pairs(pairs, new_keys, true, new_pair_kc, materials, particles);
     walls.clear();
     reference_position = x;
     reference_wall_position.clear();

@@ -64,6 +64,10 @@ namespace fe2dem::dem
     void set_skin(double skin) { skin_ = skin; }
 
     PairList pairs;
+    /// Species with local adhesion: the kc a pair of materials a, b enters the list with,
+    /// new_pair_kc[a * materials + b] (empty: pairs.history.new_kc for every pair).
+    std::vector<double> new_pair_kc;
+    std::size_t materials = 1;
     std::vector<WallList> walls;
     std::vector<Vec3> reference_position;        ///< particle positions at the last build
     std::vector<double> reference_wall_position; ///< wall positions at the last build

@@ -103,13 +103,10 @@ namespace fe2dem::dem
     if (settings_.local_adhesion && !pair_contact().plastic())
       throw std::invalid_argument("local adhesion needs the plastic normal law (k1 < k2 and "
                                   "phi_f > 0)");
-    if (settings_.local_adhesion && !pair_laws_.uniform())
-      throw std::invalid_argument(
-          "local adhesion (a kc per contact, for local healing) is not available with a contact "
-          "law per pair of materials yet: give all pairs one law, or heal all contacts");
     neighbours_.init(settings_.skin, pair_laws_.effects(settings_.local_adhesion),
                      wall_effects(walls_, materials));
     neighbours_.pairs.history.new_kc = pair_contact().kc;
+    update_new_pair_kc();
     if (periodic_)
       neighbours_.build(particles_, cell_);
     else
@@ -140,6 +137,7 @@ namespace fe2dem::dem
   /// differ between materials; redone when laws change.
   void System::select_kernels()
   {
+    update_new_pair_kc();
     const Effects pair_effects = neighbours_.pairs.history.effects;
     pair_kernel_laws_ = kernel_laws(pair_laws_.laws());
     const bool species = pair_kernel_laws_.size() > 1;
@@ -158,6 +156,18 @@ namespace fe2dem::dem
     }
   }
 
+  /// With local adhesion and a law per pair of materials, a pair entering the neighbour list
+  /// takes its materials' kc (the one-law scene: history.new_kc).
+  void System::update_new_pair_kc()
+  {
+    NeighbourList &nl = neighbours_;
+    nl.new_pair_kc.clear();
+    nl.materials = pair_laws_.materials();
+    if (nl.pairs.history.effects.local_adhesion && !pair_laws_.uniform())
+      for (const ContactParameters &p : pair_laws_.laws())
+        nl.new_pair_kc.push_back(p.kc);
+  }
+
   void System::set_pair_laws(const ContactTable &laws)
   {
     if (laws.materials() != pair_laws_.materials())
@@ -172,8 +182,6 @@ namespace fe2dem::dem
       throw std::invalid_argument("set_pair_laws: the new laws switch on an effect the scene was "
                                   "built without (its kernels and contact history are chosen at "
                                   "construction)");
-    if (have.local_adhesion && !laws.uniform())
-      throw std::invalid_argument("set_pair_laws: local adhesion needs one law for all pairs");
     pair_laws_ = laws;
     select_kernels();
     update_contact_time();
@@ -525,6 +533,7 @@ namespace fe2dem::dem
       cell_.L = saved.velocity_gradient;
     }
     neighbours_ = std::move(lists);
+    update_new_pair_kc(); // the scene's, not recorded in state files
     // The skin is this scene's setting (a speed knob: results do not depend on it).
     if (neighbours_.skin() != settings_.skin)
     {

@@ -158,6 +158,7 @@ namespace fe2dem::dem
     void start();
     void deform_cell(double dt);
     void update_contact_time();
+    void update_new_pair_kc();
 
     Particles particles_;
     Box box_;

@@ -15,7 +15,7 @@ namespace fe2dem::dem::protocols
     {
       if (!(e.kc >= 0) || !(e.ramp >= 0))
         throw std::invalid_argument("a healing event needs kc >= 0 and ramp >= 0");
-      if (e.where != HealingWhere::all && e.ramp > 0)
+      if (e.local() && e.ramp > 0)
         throw std::invalid_argument("local healing acts at once: give it no ramp");
       if (e.where == HealingWhere::region &&
           (e.region_axis < 0 || e.region_axis > 2 || !(e.region_from < e.region_to)))
@@ -28,12 +28,16 @@ namespace fe2dem::dem::protocols
     const PairList &pairs = system.neighbours().pairs;
     const ContactHistory &h = pairs.history;
     const Particles &P = system.particles();
-    const ContactParameters &p = system.pair_contact();
+    const ContactTable &laws = system.pair_laws();
     const Span span = sample_span(system, e.region_axis);
     std::vector<std::uint8_t> selected(pairs.size(), 0);
     for (std::size_t c = 0; c < pairs.size(); ++c)
     {
       const std::uint32_t i = pairs.i[c], j = pairs.j[c];
+      if (e.material >= 0 && P.material[i] != e.material && P.material[j] != e.material)
+        continue;
+      const ContactParameters &p =
+          laws.materials() > 1 ? laws.law(P.material[i], P.material[j]) : laws.law(0, 0);
       Vec3 d = P.position[i] - P.position[j];
       if (!pairs.image.empty())
         d += system.cell().shift(pairs.image[c]);
@@ -128,7 +132,7 @@ namespace fe2dem::dem::protocols
       kc_from_ = from;
       kc_to_ = e.kc;
     }
-    else if (e.where == HealingWhere::all)
+    else if (!e.local())
       system.set_pair_adhesion(e.kc);
     else
       records_.back().healed_pairs = system.heal_pairs(e.kc, pairs_to_heal(system, e));

@@ -37,6 +37,12 @@ namespace fe2dem::dem::protocols
     HealingWhere where = HealingWhere::all;
     int region_axis = 2;
     double region_from = 0, region_to = 1; ///< slab bounds, fractions of the sample's extent
+    /// Species: only pairs with a particle of this material heal (a healing agent's contacts;
+    /// local healing, at once); -1: any pair.
+    int material = -1;
+
+    /// Acts on chosen contacts only (the system keeps a kc per contact).
+    bool local() const { return where != HealingWhere::all || material >= 0; }
   };
 
   /// The listed pairs a local event heals (one flag per pair of system.neighbours().pairs).

@@ -137,6 +137,13 @@ add_test(NAME cli.rve.protocol.error.resume_needs_uniaxial_only
 add_test(NAME cli.rve.protocol.error.lateral_stress
          COMMAND ${ERR} "Lateral stress > 0" ${FE2DEM} rve ${PAPER}/chain.prm
                  --set "Protocol/Uniaxial/Lateral stress=0")
+add_test(NAME cli.rve.protocol.error.healing_material_not_in_the_scene
+         COMMAND ${ERR} "Protocol/Uniaxial/Healing/Material = 1: the scene has 1 materials"
+                 ${FE2DEM} rve ${PAPER}/chain.prm --set "Protocol/Uniaxial/Healing/Trigger=strain"
+                 --set "Protocol/Uniaxial/Healing/Material=1")
+add_test(NAME cli.rve.protocol.error.healing_material_not_a_number
+         COMMAND ${ERR} "Healing/Material: 'agent' is neither 'any' nor a material index"
+                 ${FE2DEM} rve ${PAPER}/chain.prm --set "Protocol/Uniaxial/Healing/Material=agent")
 add_test(NAME cli.rve.protocol.error.missing_prepared_sample
          COMMAND ${ERR} "no_such_sample.h5" ${FE2DEM} rve ${PAPER}/uniaxial.prm
                  --set "Simulation/Restart file=no_such_sample.h5")

@@ -132,6 +132,42 @@ TEST(LocalHealing, ARegionEventHealsExactlyThePairsWhoseMidpointLiesInTheSlab)
   EXPECT_EQ(s.pair_contact().kc, paper::kWeakKc) << "pairs entering the lists later are not healed";
 }
 
+// A healing agent (species): an event restricted to a material heals exactly the listed pairs
+// with a particle of that material, and combined with a region, those inside it too.
+TEST(LocalHealing, AHealingAgentMaterialHealsOnlyThePairsItTakesPartIn)
+{
+  System s = relaxed_local_copy();
+  for (std::size_t i = 0; i < s.particles().size(); ++i)
+    s.particles().material[i] = std::uint8_t(i % 5 == 0); // every fifth particle is the agent
+  HealingEvent agent;
+  agent.material = 1;
+  agent.kc = 5e6;
+  HealingEvent agent_in_slab = agent;
+  agent_in_slab.where = HealingWhere::region;
+  agent_in_slab.region_from = 0.5;
+  const std::vector<std::uint8_t> in_slab = pairs_to_heal(s, agent_in_slab),
+                                  everywhere = pairs_to_heal(s, agent);
+  HealingSchedule schedule({agent});
+  const DamageMonitor d(1e-3, 1e-3);
+  EXPECT_TRUE(schedule.update(s, {0, 0, &d}));
+  const PairList &pairs = s.neighbours().pairs;
+  std::size_t healed = 0, slab = 0;
+  for (std::size_t c = 0; c < pairs.size(); ++c)
+  {
+    const bool with_agent = pairs.i[c] % 5 == 0 || pairs.j[c] % 5 == 0;
+    EXPECT_EQ(pairs.history.kc[c], with_agent ? 5e6 : paper::kWeakKc) << "pair " << c;
+    EXPECT_EQ(everywhere[c], with_agent);
+    EXPECT_LE(in_slab[c], everywhere[c]);
+    healed += with_agent;
+    slab += in_slab[c];
+  }
+  EXPECT_EQ(schedule.records().at(0).healed_pairs, healed);
+  EXPECT_GT(healed, pairs.size() / 5); // some 36 % of the pairs have an agent particle
+  EXPECT_LT(healed, pairs.size() / 2);
+  EXPECT_GT(slab, healed / 4);
+  EXPECT_LT(slab, 3 * healed / 4);
+}
+
 TEST(LocalHealing, HealingTheDamagedContactsInTensionLiesBetweenNoAndFullHealing)
 {
   // Healed at |eps| = 0.004 (softening under way): to k^_2 everywhere, or only where contacts

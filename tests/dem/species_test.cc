@@ -24,9 +24,11 @@ namespace
     return (material == 0 ? 1.0 : 3.0) * sphere_mass();
   }
 
-  /// Three head-on pairs far apart: materials 0-0, 0-1 and 1-1, each approaching at speed v.
-  Particles three_pairs(double v)
+  /// Three head-on pairs far apart: materials 0-0, 0-1 and 1-1, each approaching at speed v,
+  /// `gap` apart (0: touching).
+  Particles three_pairs(double v, double gap = 0)
   {
+    const double x = kRadius + 0.5 * gap;
     Particles P;
     const std::uint8_t left[] = {0, 0, 1}, right[] = {0, 1, 1};
     for (int k = 0; k < 3; ++k)
@@ -34,9 +36,9 @@ namespace
       const double y = 10 * k * kRadius;
       const double m_l = mass_of(left[k]), m_r = mass_of(right[k]);
       // momentum zero: each moves against the other in proportion to the other's mass
-      P.add(Vec3(-kRadius, y, 0), kRadius, left[k] ? kDenseDensity : kDensity,
+      P.add(Vec3(-x, y, 0), kRadius, left[k] ? kDenseDensity : kDensity,
             Vec3(v * m_r / (m_l + m_r), 0, 0), Vec3::Zero(), left[k]);
-      P.add(Vec3(kRadius, y, 0), kRadius, right[k] ? kDenseDensity : kDensity,
+      P.add(Vec3(x, y, 0), kRadius, right[k] ? kDenseDensity : kDensity,
             Vec3(-v * m_l / (m_l + m_r), 0, 0), Vec3::Zero(), right[k]);
     }
     return P;
@@ -247,6 +249,45 @@ TEST(Species, TheLookupKernelsEqualTheOneLawKernelsBitForBit)
   EXPECT_EQ(one.ledger().sliding_work, species.ledger().sliding_work);
 }
 
+// Local adhesion (a kc per contact, for local healing) with species: a pair entering the
+// neighbour list during the run takes its own materials' kc, so each pair rebounds with the
+// adhesive e(chi) of its own law (contact-model.md), exactly as without local adhesion.
+TEST(Species, WithLocalAdhesionAPairEntersTheListWithItsMaterialsAdhesion)
+{
+  const double v = 0.2, gap = 0.5 * kRadius; // beyond the skin: listed only on the way
+  const ContactParameters laws[3] = {luding_law(1e3, 0.2, 50, 0.02),
+                                     luding_law(1e3, 0.5, 300, 0.02),
+                                     luding_law(2e3, 0.5, 400, 0.02)};
+  ContactTable table(2, laws[0]);
+  table.set(0, 1, laws[1]);
+  table.set(1, 1, laws[2]);
+  SimulationSettings local = settings(2e-8);
+  local.local_adhesion = true;
+  System s(three_pairs(v, gap), big_box(), {}, table, local);
+  System law_kc(three_pairs(v, gap), big_box(), {}, table, settings(2e-8));
+  ASSERT_EQ(s.neighbours().pairs.size(), 0u);
+  const std::array<double, 3> e = rebound_speeds(s, 2000000);
+  rebound_speeds(law_kc, 2000000);
+  const PairList &listed = s.neighbours().pairs;
+  ASSERT_EQ(listed.size(), 3u);
+  for (int k = 0; k < 3; ++k)
+  {
+    EXPECT_EQ(listed.history.kc[k], laws[k].kc) << "pair " << k;
+    const ContactParameters &p = laws[k];
+    const double m = reduced_mass(k), k1 = p.k1, k2 = p.k2_max, kc = p.kc;
+    const double d_star = luding_delta_max_star(k1, k2, p.phi_f, 0.5 * kRadius);
+    const double chi = v / (std::sqrt(k1 / m) * d_star);
+    const double k2c = chi <= 1 ? k1 + (k2 - k1) * chi : k2;
+    const double e_sq = chi <= 1
+                            ? k1 / k2c - kc * (k2c - k1) * (k2c - k1) / (k1 * k2c * (k2c + kc))
+                            : 1 - (1 - k1 / k2) / (chi * chi) -
+                                  kc * (k2 - k1) * (k2 - k1) / (k1 * k2 * (k2 + kc)) / (chi * chi);
+    EXPECT_NEAR(e[k] / v, std::sqrt(e_sq), 1e-3) << "pair " << k << ", chi " << chi;
+  }
+  for (std::size_t i = 0; i < s.particles().size(); ++i)
+    EXPECT_EQ(s.particles().velocity[i], law_kc.particles().velocity[i]) << i;
+}
+
 // The time step is checked on the stiffest pair of materials, with its own masses.
 TEST(Species, TheShortestContactTimeIsThatOfTheStiffestPairOfMaterials)
 {
@@ -287,16 +328,6 @@ TEST(Species, TablesTheKernelsCannotRunAreRefusedNamingTheCause)
       },
       "particle 5 is of material 2");
   refused([&] { two.set(0, 2, linear_law(1e3)); }, "materials 0-2");
-  refused(
-      [&]
-      {
-        ContactTable plastic(2, luding_law(1e3, 0.5, 10, 0.05));
-        plastic.set(0, 1, luding_law(1e3, 0.5, 20, 0.05));
-        SimulationSettings s = settings(1e-7);
-        s.local_adhesion = true;
-        System(three_pairs(0.1), big_box(), {}, plastic, s);
-      },
-      "local adhesion");
   refused(
       [&]
       {
