@@ -24,6 +24,8 @@ find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 set(HDF5_PREFER_PARALLEL ON)
 find_package(HDF5 REQUIRED COMPONENTS C)
 find_package(MPI REQUIRED COMPONENTS CXX C)
+# threads over one large system's pair loop (dem/pair_threads.h); GCC's own libgomp
+find_package(OpenMP REQUIRED COMPONENTS CXX)
 option(FE2DEM_WITH_DEALII "Build the deal.II parts (fem/, apps/); OFF builds the DEM engine alone" ON)
 if(FE2DEM_WITH_DEALII)
   find_package(deal.II 9.4 REQUIRED HINTS ${DEAL_II_DIR} $ENV{DEAL_II_DIR})

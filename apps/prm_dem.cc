@@ -104,6 +104,12 @@ namespace fe2dem::apps
     prm.declare_entry("Snapshot interval", "0", Integer(0),
                       "Steps between VTU particle snapshots for ParaView (0: none).");
     prm.declare_entry("Gravity", "0, 0, 0", List(Double(), 3, 3), "Gravity vector [m/s^2].");
+    prm.declare_entry("Threads", "1", Integer(1, 256),
+                      "Threads over the particle-pair loop, for one large scene (thousands of "
+                      "spheres; below some 5000 listed pairs the sharing costs more than it "
+                      "gains). Results do not depend on it: positions, velocities and stresses "
+                      "are bit for bit those of one thread, energies equal to round-off "
+                      "(docs/design.md, \"Threads over the pair loop\").");
     prm.declare_entry("Allow initial overlaps", "false", Bool(),
                       "Accept particles that overlap at the start (e.g. a dense packing from a "
                       "file); otherwise overlaps are an input error.");
@@ -218,6 +224,7 @@ namespace fe2dem::apps
     s.plan.snapshot_interval = prm.get_integer("Snapshot interval");
     s.settings.gravity = parse_vector(prm.get("Gravity"));
     s.allow_overlaps = prm.get_bool("Allow initial overlaps");
+    s.settings.threads = prm.get_integer("Threads");
     s.restart_file = prm.get("Restart file");
     prm.leave_subsection();
 

@@ -8,6 +8,7 @@ add_library(fe2dem_dem
   observables.cc
   pair_kernels.cc
   pair_kernels_species.cc
+  pair_threads.cc
   particles.cc
   periodic_cell.cc
   progress.cc
@@ -38,3 +39,7 @@ target_include_directories(fe2dem_dem PUBLIC ${PROJECT_SOURCE_DIR})
 target_include_directories(fe2dem_dem SYSTEM PUBLIC ${HDF5_C_INCLUDE_DIRS} ${HDF5_INCLUDE_DIRS})
 target_link_libraries(fe2dem_dem PUBLIC Eigen3::Eigen ${HDF5_C_LIBRARIES} MPI::MPI_C)
 target_compile_definitions(fe2dem_dem PUBLIC ${HDF5_C_DEFINITIONS})
+# OpenMP only where the pair loop is compiled: the deal.II units stay without -fopenmp
+set_source_files_properties(pair_kernels.cc pair_kernels_species.cc PROPERTIES
+                            COMPILE_OPTIONS "${OpenMP_CXX_FLAGS}")
+target_link_libraries(fe2dem_dem PUBLIC ${OpenMP_CXX_LIBRARIES})

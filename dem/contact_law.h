@@ -79,8 +79,8 @@ namespace fe2dem::dem
         return p.kc;
     }
 
-    ContactResponse evaluate(const ContactGeometry &g, const HistoryRef &h, double dt,
-                             ContactTally &tally) const
+    FE2DEM_ALWAYS_INLINE ContactResponse evaluate(const ContactGeometry &g, const HistoryRef &h,
+                                                  double dt, ContactTally &tally) const
     {
       const Vec3 &n = g.n;
       const double vn = -g.dv.dot(n); // approach speed (spin adds nothing along n)

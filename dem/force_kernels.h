@@ -5,6 +5,7 @@
 #include "contact_parameters.h"
 #include "contact_tally.h"
 #include "neighbour_list.h"
+#include "pair_threads.h"
 #include "particles.h"
 #include "periodic_cell.h"
 #include "walls.h"
@@ -32,8 +33,10 @@ namespace fe2dem::dem
   /// Adds the contact forces and torques of all touching listed pairs to particles.force/torque,
   /// deletes the history of pairs that separated (counting them in `broken`). The cell is read
   /// by the periodic kernels only.
+  /// With `threads` (more than one), the loop runs on them (pair_threads.h), else on this one.
   using PairKernel = void (*)(const KernelLaws &, PairList &, Particles &, const PeriodicCell &,
-                              double dt, ContactTally &, std::uint64_t &broken);
+                              double dt, ContactTally &, std::uint64_t &broken,
+                              PairThreads *threads);
 
   /// Same against one wall; also accumulates the wall's normal force.
   using WallKernel = void (*)(const KernelLaws &, WallList &, Wall &, Particles &, double dt,

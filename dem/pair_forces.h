@@ -4,7 +4,9 @@
 // because in one unit of all 512 variants GCC stops inlining the contact law into the loop
 // (+26 % instructions per step of bench-A, docs/performance.md).
 #include "force_kernels.h"
+#include "pair_threads.h"
 
+#include <algorithm>
 #include <cmath>
 
 namespace fe2dem::dem::detail
@@ -27,9 +29,87 @@ namespace fe2dem::dem::detail
     static constexpr bool periodic = Bits & kPeriodic;
     static constexpr bool species = Bits & kSpecies;
 
-    static void run(const KernelLaws &laws, PairList &list, Particles &P,
-                    [[maybe_unused]] const PeriodicCell &cell, double dt, ContactTally &tally,
-                    std::uint64_t &broken)
+    static void run(const KernelLaws &laws, PairList &list, Particles &P, const PeriodicCell &cell,
+                    double dt, ContactTally &tally, std::uint64_t &broken, PairThreads *threads)
+    {
+      if (!threads || threads->threads <= 1)
+        pairs<false>(laws, list, P, cell, dt, tally, broken, 0, list.size(), nullptr);
+      else
+        run_threaded(laws, list, P, cell, dt, tally, broken, *threads);
+    }
+
+    /// pair_threads.h: the contacts into their slots on all threads, then each particle's
+    /// slots in the list's order, the stress in the list's order, the energies by blocks.
+    static void run_threaded(const KernelLaws &laws, PairList &list, Particles &P,
+                             const PeriodicCell &cell, double dt, ContactTally &tally,
+                             std::uint64_t &broken, PairThreads &par)
+    {
+      par.prepare(list, P.size());
+      const std::size_t n = list.size(), blocks = par.block_tally.size();
+#pragma omp parallel for schedule(static) num_threads(par.threads)
+      for (std::size_t b = 0; b < blocks; ++b)
+      {
+        par.block_tally[b] = ContactTally{};
+        par.block_broken[b] = 0;
+        pairs<true>(laws, list, P, cell, dt, par.block_tally[b], par.block_broken[b],
+                    b * PairThreads::kBlock, std::min(n, (b + 1) * PairThreads::kBlock), &par);
+      }
+      const std::uint8_t *touching = list.history.touching.data();
+      Vec3 *f = P.force.data();
+      Vec3 *t = P.torque.data();
+      std::vector<std::uint32_t> *contacts_of = Law::measure ? tally.contacts_of : nullptr;
+      const std::size_t particles = P.size();
+#pragma omp parallel for schedule(static) num_threads(par.threads)
+      for (std::size_t p = 0; p < particles; ++p)
+        for (std::uint32_t e = par.first[p]; e < par.first[p + 1]; ++e)
+        {
+          const std::uint32_t c = par.entry[e] >> 1;
+          if (!touching[c])
+            continue;
+          const bool is_j = par.entry[e] & 1;
+          if (is_j)
+            f[p] -= par.force[c];
+          else
+            f[p] += par.force[c];
+          if constexpr (Law::friction)
+            t[p] += is_j ? par.torque_j[c] : par.torque_i[c];
+          if (contacts_of)
+            ++(*contacts_of)[p];
+        }
+      for (std::size_t b = 0; b < blocks; ++b)
+      {
+        broken += par.block_broken[b];
+        if constexpr (Law::measure)
+        {
+          const ContactTally &k = par.block_tally[b];
+          tally.stored_normal += k.stored_normal;
+          tally.stored_sliding += k.stored_sliding;
+          tally.stored_rolling += k.stored_rolling;
+          tally.stored_torsion += k.stored_torsion;
+          tally.work_normal += k.work_normal;
+          tally.work_sliding += k.work_sliding;
+          tally.work_rolling += k.work_rolling;
+          tally.work_torsion += k.work_torsion;
+          tally.viscous += k.viscous;
+          tally.touching += k.touching;
+        }
+      }
+      if constexpr (Law::measure)
+        for (std::size_t c = 0; c < n; ++c)
+          if (touching[c])
+            tally.moment += par.force[c] * par.branch[c].transpose();
+    }
+
+    /// Pairs begin .. end; Buffered: each contact into its slot of `par`, else added to the
+    /// particles at once.
+    // Its own function, not grown into the threads' region (there GCC stopped inlining the
+    // contact law: +30 % instructions).
+    template <bool Buffered>
+    __attribute__((noinline)) static void
+    pairs(const KernelLaws &laws, PairList &list, Particles &P,
+          [[maybe_unused]] const PeriodicCell &cell, double dt, ContactTally &tally,
+          std::uint64_t &broken, std::size_t begin, std::size_t end,
+          [[maybe_unused]] PairThreads *par)
     {
       // locals, so that the force stores cannot alias them (the loop would reload them)
       const ContactParameters *const table = laws.laws;
@@ -47,10 +127,9 @@ namespace fe2dem::dem::detail
       const Vec3 *v = P.velocity.data();
       const Vec3 *w = P.spin.data();
       const double *a = P.radius.data();
-      Vec3 *f = P.force.data();
-      Vec3 *t = P.torque.data();
-      const std::size_t n_pairs = list.size();
-      for (std::size_t c = 0; c < n_pairs; ++c)
+      [[maybe_unused]] Vec3 *f = P.force.data();
+      [[maybe_unused]] Vec3 *t = P.torque.data();
+      for (std::size_t c = begin; c < end; ++c)
       {
         const std::uint32_t i = list.i[c], j = list.j[c];
         const Law law = law_of(i, j);
@@ -111,6 +190,21 @@ namespace fe2dem::dem::detail
           g.w_j = w[j];
         }
         const ContactResponse r_ij = law.evaluate(g, Law::history(history, c), dt, tally);
+        if constexpr (Buffered)
+        {
+          par->force[c] = r_ij.force_i;
+          if constexpr (Law::friction)
+          {
+            par->torque_i[c] = r_ij.torque_i;
+            par->torque_j[c] = r_ij.torque_j;
+          }
+          if constexpr (Law::measure)
+          {
+            par->branch[c] = d;
+            ++tally.touching;
+          }
+          continue;
+        }
         f[i] += r_ij.force_i;
         f[j] -= r_ij.force_i;
         if constexpr (Law::friction)

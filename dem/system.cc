@@ -94,6 +94,9 @@ namespace fe2dem::dem
                                       std::to_string(materials - 1));
     if (!(settings_.time_step > 0))
       throw std::invalid_argument("the time step must be > 0");
+    if (settings_.threads < 1)
+      throw std::invalid_argument("the thread count of the pair loop must be >= 1");
+    pair_threads_.threads = settings_.threads;
     contact_time_ = shortest_contact_time(particles_, pair_laws_, walls_);
     dt_warning_ = check_time_step(settings_.time_step, contact_time_);
     mean_radius_ = particles_.mean_radius();
@@ -107,10 +110,7 @@ namespace fe2dem::dem
                      wall_effects(walls_, materials));
     neighbours_.pairs.history.new_kc = pair_contact().kc;
     update_new_pair_kc();
-    if (periodic_)
-      neighbours_.build(particles_, cell_);
-    else
-      neighbours_.build(particles_, walls_);
+    build_lists();
     select_kernels();
     contacts_of_.assign(particles_.size(), 0);
     evaluate_forces(true);
@@ -166,6 +166,15 @@ namespace fe2dem::dem
     if (nl.pairs.history.effects.local_adhesion && !pair_laws_.uniform())
       for (const ContactParameters &p : pair_laws_.laws())
         nl.new_pair_kc.push_back(p.kc);
+  }
+
+  void System::build_lists()
+  {
+    if (periodic_)
+      neighbours_.build(particles_, cell_);
+    else
+      neighbours_.build(particles_, walls_);
+    pair_threads_.lists_current = false;
   }
 
   void System::set_pair_laws(const ContactTable &laws)
@@ -289,8 +298,9 @@ namespace fe2dem::dem
       tally_.reset();
     }
     const KernelLaws pair_laws{pair_kernel_laws_.data(), pair_laws_.materials()};
-    (measure ? pair_kernel_measure_ : pair_kernel_)(pair_laws, neighbours_.pairs, P, cell_, dt,
-                                                    tally_, broken_);
+    (measure ? pair_kernel_measure_
+             : pair_kernel_)(pair_laws, neighbours_.pairs, P, cell_, dt, tally_, broken_,
+                             settings_.threads > 1 ? &pair_threads_ : nullptr);
     for (std::size_t w = 0; w < walls_.size(); ++w)
       (measure ? wall_kernels_measure_
                : wall_kernels_)[w](KernelLaws{wall_kernel_laws_[w].data(), 1}, neighbours_.walls[w],
@@ -329,13 +339,9 @@ namespace fe2dem::dem
         periodic_ ? neighbours_.max_displacement(P, cell_) : neighbours_.max_displacement(P);
     if (!std::isfinite(moved) || std::sqrt(max_speed_sq) * dt > 0.05 * P.min_radius())
       check_divergence(moved);
-    if (periodic_)
-    {
-      if (neighbours_.rebuild_due(moved, 0, neighbours_.max_cell_stretch(P, cell_)))
-        neighbours_.build(P, cell_);
-    }
-    else if (neighbours_.rebuild_due(moved, neighbours_.max_wall_displacement(walls_)))
-      neighbours_.build(P, walls_);
+    if (periodic_ ? neighbours_.rebuild_due(moved, 0, neighbours_.max_cell_stretch(P, cell_))
+                  : neighbours_.rebuild_due(moved, neighbours_.max_wall_displacement(walls_)))
+      build_lists();
 
     std::vector<double> &wall_force_before = wall_force_before_;
     wall_force_before.resize(walls_.size());
@@ -534,14 +540,12 @@ namespace fe2dem::dem
     }
     neighbours_ = std::move(lists);
     update_new_pair_kc(); // the scene's, not recorded in state files
+    pair_threads_.lists_current = false;
     // The skin is this scene's setting (a speed knob: results do not depend on it).
     if (neighbours_.skin() != settings_.skin)
     {
       neighbours_.set_skin(settings_.skin);
-      if (periodic_)
-        neighbours_.build(particles_, cell_);
-      else
-        neighbours_.build(particles_, walls_);
+      build_lists();
     }
     ledger_ = saved.ledger;
     time_ = saved.time;

@@ -30,6 +30,9 @@ namespace fe2dem::dem
     /// Keep a kc per particle contact, so that healing can be local (heal_pairs); off, the
     /// adhesion is one value and costs no memory or time per contact.
     bool local_adhesion = false;
+    /// Threads over the pair loop (pair_threads.h): for one large system; results do not
+    /// depend on it (the energies only to round-off against one thread).
+    int threads = 1;
   };
 
   /// Thrown when the state stops being finite or a particle runs away; the system has been
@@ -159,6 +162,8 @@ namespace fe2dem::dem
     void deform_cell(double dt);
     void update_contact_time();
     void update_new_pair_kc();
+    /// Rebuilds the neighbour lists (and so the threads' entries per particle).
+    void build_lists();
 
     Particles particles_;
     Box box_;
@@ -177,6 +182,7 @@ namespace fe2dem::dem
     PairKernel pair_kernel_ = nullptr, pair_kernel_measure_ = nullptr;
     std::vector<WallKernel> wall_kernels_, wall_kernels_measure_;
     ContactTally tally_;
+    PairThreads pair_threads_;
     std::vector<std::uint32_t> contacts_of_;
     EnergyLedger ledger_;
     double time_ = 0;

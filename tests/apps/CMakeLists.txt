@@ -21,6 +21,9 @@ add_test(NAME cli.rve.example.two_phase_short
          COMMAND ${FE2DEM} rve ${EX}/two_phase.prm --set "Simulation/Number of steps=2000"
                  --output ${CMAKE_CURRENT_BINARY_DIR}/two_phase)
 
+add_test(NAME cli.rve.threads_give_the_same_result
+         COMMAND ${HERE}/threads_same_result.sh ${FE2DEM} ${EX}/random_packing.prm
+                 ${CMAKE_CURRENT_BINARY_DIR}/threads)
 add_test(NAME cli.rve.restart_continues_exactly
          COMMAND ${HERE}/restart_continues.sh ${FE2DEM} ${EX}/random_packing.prm
                  ${CMAKE_CURRENT_BINARY_DIR}/restart)

@@ -9,6 +9,7 @@ add_executable(dem_tests
   periodic_test.cc
   protocol_test.cc
   rve_test.cc
+  pair_threads_test.cc
   species_test.cc
 )
 target_link_libraries(dem_tests fe2dem_dem GTest::gtest_main)

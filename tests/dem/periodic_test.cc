@@ -72,20 +72,6 @@ namespace
     return H;
   }
 
-  /// A simple cubic lattice of n^3 equal spheres with spacing s in a cubic periodic cell.
-  Particles cubic_lattice(int n, double s, double a, double jitter, std::uint64_t seed)
-  {
-    Random rng(seed);
-    Particles P;
-    for (int x = 0; x < n; ++x)
-      for (int y = 0; y < n; ++y)
-        for (int z = 0; z < n; ++z)
-        {
-          const Vec3 j(rng.uniform() - 0.5, rng.uniform() - 0.5, rng.uniform() - 0.5);
-          P.add(s * (Vec3(x, y, z) + Vec3::Constant(0.5)) + jitter * s * j, a, kDensity);
-        }
-    return P;
-  }
 } // namespace
 
 TEST(PeriodicNeighbours, EqualBruteForceInAShearedCell)
@@ -304,12 +290,8 @@ TEST(PeriodicCell, ARestoredStateContinuesBitIdentically)
   const int n = 4;
   const double a = kRadius, s0 = 1.98 * a;
   Particles P = cubic_lattice(n, s0, a, 0.05, 2);
-  PeriodicCell cell = PeriodicCell::box(Vec3::Constant(n * s0));
-  cell.control.velocity_gradient(0, 1) = 200;
-  cell.control.stress_controlled(2, 2) = true;
-  cell.control.target_stress(2, 2) = 1e5;
-  ContactParameters law = luding_law(1e4, 0.5, 2e3, 0.05);
-  law.sliding = {3e3, 1e-3, 0.5};
+  const PeriodicCell cell = sheared_servo_cell(n * s0);
+  const ContactParameters law = frictional_luding_law();
   System sys(std::move(P), cell, law, settings(2e-6));
   for (int step = 0; step < 300; ++step)
     sys.step(false);

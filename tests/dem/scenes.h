@@ -89,6 +89,39 @@ namespace fe2dem::dem::test
 
 namespace fe2dem::dem::test
 {
+  /// A simple cubic lattice of n^3 equal spheres with spacing s in a cubic periodic cell.
+  inline Particles cubic_lattice(int n, double s, double a, double jitter, std::uint64_t seed)
+  {
+    Random rng(seed);
+    Particles P;
+    for (int x = 0; x < n; ++x)
+      for (int y = 0; y < n; ++y)
+        for (int z = 0; z < n; ++z)
+        {
+          const Vec3 j(rng.uniform() - 0.5, rng.uniform() - 0.5, rng.uniform() - 0.5);
+          P.add(s * (Vec3(x, y, z) + Vec3::Constant(0.5)) + jitter * s * j, a, kDensity);
+        }
+    return P;
+  }
+
+  /// A cubic cell of edge `edge` sheared in x-y at 200/s with z held at 1e5 Pa by the servo.
+  inline PeriodicCell sheared_servo_cell(double edge)
+  {
+    PeriodicCell cell = PeriodicCell::box(Vec3::Constant(edge));
+    cell.control.velocity_gradient(0, 1) = 200;
+    cell.control.stress_controlled(2, 2) = true;
+    cell.control.target_stress(2, 2) = 1e5;
+    return cell;
+  }
+
+  /// Luding's law with adhesion and sliding friction (the periodic tests' frictional law).
+  inline ContactParameters frictional_luding_law()
+  {
+    ContactParameters law = luding_law(1e4, 0.5, 2e3, 0.05);
+    law.sliding = {3e3, 1e-3, 0.5};
+    return law;
+  }
+
   /// Random loose packing (solid fraction 0.3, radii 1 mm +- 10 %) in a cube with six walls.
   struct PackingScene
   {
