@@ -29,9 +29,10 @@ namespace fe2dem::apps
       return v;
     }
 
-    std::size_t parse_material(const std::string &text, std::size_t materials,
+    std::size_t parse_material(const std::string &untrimmed, std::size_t materials,
                                const std::string &entry)
     {
+      const std::string text = dealii::Utilities::trim(untrimmed);
       std::size_t end = 0;
       unsigned long m = 0;
       try
@@ -269,9 +270,13 @@ namespace fe2dem::apps
     s.contact = parse_contact_parameters(prm);
     const std::vector<std::string> pairs = coupling::list_entries(prm.get("Own laws for pairs"));
     prm.leave_subsection();
+    prm.enter_subsection("Wall contact");
+    const std::vector<std::string> wall_materials =
+        coupling::list_entries(prm.get("Own laws for materials"));
+    prm.leave_subsection();
     const std::size_t materials = s.densities.size();
-    s.pair_laws =
-        pairs.empty() ? dem::ContactTable(s.contact) : dem::ContactTable(materials, s.contact);
+    s.pair_laws = pairs.empty() && wall_materials.empty() ? dem::ContactTable(s.contact)
+                                                          : dem::ContactTable(materials, s.contact);
     std::set<std::pair<std::size_t, std::size_t>> seen;
     for (const std::string &pair : pairs)
     {
@@ -285,17 +290,19 @@ namespace fe2dem::apps
     }
     prm.enter_subsection("Wall contact");
     const dem::ContactParameters wall_law = parse_contact_parameters(prm);
-    const std::vector<std::string> wall_materials =
-        coupling::list_entries(prm.get("Own laws for materials"));
     prm.leave_subsection();
     std::vector<dem::ContactParameters> wall_laws;
     if (!wall_materials.empty())
       wall_laws.assign(materials, wall_law);
+    std::set<std::size_t> seen_materials;
     for (const std::string &m : wall_materials)
     {
+      const std::string entry = "Wall contact/Own laws for materials";
+      const std::size_t index = parse_material(m, materials, entry);
+      if (!seen_materials.insert(index).second)
+        throw std::invalid_argument(entry + " names material " + std::to_string(index) + " twice");
       prm.enter_subsection("Wall contact " + m);
-      wall_laws.at(parse_material(m, materials, "Wall contact/Own laws for materials")) =
-          parse_contact_parameters(prm);
+      wall_laws[index] = parse_contact_parameters(prm);
       prm.leave_subsection();
     }
     std::vector<dem::ContactParameters> pair_diagonal;
@@ -327,7 +334,7 @@ namespace fe2dem::apps
         prm.enter_subsection("Contact");
         w.contact = law == "own"     ? parse_contact_parameters(prm)
                     : law == "walls" ? wall_law
-                                     : s.contact;
+                                     : s.pair_laws.law(0, 0);
         w.material_contact = law == "own"     ? std::vector<dem::ContactParameters>{}
                              : law == "walls" ? wall_laws
                                               : pair_diagonal;

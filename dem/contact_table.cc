@@ -55,13 +55,13 @@ namespace fe2dem::dem
             "ones, give it k1 close to k2)");
   }
 
-  std::vector<ContactParameters> kernel_laws(const std::vector<ContactParameters> &laws)
+  std::vector<ContactParameters> kernel_laws(const std::vector<ContactParameters> &laws,
+                                             const Effects &e)
   {
+    std::vector<ContactParameters> out = laws;
     if (std::all_of(laws.begin(), laws.end(),
                     [&](const ContactParameters &p) { return same_law(p, laws.front()); }))
-      return {laws.front()};
-    std::vector<ContactParameters> out = laws;
-    const Effects e = effects_of_any(laws, false);
+      out.resize(1);
     for (ContactParameters &p : out)
       for (auto [compiled, s] : {std::pair{e.sliding, &p.sliding}, std::pair{e.rolling, &p.rolling},
                                  std::pair{e.torsion, &p.torsion}})
@@ -70,17 +70,34 @@ namespace fe2dem::dem
     return out;
   }
 
+  namespace
+  {
+    std::size_t checked_count(std::size_t materials)
+    {
+      if (materials == 0 || materials > 256)
+        throw std::invalid_argument("a contact table needs 1 to 256 materials");
+      return materials;
+    }
+  } // namespace
+
   ContactTable::ContactTable(const ContactParameters &law)
       : laws_{law}
+      , own_{false}
   {
   }
 
   ContactTable::ContactTable(std::size_t materials, const ContactParameters &unset)
-      : materials_(materials)
+      : materials_(checked_count(materials))
       , laws_(materials * materials, unset)
+      , own_(materials * materials, false)
   {
-    if (materials == 0 || materials > 256)
-      throw std::invalid_argument("a contact table needs 1 to 256 materials");
+  }
+
+  void ContactTable::set_unset_adhesion(double kc)
+  {
+    for (std::size_t k = 0; k < laws_.size(); ++k)
+      if (!own_[k])
+        laws_[k].kc = kc;
   }
 
   void ContactTable::set(std::size_t a, std::size_t b, const ContactParameters &law)
@@ -90,11 +107,13 @@ namespace fe2dem::dem
                                   std::to_string(materials_) +
                                   " materials (0-based, one per Particles/Density entry)");
     laws_[a * materials_ + b] = laws_[b * materials_ + a] = law;
+    own_[a * materials_ + b] = own_[b * materials_ + a] = true;
   }
 
   bool ContactTable::uniform() const
   {
-    return kernel_laws(laws_).size() == 1;
+    return std::all_of(laws_.begin(), laws_.end(),
+                       [&](const ContactParameters &p) { return same_law(p, laws_.front()); });
   }
 
   Effects ContactTable::effects(bool local_adhesion) const

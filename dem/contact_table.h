@@ -20,6 +20,11 @@ namespace fe2dem::dem
 
     /// Gives the pair of materials a and b (either order) its own law.
     void set(std::size_t a, std::size_t b, const ContactParameters &law);
+    /// Whether set() gave the pair a law of its own (else it has the table's `unset` law).
+    bool own(std::size_t a, std::size_t b) const { return own_[a * materials_ + b]; }
+    /// The adhesion of the pairs without a law of their own becomes kc (a protocol's adhesion:
+    /// the pairs with their own law keep theirs).
+    void set_unset_adhesion(double kc);
     /// Changes every pair's law by f(ContactParameters &) (e.g. a new adhesion for all).
     template <class F>
     void modify_all(F f)
@@ -51,6 +56,7 @@ namespace fe2dem::dem
   private:
     std::size_t materials_ = 1;
     std::vector<ContactParameters> laws_;
+    std::vector<bool> own_;
   };
 
   bool same_law(const ContactParameters &a, const ContactParameters &b);
@@ -61,10 +67,11 @@ namespace fe2dem::dem
   void check_same_normal_kind(const std::vector<ContactParameters> &laws, const char *where,
                               const char *law_name);
 
-  /// The laws as one kernel reads them: the one law, if all are equal (the kernel without the
-  /// lookup per contact), else all of them, where a sliding, rolling or torsion mode that some
-  /// have and one has without a spring (k = 0, so inactive) is given a unit spring and no
-  /// friction or viscosity: the compiled-in mode then gives it zero force (slider_force divides
+  /// The laws as one kernel compiled for `compiled` reads them: the one law, if all are equal
+  /// (the kernel without the lookup per contact), else all of them; a sliding, rolling or
+  /// torsion mode compiled in that a law has without a spring (k = 0, so inactive) is given a
+  /// unit spring and no friction or viscosity, so that it gives zero force (slider_force divides
   /// by k). Laws with a spring keep their parameters (mu = 0 gives zero force already).
-  std::vector<ContactParameters> kernel_laws(const std::vector<ContactParameters> &laws);
+  std::vector<ContactParameters> kernel_laws(const std::vector<ContactParameters> &laws,
+                                             const Effects &compiled);
 } // namespace fe2dem::dem

@@ -78,7 +78,12 @@ namespace fe2dem::dem
     // one law for every pair (and every wall) the lightest of all is the one to check.
     bool species = !pairs.uniform();
     for (const Wall &w : walls)
-      species = species || kernel_laws(w.laws(pairs.materials())).size() > 1;
+    {
+      const std::vector<ContactParameters> laws = w.laws(pairs.materials());
+      species = species ||
+                !std::all_of(laws.begin(), laws.end(),
+                             [&](const ContactParameters &p) { return same_law(p, laws.front()); });
+    }
     const std::size_t groups = species ? pairs.materials() : 1;
     std::vector<std::size_t> lightest(groups, particles.size()), count(groups, 0);
     for (std::size_t p = 0; p < particles.size(); ++p)

@@ -75,15 +75,15 @@ namespace fe2dem::dem
     const std::size_t materials = pair_laws_.materials();
     for (const Wall &w : walls_)
     {
-      if (w.material_contact.size() > std::max<std::size_t>(materials, 1) && materials > 1)
+      if (w.material_contact.size() > materials)
         throw std::invalid_argument(
             "wall " + w.name() + " has laws for " + std::to_string(w.material_contact.size()) +
-            " materials, the particle pairs for " + std::to_string(materials));
+            " materials, the particle pairs for " + std::to_string(materials) +
+            " (give the pairs a table of as many materials)");
       const std::string where = "wall " + w.name();
-      for (const ContactParameters &law : w.laws(w.material_contact.size()))
+      for (const ContactParameters &law : w.laws(materials))
         law.check(where.c_str());
-      check_same_normal_kind(w.laws(w.material_contact.size()), where.c_str(),
-                             "its laws for the materials");
+      check_same_normal_kind(w.laws(materials), where.c_str(), "its laws for the materials");
     }
     if (materials > 1)
       for (std::size_t i = 0; i < particles_.size(); ++i)
@@ -139,7 +139,7 @@ namespace fe2dem::dem
   {
     update_new_pair_kc();
     const Effects pair_effects = neighbours_.pairs.history.effects;
-    pair_kernel_laws_ = kernel_laws(pair_laws_.laws());
+    pair_kernel_laws_ = kernel_laws(pair_laws_.laws(), pair_effects);
     const bool species = pair_kernel_laws_.size() > 1;
     pair_kernel_ = select_pair_kernel(pair_effects, false, periodic_, species);
     pair_kernel_measure_ = select_pair_kernel(pair_effects, true, periodic_, species);
@@ -149,7 +149,7 @@ namespace fe2dem::dem
     for (std::size_t w = 0; w < walls_.size(); ++w)
     {
       const Effects &effects = neighbours_.walls[w].history.effects;
-      wall_kernel_laws_.push_back(kernel_laws(walls_[w].laws(pair_laws_.materials())));
+      wall_kernel_laws_.push_back(kernel_laws(walls_[w].laws(pair_laws_.materials()), effects));
       const bool wall_species = wall_kernel_laws_.back().size() > 1;
       wall_kernels_.push_back(select_wall_kernel(effects, false, wall_species));
       wall_kernels_measure_.push_back(select_wall_kernel(effects, true, wall_species));
@@ -193,19 +193,44 @@ namespace fe2dem::dem
                                   "construction)");
     pair_laws_ = laws;
     select_kernels();
+    // a contact with local adhesion keeps its own kc; pairs entering the lists take the new laws'
+    neighbours_.pairs.history.new_kc = pair_contact().kc;
     update_contact_time();
+  }
+
+  /// Local adhesion: the listed pairs whose materials have no law of their own take kc (all
+  /// pairs in a scene of one law).
+  void System::set_local_adhesion_of_unset_pairs(double kc)
+  {
+    ContactHistory &h = neighbours_.pairs.history;
+    const PairList &pairs = neighbours_.pairs;
+    const std::vector<std::uint8_t> &m = particles_.material;
+    for (std::size_t c = 0; c < h.kc.size(); ++c)
+      if (pair_laws_.materials() == 1 || !pair_laws_.own(m[pairs.i[c]], m[pairs.j[c]]))
+        h.kc[c] = kc;
+  }
+
+  /// Local adhesion switched on by a restore: each listed pair starts from its own law's kc.
+  void System::set_local_adhesion_of_all_pairs()
+  {
+    ContactHistory &h = neighbours_.pairs.history;
+    const PairList &pairs = neighbours_.pairs;
+    const std::vector<std::uint8_t> &m = particles_.material;
+    for (std::size_t c = 0; c < h.kc.size(); ++c)
+      h.kc[c] = pair_laws_.materials() == 1 ? pair_contact().kc
+                                            : pair_laws_.law(m[pairs.i[c]], m[pairs.j[c]]).kc;
   }
 
   void System::set_pair_adhesion(double kc)
   {
     ContactTable laws = pair_laws_;
-    laws.modify_all([kc](ContactParameters &p) { p.kc = kc; });
+    laws.set_unset_adhesion(kc);
     laws.check("particle contact");
     pair_laws_ = laws;
     select_kernels();
     ContactHistory &h = neighbours_.pairs.history;
-    h.new_kc = kc;
-    std::fill(h.kc.begin(), h.kc.end(), kc);
+    h.new_kc = pair_contact().kc;
+    set_local_adhesion_of_unset_pairs(kc);
     update_contact_time();
   }
 
@@ -215,7 +240,13 @@ namespace fe2dem::dem
       throw std::invalid_argument("sliding friction > 0 needs the sliding mode in the scene "
                                   "(a sliding stiffness and friction > 0 in its contact law)");
     ContactTable laws = pair_laws_;
-    laws.modify_all([mu](ContactParameters &p) { p.sliding.mu = mu; });
+    // with species, the pairs without a sliding spring stay frictionless
+    laws.modify_all(
+        [mu](ContactParameters &p)
+        {
+          if (p.sliding.k > 0 || mu == 0)
+            p.sliding.mu = mu;
+        });
     laws.check("particle contact");
     pair_laws_ = laws;
     select_kernels();
@@ -504,6 +535,8 @@ namespace fe2dem::dem
                                   " walls, the scene " + std::to_string(particles_.size()) +
                                   " and " + std::to_string(walls_.size()));
     NeighbourList lists = saved.neighbours;
+    const bool local_added = !lists.pairs.history.effects.local_adhesion &&
+                             neighbours_.pairs.history.effects.local_adhesion;
     // This scene's effects decide the history entries; a state made with other ones is only
     // accepted when asked to adapt (and plasticity cannot be added).
     bool same = true;
@@ -540,6 +573,8 @@ namespace fe2dem::dem
     }
     neighbours_ = std::move(lists);
     update_new_pair_kc(); // the scene's, not recorded in state files
+    if (local_added && adapt_effects && !pair_laws_.uniform())
+      set_local_adhesion_of_all_pairs(); // adapt_to gave all the scene's new_kc
     pair_threads_.lists_current = false;
     // The skin is this scene's setting (a speed knob: results do not depend on it).
     if (neighbours_.skin() != settings_.skin)

@@ -121,8 +121,9 @@ namespace fe2dem::dem
     const std::string &protocol_stage() const { return protocol_stage_; }
     void set_protocol_stage(const std::string &stage) { protocol_stage_ = stage; }
 
-    /// Changes the particle-particle adhesion kc of all contacts (of every pair of materials),
-    /// existing and new (healing); the history is kept. Effects stay those chosen at construction.
+    /// Changes the particle-particle adhesion kc of all contacts, existing and new (healing); the
+    /// history is kept. Effects stay those chosen at construction. With species, of the pairs
+    /// of materials without a law of their own (ContactTable::set): the others keep theirs.
     void set_pair_adhesion(double kc);
     /// Replaces the laws of the pairs of materials (same materials; the effects stay those chosen
     /// at construction: a law may switch a mode off, e.g. friction while unloading, not on).
@@ -162,6 +163,8 @@ namespace fe2dem::dem
     void deform_cell(double dt);
     void update_contact_time();
     void update_new_pair_kc();
+    void set_local_adhesion_of_unset_pairs(double kc);
+    void set_local_adhesion_of_all_pairs();
     /// Rebuilds the neighbour lists (and so the threads' entries per particle).
     void build_lists();
 

@@ -38,6 +38,9 @@ namespace fe2dem::dem::rve
   {
     if (!system.periodic())
       throw std::invalid_argument("the contact-network stiffness needs a periodic system");
+    if (!system.pair_laws().uniform())
+      throw std::invalid_argument("the contact-network stiffness needs one contact law for all "
+                                  "particle pairs (a material point has no species)");
     const Particles &P = system.particles();
     const PairList &pairs = system.neighbours().pairs;
     Tensor4 C = Tensor4::Zero();

@@ -140,6 +140,8 @@ add_test(NAME cli.rve.protocol.error.resume_needs_uniaxial_only
 add_test(NAME cli.rve.protocol.error.lateral_stress
          COMMAND ${ERR} "Lateral stress > 0" ${FE2DEM} rve ${PAPER}/chain.prm
                  --set "Protocol/Uniaxial/Lateral stress=0")
+add_test(NAME cli.rve.protocol.healing_agent_quick
+         COMMAND ${HERE}/healing_agent_orders.sh ${FE2DEM} ${CMAKE_CURRENT_BINARY_DIR}/healing_agent)
 add_test(NAME cli.rve.protocol.error.healing_material_not_in_the_scene
          COMMAND ${ERR} "Protocol/Uniaxial/Healing/Material = 1: the scene has 1 materials"
                  ${FE2DEM} rve ${PAPER}/chain.prm --set "Protocol/Uniaxial/Healing/Trigger=strain"

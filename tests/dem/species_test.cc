@@ -168,6 +168,59 @@ TEST(Species, APairWithoutFrictionFeelsNoneAmongFrictionalPairs)
     EXPECT_TRUE(Q.velocity[i].allFinite() && Q.spin[i].allFinite());
 }
 
+// A mode switched off for every pair after construction (frictionless unloading) stays compiled
+// in: a pair whose slider has a viscosity but no spring is still given the unit spring, so its
+// contact stays finite (slider_force would divide by k = 0).
+TEST(Species, ASliderWithoutSpringStaysFiniteOnceFrictionIsOffForAll)
+{
+  ContactParameters frictional = linear_law(1e3), viscous_only = linear_law(1e3);
+  frictional.sliding = {500, 0, 0.5};
+  viscous_only.sliding = {0, 1e-3, 0}; // inactive: no spring, no friction
+  ContactTable table(2, frictional);
+  table.set(1, 1, viscous_only);
+  Particles P;
+  const Vec3 v(0.05, 0.05, 0);
+  for (std::uint8_t m : {0, 1})
+  {
+    P.add(Vec3(-kRadius, 10 * m * kRadius, 0), kRadius, kDensity, 0.5 * v, Vec3::Zero(), m);
+    P.add(Vec3(kRadius, 10 * m * kRadius, 0), kRadius, kDensity, -0.5 * v, Vec3::Zero(), m);
+  }
+  System s(std::move(P), big_box(), {}, table, settings(1e-7));
+  s.set_pair_sliding_friction(0);
+  EXPECT_EQ(s.pair_laws().law(1, 1).sliding.k, 0.0);
+  for (int n = 0; n < 20000; ++n)
+    s.step(false);
+  for (std::size_t i = 0; i < s.particles().size(); ++i)
+    EXPECT_TRUE(s.particles().velocity[i].allFinite() && s.particles().spin[i].allFinite()) << i;
+  EXPECT_GT(std::abs(s.particles().velocity[3][0]), 0.0);
+}
+
+// A protocol's adhesion (sintering, relaxation, healing of all) is that of the pairs without a
+// law of their own; a pair with its own law keeps its kc, also with local adhesion.
+TEST(Species, AProtocolAdhesionChangesOnlyThePairsWithoutALawOfTheirOwn)
+{
+  ContactTable table(2, luding_law(1e3, 0.5, 10, 0.05));
+  table.set(1, 1, luding_law(1e3, 0.5, 300, 0.05));
+  for (bool local : {false, true})
+  {
+    SimulationSettings st = settings(1e-7);
+    st.local_adhesion = local;
+    System s(three_pairs(0), big_box(), {}, table, st);
+    s.set_pair_adhesion(50);
+    EXPECT_EQ(s.pair_laws().law(0, 0).kc, 50);
+    EXPECT_EQ(s.pair_laws().law(0, 1).kc, 50);
+    EXPECT_EQ(s.pair_laws().law(1, 1).kc, 300);
+    if (local)
+    {
+      const PairList &pairs = s.neighbours().pairs;
+      ASSERT_EQ(pairs.size(), 3u); // 0-0, 0-1, 1-1 in that order
+      EXPECT_EQ(pairs.history.kc[0], 50);
+      EXPECT_EQ(pairs.history.kc[1], 50);
+      EXPECT_EQ(pairs.history.kc[2], 300);
+    }
+  }
+}
+
 // A floor meeting each material by its own law: e = exp(-eta tc) with the particle's own mass.
 TEST(Species, AWallMeetsEachMaterialByItsOwnLaw)
 {
@@ -328,6 +381,18 @@ TEST(Species, TablesTheKernelsCannotRunAreRefusedNamingTheCause)
       },
       "particle 5 is of material 2");
   refused([&] { two.set(0, 2, linear_law(1e3)); }, "materials 0-2");
+  refused(
+      [&]
+      {
+        Wall floor = floor_wall(linear_law(1e3));
+        floor.material_contact = {linear_law(1e3), linear_law(2e3)};
+        Box box;
+        box.upper = Vec3::Constant(1);
+        Particles P;
+        P.add(Vec3(0, 0, 2 * kRadius), kRadius, kDensity);
+        System(std::move(P), box, {floor}, linear_law(1e3), settings(1e-7));
+      },
+      "has laws for 2 materials, the particle pairs for 1");
   refused(
       [&]
       {
