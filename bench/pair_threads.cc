@@ -6,10 +6,9 @@
 // A benchmark, not a test: it prints figures.
 //
 //   pair_threads [--side n] [--steps S] [--repeats R] [--threads T] [--servo 0|1]  (N = n^3)
+#include "clock.h"
 #include "dem/generate.h"
 #include "dem/system.h"
-
-#include <time.h>
 
 #include <algorithm>
 #include <cstdio>
@@ -53,12 +52,6 @@ namespace
     return System(std::move(P), cell, law, s);
   }
 
-  double now()
-  {
-    timespec t;
-    clock_gettime(CLOCK_MONOTONIC, &t);
-    return double(t.tv_sec) + 1e-9 * double(t.tv_nsec);
-  }
 } // namespace
 
 int main(int argc, char **argv)
@@ -90,10 +83,10 @@ int main(int argc, char **argv)
   for (int r = 0; r < repeats; ++r) // interleaved: machine noise hits both alike
     for (System *s : {&one, &many})
     {
-      const double start = now();
+      const double start = fe2dem::bench::seconds();
       for (long k = 0; k < steps; ++k)
         s->step(false);
-      (s == &one ? t1 : tn).push_back(now() - start);
+      (s == &one ? t1 : tn).push_back(fe2dem::bench::seconds() - start);
     }
   bool same = one.cell().H == many.cell().H;
   for (std::size_t p = 0; p < one.particles().size(); ++p)

@@ -5,9 +5,8 @@
 // nanoseconds per touching contact and step. A benchmark, not a test.
 //   rve_speed SAMPLE.h5... [--steps S] [--particle-steps P] [--repeats R]
 // P: particle-steps per window and sample (default 2e6: bursts = P / (N S)).
+#include "clock.h"
 #include "dem/rve/material_point.h"
-
-#include <time.h>
 
 #include <algorithm>
 #include <cstdio>
@@ -15,16 +14,6 @@
 #include <vector>
 
 using namespace fe2dem::dem;
-
-namespace
-{
-  double now()
-  {
-    timespec t;
-    clock_gettime(CLOCK_MONOTONIC, &t);
-    return double(t.tv_sec) + 1e-9 * double(t.tv_nsec);
-  }
-} // namespace
 
 int main(int argc, char **argv)
 {
@@ -70,13 +59,13 @@ int main(int argc, char **argv)
   for (unsigned long r = 0; r < repeats; ++r)
     for (std::size_t k = 0; k < points.size(); ++k)
     {
-      const double start = now();
+      const double start = fe2dem::bench::seconds();
       for (unsigned long b = 0; b < bursts[k]; ++b)
       {
         points[k].apply(dG, load);
         points[k].commit();
       }
-      seconds[k].push_back(now() - start);
+      seconds[k].push_back(fe2dem::bench::seconds() - start);
     }
   std::printf("particles  contacts  bursts x steps  particle-steps/s  ns per contact-step\n");
   for (std::size_t k = 0; k < points.size(); ++k)
