@@ -132,8 +132,8 @@ namespace fe2dem::dem
     /// where selected[c] (a flag per pair of neighbours().pairs), and its broken flag is reset.
     /// Returns the number of pairs changed.
     std::size_t heal_pairs(double kc, const std::vector<std::uint8_t> &selected);
-    /// Changes the particle-particle sliding friction mu of every pair of materials (e.g.
-    /// frictionless while a stage unloads; set_pair_laws restores a table of several);
+    /// Changes the particle-particle sliding friction mu of every pair of materials that has a
+    /// sliding spring (e.g. frictionless while a stage unloads; set_pair_laws restores a table);
     /// mu > 0 needs the sliding mode in the scene (its kernel is chosen at construction).
     void set_pair_sliding_friction(double mu);
     /// Changes the adhesion kc of wall w (e.g. the loading walls that pull the end layers in
