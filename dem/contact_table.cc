@@ -27,6 +27,12 @@ namespace fe2dem::dem
            same_slider(a.rolling, b.rolling) && same_slider(a.torsion, b.torsion);
   }
 
+  bool one_law(const std::vector<ContactParameters> &laws)
+  {
+    return std::all_of(laws.begin(), laws.end(),
+                       [&](const ContactParameters &p) { return same_law(p, laws.front()); });
+  }
+
   Effects effects_of_any(const std::vector<ContactParameters> &laws, bool local_adhesion)
   {
     Effects e;
@@ -59,8 +65,7 @@ namespace fe2dem::dem
                                              const Effects &e)
   {
     std::vector<ContactParameters> out = laws;
-    if (std::all_of(laws.begin(), laws.end(),
-                    [&](const ContactParameters &p) { return same_law(p, laws.front()); }))
+    if (one_law(laws))
       out.resize(1);
     for (ContactParameters &p : out)
       for (auto [compiled, s] : {std::pair{e.sliding, &p.sliding}, std::pair{e.rolling, &p.rolling},
@@ -112,8 +117,7 @@ namespace fe2dem::dem
 
   bool ContactTable::uniform() const
   {
-    return std::all_of(laws_.begin(), laws_.end(),
-                       [&](const ContactParameters &p) { return same_law(p, laws_.front()); });
+    return one_law(laws_);
   }
 
   Effects ContactTable::effects(bool local_adhesion) const

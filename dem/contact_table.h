@@ -60,6 +60,8 @@ namespace fe2dem::dem
   };
 
   bool same_law(const ContactParameters &a, const ContactParameters &b);
+  /// All of `laws` are the same law (a kernel then needs no lookup per contact).
+  bool one_law(const std::vector<ContactParameters> &laws);
   /// The effects of any of `laws` (a table's entries, or a wall's law for each material).
   Effects effects_of_any(const std::vector<ContactParameters> &laws, bool local_adhesion);
   /// Throws std::invalid_argument (naming `where` and the law) unless all laws are plastic or

@@ -22,6 +22,22 @@ namespace fe2dem::dem
     std::size_t wall_touching = 0; ///< particle-wall contacts
     std::vector<std::uint32_t> *contacts_of = nullptr; ///< per-particle count, when wanted
 
+    /// Adds another tally's energies and contact counts (not its moment or per-particle counts).
+    void add_energies_and_counts(const ContactTally &o)
+    {
+      stored_normal += o.stored_normal;
+      stored_sliding += o.stored_sliding;
+      stored_rolling += o.stored_rolling;
+      stored_torsion += o.stored_torsion;
+      work_normal += o.work_normal;
+      work_sliding += o.work_sliding;
+      work_rolling += o.work_rolling;
+      work_torsion += o.work_torsion;
+      viscous += o.viscous;
+      touching += o.touching;
+      wall_touching += o.wall_touching;
+    }
+
     void reset()
     {
       auto *counts = contacts_of;

@@ -80,19 +80,7 @@ namespace fe2dem::dem::detail
       {
         broken += par.block_broken[b];
         if constexpr (Law::measure)
-        {
-          const ContactTally &k = par.block_tally[b];
-          tally.stored_normal += k.stored_normal;
-          tally.stored_sliding += k.stored_sliding;
-          tally.stored_rolling += k.stored_rolling;
-          tally.stored_torsion += k.stored_torsion;
-          tally.work_normal += k.work_normal;
-          tally.work_sliding += k.work_sliding;
-          tally.work_rolling += k.work_rolling;
-          tally.work_torsion += k.work_torsion;
-          tally.viscous += k.viscous;
-          tally.touching += k.touching;
-        }
+          tally.add_energies_and_counts(par.block_tally[b]);
       }
       if constexpr (Law::measure)
         for (std::size_t c = 0; c < n; ++c)

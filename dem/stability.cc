@@ -78,12 +78,7 @@ namespace fe2dem::dem
     // one law for every pair (and every wall) the lightest of all is the one to check.
     bool species = !pairs.uniform();
     for (const Wall &w : walls)
-    {
-      const std::vector<ContactParameters> laws = w.laws(pairs.materials());
-      species = species ||
-                !std::all_of(laws.begin(), laws.end(),
-                             [&](const ContactParameters &p) { return same_law(p, laws.front()); });
-    }
+      species = species || !one_law(w.laws(pairs.materials()));
     const std::size_t groups = species ? pairs.materials() : 1;
     std::vector<std::size_t> lightest(groups, particles.size()), count(groups, 0);
     for (std::size_t p = 0; p < particles.size(); ++p)

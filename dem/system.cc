@@ -210,15 +210,15 @@ namespace fe2dem::dem
         h.kc[c] = kc;
   }
 
-  /// Local adhesion switched on by a restore: each listed pair starts from its own law's kc.
+  /// Local adhesion switched on by a restore of a scene of several laws: each listed pair
+  /// starts from its own law's kc.
   void System::set_local_adhesion_of_all_pairs()
   {
     ContactHistory &h = neighbours_.pairs.history;
     const PairList &pairs = neighbours_.pairs;
     const std::vector<std::uint8_t> &m = particles_.material;
     for (std::size_t c = 0; c < h.kc.size(); ++c)
-      h.kc[c] = pair_laws_.materials() == 1 ? pair_contact().kc
-                                            : pair_laws_.law(m[pairs.i[c]], m[pairs.j[c]]).kc;
+      h.kc[c] = pair_laws_.law(m[pairs.i[c]], m[pairs.j[c]]).kc;
   }
 
   void System::set_pair_adhesion(double kc)
@@ -292,7 +292,7 @@ namespace fe2dem::dem
     wall.contact.kc = kc;
     for (ContactParameters &law : wall.material_contact)
       law.kc = kc;
-    for (const ContactParameters &law : wall.laws(wall.material_contact.size()))
+    for (const ContactParameters &law : wall.laws(pair_laws_.materials()))
       law.check(("wall " + wall.name()).c_str());
     walls_[w] = wall;
     select_kernels();
@@ -328,9 +328,9 @@ namespace fe2dem::dem
       std::fill(contacts_of_.begin(), contacts_of_.end(), 0);
       tally_.reset();
     }
-    const KernelLaws pair_laws{pair_kernel_laws_.data(), pair_laws_.materials()};
+    const KernelLaws laws{pair_kernel_laws_.data(), pair_laws_.materials()};
     (measure ? pair_kernel_measure_
-             : pair_kernel_)(pair_laws, neighbours_.pairs, P, cell_, dt, tally_, broken_,
+             : pair_kernel_)(laws, neighbours_.pairs, P, cell_, dt, tally_, broken_,
                              settings_.threads > 1 ? &pair_threads_ : nullptr);
     for (std::size_t w = 0; w < walls_.size(); ++w)
       (measure ? wall_kernels_measure_
