@@ -10,6 +10,7 @@ add_library(fe2dem_fem OBJECT
   materials/damage.cc
   materials/registry.cc
   ordered_system.cc
+  opening_control.cc
   solid.cc
   output.cc
   checkpoint_manifest.cc

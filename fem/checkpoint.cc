@@ -55,7 +55,8 @@ namespace fe2dem::fem
                          {"Mesh/Outer radius", exact(m.outer_radius)},
                          {"Mesh/Global refinements", std::to_string(m.refinements)},
                          {"Mesh/Distortion", exact(m.distortion)},
-                         {"Material/Model", material}};
+                         {"Material/Model", material},
+                         {"Path following/Control", prm.path_following.control}};
       std::string conditions;
       const auto &c = prm.boundary.conditions;
       for (const auto &d : c.displacement)
@@ -115,7 +116,8 @@ namespace fe2dem::fem
     {
       std::ofstream state(temporary + "/state.txt");
       state << std::setprecision(17) << current_time << ' ' << step_size << ' ' << step_number
-            << ' ' << force_scale << ' ' << responses_are_committed << '\n';
+            << ' ' << force_scale << ' ' << responses_are_committed << ' ' << committed_load_factor
+            << '\n';
       pvd.save(state);
       curve.save(state);
       state.close();
@@ -155,7 +157,9 @@ namespace fe2dem::fem
             << "restarting from the complete '" << directory << "'" << std::endl;
 
     std::ifstream state(directory + "/state.txt");
-    state >> current_time >> step_size >> step_number >> force_scale >> responses_are_committed;
+    state >> current_time >> step_size >> step_number >> force_scale >> responses_are_committed >>
+        committed_load_factor;
+    load_factor = committed_load_factor;
     pvd.load(state);
     curve.load(state);
     if (!state)

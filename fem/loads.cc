@@ -1,6 +1,7 @@
 #include "loads.h"
 
 #include <algorithm>
+#include <cmath>
 #include <set>
 #include <sstream>
 #include <stdexcept>
@@ -128,6 +129,30 @@ namespace fe2dem::fem
     const auto i = static_cast<std::size_t>(upper - table_times.begin());
     const double s = (time - table_times[i - 1]) / (table_times[i] - table_times[i - 1]);
     return (1 - s) * table_values[i - 1] + s * table_values[i];
+  }
+
+  bool LoadProgramme::is_affine() const
+  {
+    double scale = 0;
+    for (const double v : table_values)
+      scale = std::max(scale, std::abs(v));
+    for (std::size_t i = 1; i < table_times.size(); ++i)
+      if (std::abs(table_values[i] - value_on_line(table_times[i])) > 1e-12 * scale)
+        return false;
+    return true;
+  }
+
+  double LoadProgramme::slope() const
+  {
+    if (table_times.size() < 2)
+      return 0.0;
+    return (table_values.back() - table_values.front()) /
+           (table_times.back() - table_times.front());
+  }
+
+  double LoadProgramme::value_on_line(const double time) const
+  {
+    return table_values.front() + slope() * (time - table_times.front());
   }
 
   std::vector<dealii::types::boundary_id> BoundaryConditions::boundary_ids() const

@@ -23,6 +23,14 @@ namespace fe2dem::fem
     /// Times where the programme has a kink; the solver ends load steps on them.
     const std::vector<double> &times() const { return table_times; }
 
+    /// True for a constant or a table whose points lie on one line (no kink), the programmes
+    /// that path following scales by its load factor.
+    bool is_affine() const;
+    /// The line of an affine programme: its slope, and its value at any @p time, also before
+    /// the first and after the last point (where value() holds the end values).
+    double slope() const;
+    double value_on_line(double time) const;
+
   private:
     std::vector<double> table_times{0.0};
     std::vector<double> table_values{0.0};

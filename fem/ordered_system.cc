@@ -229,9 +229,12 @@ namespace fe2dem::fem
   template <int dim>
   void OrderedSystem<dim>::finish_assembly(const AffineConstraints<double> &constraints,
                                            TrilinosWrappers::MPI::Vector &residual,
-                                           TrilinosWrappers::MPI::Vector &internal)
+                                           TrilinosWrappers::MPI::Vector &internal,
+                                           const AffineConstraints<double> *load_constraints)
   {
     const AffineConstraints<double> all = gather_constraints(constraints);
+    const AffineConstraints<double> load =
+        load_constraints ? gather_constraints(*load_constraints) : AffineConstraints<double>();
     const auto data = gather(cell_data);
     std::vector<double> residual_values, internal_values;
     if (root())
@@ -245,14 +248,19 @@ namespace fe2dem::fem
       matrix = 0;
       rhs = 0;
       internal_force = 0;
+      if (load_constraints)
+        load_rhs.reinit(rhs.size());
       FullMatrix<double> m(n, n);
       Vector<double> b(n);
+      const Vector<double> no_load(n);
       for (unsigned int c = 0; c < by_cell.size(); ++c)
       {
         const double *p = by_cell[c];
         std::copy(p, p + n * n, &m(0, 0));
         std::copy(p + n * n, p + n * n + n, b.begin());
         all.distribute_local_to_global(m, b, cell_dofs[c], matrix, rhs);
+        if (load_constraints)
+          load.distribute_local_to_global(no_load, cell_dofs[c], load_rhs, m);
         for (unsigned int i = 0; i < n; ++i)
           internal_force(cell_dofs[c][i]) += p[n * n + n + i];
       }
@@ -272,10 +280,14 @@ namespace fe2dem::fem
 
   template <int dim>
   bool OrderedSystem<dim>::solve(const AffineConstraints<double> &constraints,
-                                 TrilinosWrappers::MPI::Vector &du, std::string &reason)
+                                 TrilinosWrappers::MPI::Vector &du, std::string &reason,
+                                 const AffineConstraints<double> *load_constraints,
+                                 TrilinosWrappers::MPI::Vector *du_load)
   {
     const AffineConstraints<double> all = gather_constraints(constraints);
-    std::vector<double> values;
+    const AffineConstraints<double> load =
+        load_constraints ? gather_constraints(*load_constraints) : AffineConstraints<double>();
+    std::vector<double> values, load_values;
     int solved = 1;
     if (root())
     {
@@ -283,12 +295,19 @@ namespace fe2dem::fem
       {
         SparseDirectUMFPACK direct;
         direct.initialize(matrix);
-        Vector<double> x(rhs);
-        direct.solve(x);
-        all.distribute(x);
-        values.resize(n_dofs);
-        for (Index j = 0; j < n_dofs; ++j)
-          values[global[j]] = x(j);
+        auto solve_for = [&](const Vector<double> &b, const AffineConstraints<double> &c,
+                             std::vector<double> &by_global_index)
+        {
+          Vector<double> x(b);
+          direct.solve(x);
+          c.distribute(x);
+          by_global_index.resize(n_dofs);
+          for (Index j = 0; j < n_dofs; ++j)
+            by_global_index[global[j]] = x(j);
+        };
+        solve_for(rhs, all, values);
+        if (load_constraints)
+          solve_for(load_rhs, load, load_values);
       }
       catch (const std::exception &e)
       {
@@ -306,6 +325,12 @@ namespace fe2dem::fem
     broadcast(values);
     du.reinit(locally_owned, comm);
     set_owned(values, du);
+    if (load_constraints)
+    {
+      broadcast(load_values);
+      du_load->reinit(locally_owned, comm);
+      set_owned(load_values, *du_load);
+    }
     return true;
   }
 

@@ -44,13 +44,20 @@ namespace fe2dem::fem
     void add_cell(const dealii::FullMatrix<double> &matrix, const dealii::Vector<double> &rhs,
                   const dealii::Vector<double> &internal);
     // Collective: sums on rank 0 and writes the residual and internal force back to every rank.
+    // With `load_constraints` (path following: the constrained dofs' rates per unit load
+    // factor) rank 0 also forms the load vector, -K times those rates.
     void finish_assembly(const dealii::AffineConstraints<double> &constraints,
                          dealii::TrilinosWrappers::MPI::Vector &residual,
-                         dealii::TrilinosWrappers::MPI::Vector &internal_force);
+                         dealii::TrilinosWrappers::MPI::Vector &internal_force,
+                         const dealii::AffineConstraints<double> *load_constraints = nullptr);
     // Collective: solves the assembled system and distributes the constraints into `du`
-    // (owned entries on every rank). False, with the reason, if the matrix is singular.
+    // (owned entries on every rank); with `load_constraints` also the load vector's system,
+    // with the same factorisation, into `du_load`. False, with the reason, if the matrix is
+    // singular.
     bool solve(const dealii::AffineConstraints<double> &constraints,
-               dealii::TrilinosWrappers::MPI::Vector &du, std::string &reason);
+               dealii::TrilinosWrappers::MPI::Vector &du, std::string &reason,
+               const dealii::AffineConstraints<double> *load_constraints = nullptr,
+               dealii::TrilinosWrappers::MPI::Vector *du_load = nullptr);
 
     // Collective, the same on every rank and partition.
     double l2_norm(const dealii::TrilinosWrappers::MPI::Vector &v) const;
@@ -89,6 +96,6 @@ namespace fe2dem::fem
     std::vector<std::vector<Index>> owned_by;             // [rank] -> its owned global dofs
     dealii::SparsityPattern sparsity;
     dealii::SparseMatrix<double> matrix;
-    dealii::Vector<double> rhs, internal_force;
+    dealii::Vector<double> rhs, internal_force, load_rhs;
   };
 } // namespace fe2dem::fem

@@ -1,5 +1,6 @@
 #include "parameters.h"
 
+#include <sstream>
 #include <stdexcept>
 
 namespace fe2dem::fem
@@ -168,6 +169,75 @@ namespace fe2dem::fem
       throw std::runtime_error("Load stepping: need Minimum step <= Initial step <= Maximum step");
   }
 
+  void PathFollowingParameters::declare(ParameterHandler &prm)
+  {
+    prm.enter_subsection("Path following");
+    prm.declare_entry(
+        "Control", "none", Selection("none|opening"),
+        "none: the displacement programmes are followed in pseudo-time (displacement control; "
+        "a softening structure that snaps back stops the run). opening: indirect displacement "
+        "control, which follows softening and snap-back: a load factor lambda scales the "
+        "displacement programmes (each must be linear: a constant or a table without kinks, "
+        "read as its line at time lambda), and each step finds lambda so that the opening "
+        "reaches its programme's value at the step's pseudo-time. Tractions and pressures "
+        "follow the pseudo-time, not lambda (e.g. a constant confinement). curve.csv gains the "
+        "columns load_factor and opening.");
+    prm.declare_entry("Opening points", "", dealii::Patterns::Anything(),
+                      "Two points 'x1, y1[, z1]; x2, y2[, z2]': the opening is the displacement "
+                      "component of the mesh node nearest the second minus that of the node "
+                      "nearest the first, e.g. the two lips of a notch (a crack-mouth opening).");
+    prm.declare_entry("Opening component", "x", Selection("x|y|z"),
+                      "The displacement component of the opening.");
+    prm.declare_entry("Opening", "0", dealii::Patterns::Anything(),
+                      "The opening as a programme of pseudo-time, 't0 v0, t1 v1, ...' (it may "
+                      "fall again: unloading). It must grow monotonically through softening, as "
+                      "an opening across the crack does.");
+    prm.leave_subsection();
+  }
+
+  void PathFollowingParameters::parse(ParameterHandler &prm, const unsigned int dim)
+  {
+    prm.enter_subsection("Path following");
+    control = prm.get("Control");
+    const std::string text = prm.get("Opening points");
+    component = std::string("xyz").find(prm.get("Opening component"));
+    opening = LoadProgramme::parse(prm.get("Opening"), "Path following/Opening");
+    prm.leave_subsection();
+    points.clear();
+    if (!active())
+      return;
+    const std::string syntax = "Path following/Opening points: '" + text + "' should read 'x1, y1" +
+                               (dim == 3 ? ", z1" : "") + "; x2, y2" + (dim == 3 ? ", z2" : "") +
+                               "'";
+    std::stringstream entries(text);
+    for (std::string entry; std::getline(entries, entry, ';');)
+    {
+      std::vector<double> point;
+      std::stringstream coordinates(entry);
+      for (std::string c; std::getline(coordinates, c, ',');)
+      {
+        std::size_t end = 0;
+        try
+        {
+          point.push_back(std::stod(c, &end));
+        }
+        catch (const std::exception &)
+        {
+          throw std::runtime_error(syntax);
+        }
+        if (c.find_first_not_of(" \t", end) != std::string::npos)
+          throw std::runtime_error(syntax);
+      }
+      if (point.size() != dim)
+        throw std::runtime_error(syntax);
+      points.push_back(point);
+    }
+    if (points.size() != 2)
+      throw std::runtime_error(syntax);
+    if (component >= dim)
+      throw std::runtime_error("Path following/Opening component: z in a 2D job");
+  }
+
   void NewtonParameters::declare(ParameterHandler &prm)
   {
     prm.enter_subsection("Newton");
@@ -256,6 +326,7 @@ namespace fe2dem::fem
     BoundaryParameters::declare(prm);
     MaterialParameters::declare(prm);
     LoadSteppingParameters::declare(prm);
+    PathFollowingParameters::declare(prm);
     NewtonParameters::declare(prm);
     LinearSolverParameters::declare(prm);
     OutputParameters::declare(prm);
@@ -269,9 +340,28 @@ namespace fe2dem::fem
     boundary.parse(prm, dimension);
     material.parse(prm);
     stepping.parse(prm);
+    path_following.parse(prm, dimension);
     newton.parse(prm);
     linear_solver.parse(prm);
     output.parse(prm);
+    if (path_following.active())
+    {
+      bool scaled = false;
+      for (const auto &c : boundary.conditions.displacement)
+      {
+        if (!c.programme.is_affine())
+          throw std::runtime_error(
+              "Boundary conditions/Displacement of boundary " + std::to_string(c.boundary_id) +
+              ": under Path following/Control = opening every displacement programme must be "
+              "linear (a constant or 't0 v0, t1 v1'): the load factor scales it; load and unload "
+              "through the Path following/Opening programme instead");
+        scaled = scaled || c.programme.slope() != 0.0;
+      }
+      if (!scaled)
+        throw std::runtime_error(
+            "Path following/Control = opening: no displacement programme changes with the load "
+            "factor; give the loaded boundary a programme such as '1: x: 0 0, 1 1e-3'");
+    }
   }
 
   Parameters parameters_from_string(const std::string &prm_text)

@@ -8,6 +8,7 @@
 
 #include <memory>
 #include <string>
+#include <vector>
 
 namespace fe2dem::fem
 {
@@ -57,6 +58,23 @@ namespace fe2dem::fem
     void parse(ParameterHandler &prm);
   };
 
+  /// Path following (indirect displacement control): the load factor lambda scales the
+  /// displacement programmes (u = programme line at lambda) and is found in each step so that an
+  /// opening, the difference of one displacement component between the mesh nodes nearest two
+  /// points, reaches its programme's value at the step's pseudo-time. Follows softening and
+  /// snap-back, where the load and the end displacement fall while the opening grows.
+  struct PathFollowingParameters
+  {
+    std::string control = "none";            // none | opening
+    std::vector<std::vector<double>> points; // two points, dim coordinates each
+    unsigned int component = 0;              // x: 0, y: 1, z: 2
+    LoadProgramme opening;
+
+    bool active() const { return control != "none"; }
+    static void declare(ParameterHandler &prm);
+    void parse(ParameterHandler &prm, unsigned int dim);
+  };
+
   struct NewtonParameters
   {
     unsigned int max_iterations = 25;
@@ -98,6 +116,7 @@ namespace fe2dem::fem
     BoundaryParameters boundary;
     MaterialParameters material;
     LoadSteppingParameters stepping;
+    PathFollowingParameters path_following;
     NewtonParameters newton;
     LinearSolverParameters linear_solver;
     OutputParameters output;

@@ -80,6 +80,8 @@ namespace fe2dem::fem
       setup_system();
       setup_quadrature_point_data();
       std::vector<std::string> columns = {"step", "time", "iterations"};
+      if (opening)
+        columns.insert(columns.end(), {"load_factor", "opening"});
       const char axis[] = {'x', 'y', 'z'};
       for (const auto id : prm.boundary.conditions.boundary_ids())
       {
@@ -158,10 +160,36 @@ namespace fe2dem::fem
     homogeneous_constraints.clear();
     homogeneous_constraints.reinit(locally_relevant_dofs);
     DoFTools::make_hanging_node_constraints(dof_handler, homogeneous_constraints);
-    for (const auto &[dof, value] : dirichlet_values(0.0))
+    const auto dirichlet_dofs = dirichlet_values([](const LoadProgramme &) { return 0.0; });
+    for (const auto &[dof, value] : dirichlet_dofs)
       if (!homogeneous_constraints.is_constrained(dof))
         homogeneous_constraints.add_line(dof);
     homogeneous_constraints.close();
+
+    const auto &path = prm.path_following;
+    if (path.active())
+    {
+      // The same constrained dofs, with the displacements' rates per unit load factor.
+      load_constraints.clear();
+      load_constraints.reinit(locally_relevant_dofs);
+      DoFTools::make_hanging_node_constraints(dof_handler, load_constraints);
+      for (const auto &[dof, rate] :
+           dirichlet_values([](const LoadProgramme &p) { return p.slope(); }))
+        if (!load_constraints.is_constrained(dof))
+        {
+          load_constraints.add_line(dof);
+          load_constraints.set_inhomogeneity(dof, rate);
+        }
+      load_constraints.close();
+      std::array<Point<dim>, 2> points;
+      for (unsigned int p = 0; p < 2; ++p)
+        for (unsigned int d = 0; d < dim; ++d)
+          points[p][d] = path.points[p][d];
+      opening =
+          std::make_unique<OpeningControl<dim>>(mapping, dof_handler, points, path.component, comm);
+      pcout << "path following: the opening " << opening->describe()
+            << " follows Path following/Opening" << std::endl;
+    }
 
     if (prm.linear_solver.type == "direct")
       ordered_system =
@@ -180,6 +208,8 @@ namespace fe2dem::fem
     committed_solution.reinit(locally_owned_dofs, comm);
     residual.reinit(locally_owned_dofs, comm);
     internal_force.reinit(locally_owned_dofs, comm);
+    if (opening && !ordered_system)
+      load_rhs.reinit(locally_owned_dofs, comm);
     ghosted_solution.reinit(locally_owned_dofs, locally_relevant_dofs, comm);
   }
 
@@ -200,13 +230,14 @@ namespace fe2dem::fem
   }
 
   template <int dim>
-  std::map<types::global_dof_index, double> Solid<dim>::dirichlet_values(const double t) const
+  std::map<types::global_dof_index, double>
+  Solid<dim>::dirichlet_values(const std::function<double(const LoadProgramme &)> &of) const
   {
     std::map<types::global_dof_index, double> values;
     for (const auto &c : prm.boundary.conditions.displacement)
     {
       std::vector<bool> mask(c.components.begin(), c.components.begin() + dim);
-      std::vector<double> value(dim, c.programme.value(t));
+      std::vector<double> value(dim, of(c.programme));
       VectorTools::interpolate_boundary_values(mapping, dof_handler, c.boundary_id,
                                                Functions::ConstantFunction<dim>(value), values,
                                                ComponentMask(mask));
@@ -215,12 +246,19 @@ namespace fe2dem::fem
   }
 
   template <int dim>
+  double Solid<dim>::prescribed(const LoadProgramme &programme, const double t_new) const
+  {
+    return opening ? programme.value_on_line(load_factor) : programme.value(t_new);
+  }
+
+  template <int dim>
   void Solid<dim>::make_step_constraints(const double t_new)
   {
     step_constraints.clear();
     step_constraints.reinit(locally_relevant_dofs);
     DoFTools::make_hanging_node_constraints(dof_handler, step_constraints);
-    for (const auto &[dof, value] : dirichlet_values(t_new))
+    for (const auto &[dof, value] :
+         dirichlet_values([&](const LoadProgramme &p) { return prescribed(p, t_new); }))
       if (locally_relevant_dofs.is_element(dof) && !step_constraints.is_constrained(dof))
       {
         step_constraints.add_line(dof);
@@ -269,6 +307,8 @@ namespace fe2dem::fem
       tangent_matrix = 0;
       residual = 0;
       internal_force = 0;
+      if (opening)
+        load_rhs = 0;
     }
 
     FEValues<dim> fe_values(mapping, fe, quadrature, update_gradients | update_JxW_values);
@@ -278,6 +318,7 @@ namespace fe2dem::fem
     const unsigned int n = fe.n_dofs_per_cell();
     FullMatrix<double> cell_matrix(n, n);
     Vector<double> cell_residual(n), cell_internal(n);
+    const Vector<double> no_load(n); // the load factor acts only through load_constraints
     std::vector<types::global_dof_index> dofs(n);
     std::vector<SymmetricTensor<2, dim>> grad(n), grad_times_tangent(n);
 
@@ -344,15 +385,20 @@ namespace fe2dem::fem
           constraints.distribute_local_to_global(cell_matrix, cell_residual, dofs, tangent_matrix,
                                                  residual);
           internal_force.add(dofs, cell_internal);
+          if (opening)
+            load_constraints.distribute_local_to_global(no_load, dofs, load_rhs, cell_matrix);
         }
       }
     if (ordered_system)
-      ordered_system->finish_assembly(constraints, residual, internal_force);
+      ordered_system->finish_assembly(constraints, residual, internal_force,
+                                      opening ? &load_constraints : nullptr);
     else
     {
       tangent_matrix.compress(VectorOperation::add);
       residual.compress(VectorOperation::add);
       internal_force.compress(VectorOperation::add);
+      if (opening)
+        load_rhs.compress(VectorOperation::add);
     }
   }
 
@@ -378,19 +424,22 @@ namespace fe2dem::fem
 
   template <int dim>
   bool Solid<dim>::solve_linear(const AffineConstraints<double> &constraints,
-                                TrilinosWrappers::MPI::Vector &du, std::string &reason)
+                                TrilinosWrappers::MPI::Vector &du, std::string &reason,
+                                TrilinosWrappers::MPI::Vector *du_load)
   {
     du.reinit(locally_owned_dofs, comm);
-    const double rhs_norm = norm(residual);
-    if (rhs_norm == 0.0)
+    if (du_load)
+      du_load->reinit(locally_owned_dofs, comm);
+    else if (norm(residual) == 0.0)
     {
       constraints.distribute(du);
       return true;
     }
     if (ordered_system)
-      return ordered_system->solve(constraints, du, reason);
+      return ordered_system->solve(constraints, du, reason, du_load ? &load_constraints : nullptr,
+                                   du_load);
     const auto &ls = prm.linear_solver;
-    SolverControl control(ls.max_iterations, ls.relative_tolerance * rhs_norm);
+    SolverControl control(ls.max_iterations, 0.0);
     try
     {
       TrilinosWrappers::PreconditionAMG::AdditionalData amg;
@@ -401,13 +450,24 @@ namespace fe2dem::fem
       DoFTools::extract_constant_modes(dof_handler, ComponentMask(dim, true), amg.constant_modes);
       TrilinosWrappers::PreconditionAMG preconditioner;
       preconditioner.initialize(tangent_matrix, amg);
-      if (ls.type == "CG")
-        SolverCG<TrilinosWrappers::MPI::Vector>(control).solve(tangent_matrix, du, residual,
-                                                               preconditioner);
-      else
-        SolverGMRES<TrilinosWrappers::MPI::Vector>(
-            control, SolverGMRES<TrilinosWrappers::MPI::Vector>::AdditionalData(100))
-            .solve(tangent_matrix, du, residual, preconditioner);
+      // One preconditioner for both right-hand sides of a path-following iteration.
+      auto krylov = [&](const TrilinosWrappers::MPI::Vector &rhs, TrilinosWrappers::MPI::Vector &x)
+      {
+        const double rhs_norm = norm(rhs);
+        if (rhs_norm == 0.0)
+          return;
+        control.set_tolerance(ls.relative_tolerance * rhs_norm);
+        if (ls.type == "CG")
+          SolverCG<TrilinosWrappers::MPI::Vector>(control).solve(tangent_matrix, x, rhs,
+                                                                 preconditioner);
+        else
+          SolverGMRES<TrilinosWrappers::MPI::Vector>(
+              control, SolverGMRES<TrilinosWrappers::MPI::Vector>::AdditionalData(100))
+              .solve(tangent_matrix, x, rhs, preconditioner);
+      };
+      krylov(residual, du);
+      if (du_load)
+        krylov(load_rhs, *du_load);
     }
     catch (const std::exception &e)
     {
@@ -420,6 +480,8 @@ namespace fe2dem::fem
       return false;
     }
     constraints.distribute(du);
+    if (du_load)
+      load_constraints.distribute(*du_load);
     return true;
   }
 
@@ -441,31 +503,53 @@ namespace fe2dem::fem
       return report;
     };
 
+    // Path following controls every step but time 0, the state at load factor 0.
+    const bool controlled = opening && dt > 0.0;
+    const double target = controlled ? prm.path_following.opening.value(t_new) : 0.0;
+    const double target_change = controlled ? target - (*opening)(committed_solution) : 0.0;
+
     ghosted_solution = solution;
     // Iteration 0 (predictor) takes the boundary displacements to their new values through the
-    // tangent; later iterations correct with zero increments on the constrained dofs.
-    make_step_constraints(t_new);
+    // tangent; later iterations correct with zero increments on the constrained dofs. Under path
+    // following every iteration corrects the load factor too, from the opening's error.
+    if (!controlled)
+      make_step_constraints(t_new);
     std::string reason;
     if (!responses_are_committed && !evaluate_material(context, reason))
       return fail(reason);
-    assemble(t_new, step_constraints);
+    assemble(t_new, controlled ? homogeneous_constraints : step_constraints);
 
-    TrilinosWrappers::MPI::Vector du, base(locally_owned_dofs, comm), step_increment;
+    TrilinosWrappers::MPI::Vector du, du_load, base(locally_owned_dofs, comm), step_increment;
     double residual_norm = 0;
     for (unsigned int k = 0; k < newton.max_iterations; ++k)
     {
-      if (!solve_linear(k == 0 ? step_constraints : homogeneous_constraints, du, reason))
+      double load_change = 0;
+      if (controlled)
+      {
+        // Bordering: du = du_r + dl du_load with the opening's linear constraint met exactly.
+        if (!solve_linear(homogeneous_constraints, du, reason, &du_load))
+          return fail(reason);
+        const double response = (*opening)(du_load);
+        if (!(std::abs(response) > 0.0))
+          return fail("the opening does not change with the load factor (check Path "
+                      "following/Opening points against the loaded boundaries)");
+        load_change = (target - (*opening)(solution) - (*opening)(du)) / response;
+        du.add(load_change, du_load);
+      }
+      else if (!solve_linear(k == 0 ? step_constraints : homogeneous_constraints, du, reason))
         return fail(reason);
 
       // Backtracking line search on the residual norm (not for the predictor, whose starting
       // residual is the previous equilibrium).
       base = solution;
+      const double base_load = load_factor;
       double alpha = 1.0;
       const double previous = residual_norm;
       for (unsigned int ls = 0;; ++ls)
       {
         solution = base;
         solution.add(alpha, du);
+        load_factor = base_load + alpha * load_change;
         if (!evaluate_material(context, reason))
           return fail(reason);
         assemble(t_new, homogeneous_constraints);
@@ -482,18 +566,25 @@ namespace fe2dem::fem
       const double increment = alpha * norm(du);
       report.residuals.push_back(residual_norm);
       report.increments.push_back(increment);
+      const double opening_error = controlled ? (*opening)(solution)-target : 0.0;
       pcout << "    iteration " << std::setw(2) << k + 1 << ": |r| = " << std::scientific
             << std::setprecision(3) << residual_norm << " (tol "
             << newton.residual_tolerance * force_scale << "), |du| = " << increment
-            << (alpha < 1 ? ", line search " + std::to_string(alpha) : std::string())
-            << std::defaultfloat << std::endl;
+            << (alpha < 1 ? ", line search " + std::to_string(alpha) : std::string());
+      if (controlled)
+        pcout << ", load factor " << std::setprecision(6) << load_factor;
+      pcout << std::defaultfloat << std::endl;
 
-      if (!std::isfinite(residual_norm) || !std::isfinite(increment))
+      if (!std::isfinite(residual_norm) || !std::isfinite(increment) || !std::isfinite(load_factor))
         return fail("Newton diverged (residual not finite)");
       // The correction is measured against the step's increment, or against the displacement
-      // itself in steps that hardly move (a hold).
+      // itself in steps that hardly move (a hold); the opening (after a shortened line-search
+      // step) against its change in the step.
       if (residual_norm <= newton.residual_tolerance * force_scale &&
-          increment <= newton.increment_tolerance * std::max(norm(step_increment), norm(solution)))
+          increment <=
+              newton.increment_tolerance * std::max(norm(step_increment), norm(solution)) &&
+          std::abs(opening_error) <=
+              newton.increment_tolerance * std::max(std::abs(target_change), std::abs(target)))
       {
         report.converged = true;
         report.wall_seconds = timer.wall_time();
@@ -508,6 +599,7 @@ namespace fe2dem::fem
   void Solid<dim>::commit_step(const EvaluationContext &context)
   {
     committed_solution = solution;
+    committed_load_factor = load_factor;
     bool changed = false;
     for (const auto &cell : triangulation.active_cell_iterators())
       if (cell->is_locally_owned())
@@ -523,6 +615,7 @@ namespace fe2dem::fem
   void Solid<dim>::rollback_step()
   {
     solution = committed_solution;
+    load_factor = committed_load_factor;
     ghosted_solution = solution;
     responses_are_committed = false;
     for (const auto &cell : triangulation.active_cell_iterators())
@@ -595,6 +688,8 @@ namespace fe2dem::fem
   void Solid<dim>::record_curve(const unsigned int iterations)
   {
     std::vector<double> row = {double(step_number), current_time, double(iterations)};
+    if (opening)
+      row.insert(row.end(), {load_factor, (*opening)(solution)});
     for (const auto &b : boundary_state)
     {
       for (unsigned int d = 0; d < dim; ++d)
@@ -614,7 +709,13 @@ namespace fe2dem::fem
   RunSummary Solid<dim>::run()
   {
     const auto &stepping = prm.stepping;
-    const auto breakpoints = prm.boundary.conditions.breakpoints();
+    // Steps end on the programmes' kinks, the opening's too.
+    std::set<double> breakpoints;
+    for (const double t : prm.boundary.conditions.breakpoints())
+      breakpoints.insert(t);
+    if (opening)
+      for (const double t : prm.path_following.opening.times())
+        breakpoints.insert(t);
     const double eps = 1e-12 * stepping.end_time;
     if (step_number == 0)
     {

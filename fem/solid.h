@@ -5,6 +5,7 @@
 // the Material / MaterialPoint interface (material_point.h).
 #include "fresh_mapping.h"
 #include "material_point.h"
+#include "opening_control.h"
 #include "ordered_system.h"
 #include "output.h"
 #include "parameters.h"
@@ -112,14 +113,23 @@ namespace fe2dem::fem
     void check_boundary_ids() const;
     void setup_system();
     void setup_quadrature_point_data();
-    std::map<dealii::types::global_dof_index, double> dirichlet_values(double t) const;
+    // The prescribed displacements: each programme read by @p value (at a time, on its line at
+    // a load factor, or its slope).
+    std::map<dealii::types::global_dof_index, double>
+    dirichlet_values(const std::function<double(const LoadProgramme &)> &value) const;
+    // The programmes' values at the step's end: at time t_new, under path following at the
+    // current load factor.
+    double prescribed(const LoadProgramme &programme, double t_new) const;
     void make_step_constraints(double t_new);
 
     bool evaluate_material(const EvaluationContext &context, std::string &reason);
+    // Under path following also the load vector of the load factor (load_rhs).
     void assemble(double t_new, const dealii::AffineConstraints<double> &constraints);
-    // du: the Newton correction, with the constraints distributed into it.
+    // du: the Newton correction, with the constraints distributed into it; du_load (path
+    // following): the response to a unit increase of the load factor.
     bool solve_linear(const dealii::AffineConstraints<double> &constraints,
-                      dealii::TrilinosWrappers::MPI::Vector &du, std::string &reason);
+                      dealii::TrilinosWrappers::MPI::Vector &du, std::string &reason,
+                      dealii::TrilinosWrappers::MPI::Vector *du_load = nullptr);
     // Reductions over the whole mesh; in the same order on every partition with the direct
     // solver (OrderedSystem), by MPI otherwise.
     double norm(const dealii::TrilinosWrappers::MPI::Vector &v) const;
@@ -147,6 +157,7 @@ namespace fe2dem::fem
 
     dealii::AffineConstraints<double> homogeneous_constraints; // zero Dirichlet increments
     dealii::AffineConstraints<double> step_constraints;        // increments to the step's target
+    dealii::AffineConstraints<double> load_constraints; // path following: d(displacements)/d(load)
 
     dealii::TrilinosWrappers::SparseMatrix tangent_matrix;    // CG and GMRES
     std::unique_ptr<OrderedSystem<dim>> ordered_system;       // direct
@@ -155,9 +166,15 @@ namespace fe2dem::fem
     dealii::TrilinosWrappers::MPI::Vector ghosted_solution;   // current iterate (relevant)
     dealii::TrilinosWrappers::MPI::Vector residual;           // f_ext - f_int, condensed
     dealii::TrilinosWrappers::MPI::Vector internal_force;     // f_int on all dofs (reactions)
+    dealii::TrilinosWrappers::MPI::Vector load_rhs; // path following, CG and GMRES: -K du_load
 
     std::unique_ptr<Material<dim>> material;
     dealii::CellDataStorage<CellIterator, QuadraturePointData> qp_data;
+
+    // Path following: the opening it controls (null without), the load factor of the current
+    // iterate and of the last converged step.
+    std::unique_ptr<OpeningControl<dim>> opening;
+    double load_factor = 0.0, committed_load_factor = 0.0;
 
     double current_time = 0.0;
     double step_size = 0.0;

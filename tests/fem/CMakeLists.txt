@@ -10,6 +10,7 @@ add_executable(fem_tests
   restart_test.cc
   checkpoint_integrity_test.cc
   load_stepping_test.cc
+  path_following_test.cc
   refusal_test.cc
   output_test.cc
   batch_test.cc

@@ -56,4 +56,28 @@ namespace fe2dem::fem::testing
            "subsection Load stepping\n set Initial step = 0.1\n set Maximum step = 0.2\nend\n"
            "subsection Linear solver\n set Type = GMRES\n set Relative tolerance = 1e-12\nend\n";
   }
+
+  /// A double-notched bar under path following (1.05 x 0.4, notches one coarse cell wide and
+  /// 0.1 deep at x = 0.5..0.55) whose right grip is free in y, so that of the two notch corners
+  /// one localises first; the opening is that of the upper notch's lips, to 6e-4 at t = 1.
+  /// Law: E = 1e9, k0 = 2.5e-4, kp = 3e-4, ks = 5e-3, crack band l = 0.0125: it snaps back (the
+  /// crack opens by about ks l = 6e-5 while the bar recovers kp L = 3e-4).
+  inline std::string notched_bar_past_snap_back(unsigned int refinements)
+  {
+    return "set Dimension = 2\nsubsection Mesh\n set Type = notched bar\n set Length = 1.05\n"
+           " set Width = 0.4\n set Coarse cell size = 0.05\n set Notch depth = 0.1\n"
+           " set Notch width = 0.05\n set Global refinements = " +
+           std::to_string(refinements) +
+           "\nend\n"
+           "subsection Boundary conditions\n set Displacement = 0: xy: 0; 1: x: 0 0, 1 1e-3\nend\n"
+           "subsection Material\n set Model = damage\n set Young's modulus = 1e9\n"
+           " set Poisson's ratio = 0.2\n subsection Damage\n  set Threshold strain = 2.5e-4\n"
+           "  set Peak strain = 3e-4\n  set Softening strain = 5e-3\n"
+           "  set Crack band length = 0.0125\n  set Maximum damage = 0.9999\n end\nend\n"
+           "subsection Path following\n set Control = opening\n"
+           " set Opening points = 0.5, 0.4; 0.55, 0.4\n set Opening = 0 0, 0.5 3e-4, 1 6e-4\nend\n"
+           "subsection Load stepping\n set Initial step = 0.01\n set Maximum step = 0.01\n"
+           " set Minimum step = 1e-5\nend\n"
+           "subsection Linear solver\n set Type = direct\nend\n";
+  }
 } // namespace fe2dem::fem::testing

@@ -160,3 +160,26 @@ TEST(Parallel, DirectSolverRestartOnAnotherRankCountBitForBit)
   EXPECT_FALSE(c.curve.empty());
   EXPECT_EQ(c.curve, c.reference_curve);
 }
+
+TEST(Parallel, PathFollowingTwoRanksEqualOneRankBitForBit)
+{
+  // The opening is read where its nodes are owned and the load factor follows from it: the
+  // same curve, load factors included, to the last bit on 2 ranks as on 1, past the snap-back.
+  const unsigned int rank = dealii::Utilities::MPI::this_mpi_process(MPI_COMM_WORLD);
+  if (dealii::Utilities::MPI::n_mpi_processes(MPI_COMM_WORLD) < 2)
+    GTEST_SKIP() << "run with mpirun -np 2 (ctest fem.Parallel)";
+  auto world =
+      fe2dem::fem::testing::job(fe2dem::fem::testing::notched_bar_past_snap_back(1), ".world");
+  world.stepping.end_time = 0.3; // past the snap-back (t = 0.2)
+  Solid<2> distributed(world, MPI_COMM_WORLD, fe2dem::fem::testing::quiet());
+  ASSERT_TRUE(distributed.run().completed);
+  auto alone = fe2dem::fem::testing::job(fe2dem::fem::testing::notched_bar_past_snap_back(1),
+                                         ".rank" + std::to_string(rank));
+  alone.stepping.end_time = 0.3;
+  Solid<2> serial(alone, MPI_COMM_SELF, fe2dem::fem::testing::quiet());
+  ASSERT_TRUE(serial.run().completed);
+  MPI_Barrier(MPI_COMM_WORLD); // rank 0 has written the distributed run's curve
+  const std::string curve = contents(alone.output.directory + "/curve.csv");
+  EXPECT_NE(curve.find("load_factor,opening"), std::string::npos);
+  EXPECT_EQ(contents(world.output.directory + "/curve.csv"), curve);
+}
