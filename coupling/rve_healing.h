@@ -2,8 +2,11 @@
 // Healing per quadrature point: the particle adhesion of one RVE is raised (all its contacts,
 // existing and new: dem::rve::MaterialPoint::set_adhesion) once, when its trigger fires at a
 // commit -- at a time for every point, or for each point once its own damage indicator passes a
-// level. Only that point changes; its neighbours heal when their own indicators say so.
+// level -- and, with a healing region, only at the points inside it (fem/healing_region.h). Only
+// that point changes; its neighbours heal when their own indicators say so.
 #include "dem/rve/material_point.h"
+
+#include <string>
 
 namespace fe2dem::coupling
 {
@@ -21,6 +24,8 @@ namespace fe2dem::coupling
     double time = 0;
     double level = 0.5;
     double adhesion = 0; ///< kc [N/m] after healing
+    /// Only points in this box heal: "x1, y1[, z1]; x2, y2[, z2]"; "": everywhere.
+    std::string region;
   };
 
   /// Whether a point that has not healed yet heals at a commit at @p time in state @p v.

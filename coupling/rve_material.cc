@@ -171,7 +171,8 @@ namespace fe2dem::coupling
         rve_trial = false;
         const RveHealing &h = material.get_parameters().healing;
         bool healed_now = false;
-        if (record.healed == 0 && healing_fires(h, context.time, record.variables))
+        if (record.healed == 0 && material.healing_region().contains(location) &&
+            healing_fires(h, context.time, record.variables))
         {
           rve.set_adhesion(h.adhesion);
           rve.commit();
@@ -447,6 +448,7 @@ namespace fe2dem::coupling
   template <int dim>
   RveMaterial<dim>::RveMaterial(const RveMaterialParameters &p, const fem::MaterialContext &context)
       : parameters(p)
+      , region(p.healing.region, "Material/RVE/Healing/Region")
       , context(context)
       , threads(p.threads)
   {

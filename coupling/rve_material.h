@@ -6,6 +6,7 @@
 // each point's arithmetic is its own, so results do not depend on the thread count.
 // docs/fe2.md describes the parameters (Material/RVE) and the measured cost.
 #include "elastic_range.h"
+#include "fem/healing_region.h"
 #include "fem/material_point.h"
 #include "fem/materials/registry.h"
 #include "rve_healing.h"
@@ -95,6 +96,7 @@ namespace fe2dem::coupling
 
     // used by the points
     const RveMaterialParameters &get_parameters() const { return parameters; }
+    const fem::HealingRegion<dim> &healing_region() const { return region; }
     const dealii::SymmetricTensor<4, dim> &elastic_tangent(std::size_t sample) const
     {
       return elastic_tangents[sample];
@@ -114,6 +116,7 @@ namespace fe2dem::coupling
     void select_snapshot_points(const std::vector<fem::EvaluationRequest<dim>> &batch) const;
 
     RveMaterialParameters parameters;
+    fem::HealingRegion<dim> region;
     fem::MaterialContext context;
     std::vector<dem::rve::MaterialPoint> prototypes;
     std::vector<dealii::SymmetricTensor<4, dim>> elastic_tangents;

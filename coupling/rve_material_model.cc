@@ -60,6 +60,10 @@ namespace fe2dem::coupling
       prm.declare_entry("Level", "0.5", Double(0), "Indicator level of the point triggers.");
       prm.declare_entry("Adhesion", "5e6", Double(0),
                         "Particle kc [N/m] after healing, of all contacts of the point's RVE.");
+      prm.declare_entry("Region", "", dealii::Patterns::Anything(),
+                        "Only the points in this box heal, two opposite corners 'x1, y1; x2, y2' "
+                        "(3D: 'x1, y1, z1; x2, y2, z2'), e.g. around a notch; empty: every "
+                        "point may heal.");
       prm.leave_subsection();
       prm.enter_subsection("Adaptivity");
       prm.declare_entry("Enabled", "false", Bool(),
@@ -129,6 +133,7 @@ namespace fe2dem::coupling
       p.healing.time = prm.get_double("Time");
       p.healing.level = prm.get_double("Level");
       p.healing.adhesion = prm.get_double("Adhesion");
+      p.healing.region = prm.get("Region");
       prm.leave_subsection();
       prm.enter_subsection("Adaptivity");
       p.adaptivity.enabled = prm.get_bool("Enabled");

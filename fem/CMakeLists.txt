@@ -11,6 +11,7 @@ add_library(fe2dem_fem OBJECT
   materials/registry.cc
   ordered_system.cc
   opening_control.cc
+  point_list.cc
   solid.cc
   output.cc
   checkpoint_manifest.cc

@@ -1,6 +1,7 @@
 #include "parameters.h"
 
-#include <sstream>
+#include "point_list.h"
+
 #include <stdexcept>
 
 namespace fe2dem::fem
@@ -206,34 +207,7 @@ namespace fe2dem::fem
     points.clear();
     if (!active())
       return;
-    const std::string syntax = "Path following/Opening points: '" + text + "' should read 'x1, y1" +
-                               (dim == 3 ? ", z1" : "") + "; x2, y2" + (dim == 3 ? ", z2" : "") +
-                               "'";
-    std::stringstream entries(text);
-    for (std::string entry; std::getline(entries, entry, ';');)
-    {
-      std::vector<double> point;
-      std::stringstream coordinates(entry);
-      for (std::string c; std::getline(coordinates, c, ',');)
-      {
-        std::size_t end = 0;
-        try
-        {
-          point.push_back(std::stod(c, &end));
-        }
-        catch (const std::exception &)
-        {
-          throw std::runtime_error(syntax);
-        }
-        if (c.find_first_not_of(" \t", end) != std::string::npos)
-          throw std::runtime_error(syntax);
-      }
-      if (point.size() != dim)
-        throw std::runtime_error(syntax);
-      points.push_back(point);
-    }
-    if (points.size() != 2)
-      throw std::runtime_error(syntax);
+    points = parse_point_list(text, 2, dim, "Path following/Opening points");
     if (component >= dim)
       throw std::runtime_error("Path following/Opening component: z in a 2D job");
   }

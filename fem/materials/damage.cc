@@ -49,10 +49,11 @@ namespace fe2dem::fem
     {
     public:
       DamagePoint(const DamageParameters &parameters, const SymmetricTensor<4, dim> &stiffness,
-                  const double softening_scale)
+                  const double softening_scale, const bool may_heal)
           : parameters(parameters)
           , stiffness(stiffness)
           , softening_scale(softening_scale)
+          , may_heal(may_heal)
       {
         committed.kappa = parameters.virgin.threshold_strain;
         trial = committed;
@@ -154,8 +155,8 @@ namespace fe2dem::fem
         trial = committed;
         trial.strain = to_3d(strain);
         trial.phase_kappa = loading ? eps_eq : committed.phase_kappa;
-        const auto [w, dw] = DamageMaterial<dim>::softening(parameters.healed, parameters.max_damage,
-                                                            trial.phase_kappa, softening_scale);
+        const auto [w, dw] = DamageMaterial<dim>::softening(
+            parameters.healed, parameters.max_damage, trial.phase_kappa, softening_scale);
         trial.damage = d_h - share * (1.0 - w); // the stiffness lost, of the virgin one
         response.stress = (1.0 - d_h) * (stiffness * strain) + share * (1.0 - w) * phase_stress;
         switch (parameters.tangent)
@@ -163,8 +164,8 @@ namespace fe2dem::fem
         case TangentKind::consistent:
           response.tangent = (1.0 - d_h + share * (1.0 - w)) * stiffness;
           if (loading && dw > 0.0)
-            response.tangent -= share * dw / (E * eps_eq) *
-                                dealii::outer_product(phase_stress, phase_stress);
+            response.tangent -=
+                share * dw / (E * eps_eq) * dealii::outer_product(phase_stress, phase_stress);
           break;
         case TangentKind::secant:
           response.tangent = (1.0 - d_h + share * (1.0 - w)) * stiffness;
@@ -182,6 +183,8 @@ namespace fe2dem::fem
 
       bool heals_now(const EvaluationContext &context) const
       {
+        if (!may_heal)
+          return false;
         switch (parameters.healing_trigger)
         {
         case HealingTrigger::none:
@@ -197,6 +200,7 @@ namespace fe2dem::fem
       const DamageParameters &parameters;
       const SymmetricTensor<4, dim> &stiffness;
       const double softening_scale; // crack band: l / h, or 1
+      const bool may_heal;          // inside the healing region
       DamageState committed, trial;
     };
 
@@ -240,6 +244,7 @@ namespace fe2dem::fem
   DamageMaterial<dim>::DamageMaterial(const DamageParameters &parameters)
       : parameters(parameters)
       , stiffness(isotropic_stiffness<dim>(parameters.youngs_modulus, parameters.poisson_ratio))
+      , healing_region(parameters.healing_region, "Material/Damage/Healing region")
   {
     check(parameters.virgin, "virgin");
     if (parameters.healing_trigger != HealingTrigger::none)
@@ -252,7 +257,8 @@ namespace fe2dem::fem
   {
     const double scale =
         parameters.crack_band_length > 0.0 ? parameters.crack_band_length / site.cell_size : 1.0;
-    return std::make_unique<DamagePoint<dim>>(parameters, stiffness, scale);
+    return std::make_unique<DamagePoint<dim>>(parameters, stiffness, scale,
+                                              healing_region.contains(site.location));
   }
 
   template <int dim>
@@ -310,6 +316,10 @@ namespace fe2dem::fem
                         "stress-free phase of stiffness eta d C forms at the strain of healing "
                         "and follows the healed law on the strain since then, the old skeleton "
                         "held at its damage d (no jump; fem/materials/damage.h).");
+      prm.declare_entry("Healing region", "", dealii::Patterns::Anything(),
+                        "Only the points in this box heal, two opposite corners 'x1, y1; x2, y2' "
+                        "(3D: 'x1, y1, z1; x2, y2, z2'), e.g. around a notch; empty: every "
+                        "point may heal.");
       prm.declare_entry("Healed threshold strain", "1e-4", positive, "k0 after healing.");
       prm.declare_entry("Healed peak strain", "1e-3", positive, "kp after healing.");
       prm.declare_entry("Healed softening strain", "1e-3", positive, "ks after healing.");
@@ -340,6 +350,7 @@ namespace fe2dem::fem
       d.healing_fraction = prm.get_double("Healing fraction");
       d.healing_model = prm.get("Healing model") == "healed phase" ? HealingModel::healed_phase
                                                                    : HealingModel::residual_damage;
+      d.healing_region = prm.get("Healing region");
       d.healed.threshold_strain = prm.get_double("Healed threshold strain");
       d.healed.peak_strain = prm.get_double("Healed peak strain");
       d.healed.softening_strain = prm.get_double("Healed softening strain");

@@ -30,7 +30,9 @@
 //    carries (1 - d_h) C : eps, however far it is strained (it cannot fail again; a skeleton
 //    damaging on with the virgin law cannot follow the DEM's healed curve, whose healing raises
 //    the adhesion of the old contacts too: docs/curves.md).
-// Trigger: at a chosen time for every point, or for each point once its damage passes a level.
+// Trigger: at a chosen time for every point, or for each point once its damage passes a level;
+// optionally only the points in a region (fem/healing_region.h).
+#include "../healing_region.h"
 #include "../material_point.h"
 
 namespace fe2dem::fem
@@ -69,6 +71,8 @@ namespace fe2dem::fem
     double healing_level = 0.5;
     double healing_fraction = 1.0; ///< eta: 1 heals completely, 0 not at all
     HealingModel healing_model = HealingModel::residual_damage;
+    /// Only points in this box heal: two corners "x1, y1[, z1]; x2, y2[, z2]"; "": everywhere.
+    std::string healing_region;
     SofteningParameters healed;
   };
 
@@ -90,5 +94,6 @@ namespace fe2dem::fem
   private:
     DamageParameters parameters;
     SymmetricTensor<4, dim> stiffness;
+    HealingRegion<dim> healing_region;
   };
 } // namespace fe2dem::fem

@@ -278,6 +278,31 @@ TEST(RveMaterial, HealingByDamageLevelHealsOnlyThePointsThatReachedIt)
   EXPECT_GT(n_unhealed, 0);
 }
 
+TEST(RveMaterial, AHealingRegionHealsOnlyThePointsInsideIt)
+{
+  // The bar is [0, 2] x [0, 1] in two cells: the region holds the quadrature points of the
+  // first (x < 1).
+  fem::Solid<2> solid(job(pulled_bar(), rve_material("  subsection Healing\n   set Trigger = time\n"
+                                                     "   set Time = 0.5\n   set Adhesion = 5e6\n"
+                                                     "   set Region = -1, -1; 1, 2\n  end\n")),
+                      MPI_COMM_SELF, quiet());
+  ASSERT_TRUE(solid.run().completed);
+  std::vector<bool> inside;
+  solid.for_each_quadrature_point([&](const dealii::Point<2> &x, const auto &, const auto &)
+                                  { inside.push_back(x[0] < 1); });
+  const auto variables = solid.point_internal_variables();
+  ASSERT_EQ(variables.size(), inside.size());
+  for (std::size_t i = 0; i < inside.size(); ++i)
+  {
+    EXPECT_EQ(variables[i][9], inside[i] ? 1.0 : 0.0) << "healed, point " << i;
+    if (inside[i])
+      EXPECT_EQ(variables[i][7], 5e6) << "kc, point " << i;
+    else
+      EXPECT_LT(variables[i][7], 5e6) << "kc, point " << i << ": the samples' own";
+  }
+  EXPECT_EQ(std::count(inside.begin(), inside.end(), true), 4);
+}
+
 namespace
 {
   /// Anisotropic linear elasticity with a given stiffness (the RVE's measured tangent).

@@ -212,7 +212,7 @@ TEST(DamageMaterial, AHealedPhaseFormsStressFreeAtTheStrainOfHealing)
   point->commit({1.0, 1.0});
   const double d = point->internal_variables()[0];
   ASSERT_GT(d, 0.2);
-  EXPECT_TRUE(point->commit({2.0, 1.0})); // heals, strained
+  EXPECT_TRUE(point->commit({2.0, 1.0}));                      // heals, strained
   EXPECT_NEAR(point->internal_variables()[0], 0.3 * d, 1e-14); // the stiffness lost now
   // no stress jump (the residual-damage model would jump to (1 - 0.3 d) C : eps)
   const auto after = evaluate(*point, SymmetricTensor<2, 2>());
@@ -260,6 +260,43 @@ TEST(DamageMaterial, HealingByDamageLevelOnlyWherePassed)
   EXPECT_DOUBLE_EQ(weak->internal_variables()[0], 0.0); // healing fraction 1
   EXPECT_DOUBLE_EQ(strong->internal_variables()[3], 0.0);
   EXPECT_GT(strong->internal_variables()[0], 0.0);
+}
+
+TEST(DamageMaterial, AHealingRegionHealsOnlyThePointsInsideIt)
+{
+  auto p = damage_parameters(TangentKind::secant);
+  p.healing_trigger = HealingTrigger::time;
+  p.healing_time = 1.0;
+  p.healing_region = "0.4, 0; 0.6, 0.4"; // corners in any order
+  DamageMaterial<2> material(p);
+  auto inside = material.create_point({dealii::Point<2>(0.5, 0.2), 0.1});
+  auto edge = material.create_point({dealii::Point<2>(0.6, 0.4), 0.1});
+  auto outside = material.create_point({dealii::Point<2>(0.7, 0.2), 0.1});
+  SymmetricTensor<2, 2> strain;
+  strain[0][0] = 4e-4;
+  for (auto *point : {inside.get(), edge.get(), outside.get()})
+  {
+    evaluate(*point, strain);
+    point->commit(at_time_one);
+  }
+  EXPECT_DOUBLE_EQ(inside->internal_variables()[3], 1.0);
+  EXPECT_DOUBLE_EQ(edge->internal_variables()[3], 1.0) << "the box includes its faces";
+  EXPECT_DOUBLE_EQ(outside->internal_variables()[3], 0.0);
+  EXPECT_GT(outside->internal_variables()[0], 0.0) << "still damaged";
+
+  p.healing_region = "0.4, 0";
+  try
+  {
+    DamageMaterial<2> one_corner(p);
+    ADD_FAILURE() << "one corner was accepted";
+  }
+  catch (const std::runtime_error &e)
+  {
+    EXPECT_NE(std::string(e.what()).find("Material/Damage/Healing region: '0.4, 0' should read "
+                                         "'x1, y1; x2, y2'"),
+              std::string::npos)
+        << e.what();
+  }
 }
 
 TEST(DamageMaterial, SaveAndLoadRestoreTheCommittedState)
