@@ -19,6 +19,8 @@ strains. The law is symmetric in tension and compression: given a compression cu
 says by how much its peak differs from the law's prediction.
 
 HEALED.csv: the same loading healed at the control strain EH (a healing path of fe2dem curves).
+--skeleton damaging (phase model): the old skeleton damages on with the virgin law after healing
+(1 - d) E e becomes E e (1 - w(e)) below), so that a healed point can fail again.
 eta (Healing fraction) and the healed k0, kp, ks are fitted to the curve past EH, with E and the
 virgin parameters from TENSION.csv and d = d(EH), for the law's Healing model:
   residual (residual damage): the damage drops to d_r = (1 - eta) d and restarts its softening,
@@ -77,9 +79,10 @@ def fit(strain, stress):
     return parameters(result.x)
 
 
-def fit_healed(strain, stress, E, d, eh, phase):
+def fit_healed(strain, stress, E, d, eh, phase, skeleton=None):
     """eta, k0, kp, ks healed through the curve past the healing strain eh (s - s0), where the
-    virgin damage is d; phase: the healed-phase model, else the residual-damage one."""
+    virgin damage is d; phase: the healed-phase model, else the residual-damage one; skeleton:
+    the virgin (k0, kp, ks) of a skeleton that damages on (phase model), None: held."""
     def parameters(x):
         eta = 1 / (1 + np.exp(-x[0]))  # in (0, 1)
         k0, a, ks = np.exp(x[1:])
@@ -87,7 +90,8 @@ def fit_healed(strain, stress, E, d, eh, phase):
 
     def model(e, eta, k0, kp, ks):
         if phase:
-            return (1 - d) * E * e + eta * d * law(e - eh, E, k0, kp, ks)
+            held = law(e, E, *skeleton) if skeleton else (1 - d) * E * e
+            return held + eta * d * law(e - eh, E, k0, kp, ks)
         return (1 - (1 - eta) * d) * law(e, E, k0, kp, ks)
 
     peak = np.argmax(stress)
@@ -132,6 +136,9 @@ def main():
     parser.add_argument("--healing-strain", type=float)
     parser.add_argument("--healing-model", choices=("residual", "phase"), default="residual",
                         help="the law's Healing model to fit (residual damage or healed phase)")
+    parser.add_argument("--skeleton", choices=("held", "damaging"), default="held",
+                        help="healed phase: the old skeleton held at its damage, or damaging on "
+                             "with the virgin law (Healed skeleton)")
     parser.add_argument("--prm", default="damage_fit.prm")
     parser.add_argument("--plot", default="damage_fit.png")
     args = parser.parse_args()
@@ -178,14 +185,17 @@ def main():
             raise SystemExit(f"{args.healed}: fewer than 5 rows past the healing strain {eh}")
         d = 1 - one_minus_w(np.array([eh]), k0, kp, ks)[0]
         phase = args.healing_model == "phase"
-        (eta, hk0, hkp, hks), model = fit_healed(he[past], hs[past], E, d, eh, phase)
+        damaging = phase and args.skeleton == "damaging"
+        (eta, hk0, hkp, hks), model = fit_healed(he[past], hs[past], E, d, eh, phase,
+                                                 (k0, kp, ks) if damaging else None)
         law_slope = (1 - (1 - eta) * d) * E
         hfit = model(he[past], eta, hk0, hkp, hks)
         hpeak = np.max(hs[past])
         hrms = np.sqrt(np.mean((hfit - hs[past]) ** 2)) / hpeak
         first = np.argmax(past)  # the first row past the healing, and the next: the healed slope
         slope = (hs[first + 1] - hs[first]) / (he[first + 1] - he[first])
-        lines += [f"healed at e = {eh:.4g} (virgin damage {d:.3g}), {args.healing_model} model: "
+        lines += [f"healed at e = {eh:.4g} (virgin damage {d:.3g}), {args.healing_model} model"
+                  f"{', damaging skeleton' if damaging else ''}: "
                   f"healing fraction eta = "
                   f"{eta:.4g}, healed k0 = {hk0:.6g}, kp = {hkp:.6g}, ks = {hks:.6g}",
                   f"healed rms misfit {100 * hrms:.2f} % of the healed peak {hpeak:.4g} Pa "
@@ -220,6 +230,8 @@ def main():
             out.write("  # healed branch (choose the Healing trigger: time or damage level)\n")
             out.write("  set Healing model = "
                       f"{'healed phase' if phase else 'residual damage'}\n")
+            if phase:
+                out.write(f"  set Healed skeleton = {args.skeleton}\n")
             out.write(f"  set Healing fraction = {healed[0]:.9g}\n")
             out.write(f"  set Healed threshold strain = {healed[1]:.9g}\n")
             out.write(f"  set Healed peak strain = {healed[2]:.9g}\n")

@@ -7,6 +7,7 @@
 #include <istream>
 #include <ostream>
 #include <stdexcept>
+#include <tuple>
 
 namespace fe2dem::fem
 {
@@ -143,7 +144,8 @@ namespace fe2dem::fem
       }
 
     private:
-      /// HealingModel::healed_phase, once healed: the held skeleton plus the healed phase.
+      /// HealingModel::healed_phase, once healed: the skeleton (held, or damaging on) plus the
+      /// healed phase.
       void evaluate_phase(const SymmetricTensor<2, dim> &strain, MaterialResponse<dim> &response)
       {
         const double E = parameters.youngs_modulus, d_h = committed.residual_damage;
@@ -157,18 +159,34 @@ namespace fe2dem::fem
         trial.phase_kappa = loading ? eps_eq : committed.phase_kappa;
         const auto [w, dw] = DamageMaterial<dim>::softening(
             parameters.healed, parameters.max_damage, trial.phase_kappa, softening_scale);
-        trial.damage = d_h - share * (1.0 - w); // the stiffness lost, of the virgin one
-        response.stress = (1.0 - d_h) * (stiffness * strain) + share * (1.0 - w) * phase_stress;
+
+        // the skeleton: d_h held, or the virgin law on its own history
+        const SymmetricTensor<2, dim> elastic_stress = stiffness * strain;
+        double d_s = d_h, dws = 0.0, skeleton_eq = 0.0;
+        if (parameters.damaging_skeleton)
+        {
+          skeleton_eq = std::sqrt(std::max(0.0, strain * elastic_stress / E));
+          trial.kappa = std::max(committed.kappa, skeleton_eq);
+          std::tie(d_s, dws) = DamageMaterial<dim>::softening(
+              parameters.virgin, parameters.max_damage, trial.kappa, softening_scale);
+          if (!(skeleton_eq > committed.kappa))
+            dws = 0.0; // unloading or reloading below the history: secant
+        }
+        trial.damage = d_s - share * (1.0 - w); // the stiffness lost, of the virgin one
+        response.stress = (1.0 - d_s) * elastic_stress + share * (1.0 - w) * phase_stress;
         switch (parameters.tangent)
         {
         case TangentKind::consistent:
-          response.tangent = (1.0 - d_h + share * (1.0 - w)) * stiffness;
+          response.tangent = (1.0 - d_s + share * (1.0 - w)) * stiffness;
           if (loading && dw > 0.0)
             response.tangent -=
                 share * dw / (E * eps_eq) * dealii::outer_product(phase_stress, phase_stress);
+          if (dws > 0.0)
+            response.tangent -=
+                dws / (E * skeleton_eq) * dealii::outer_product(elastic_stress, elastic_stress);
           break;
         case TangentKind::secant:
-          response.tangent = (1.0 - d_h + share * (1.0 - w)) * stiffness;
+          response.tangent = (1.0 - d_s + share * (1.0 - w)) * stiffness;
           break;
         case TangentKind::elastic:
           response.tangent = stiffness;
@@ -316,6 +334,11 @@ namespace fe2dem::fem
                         "stress-free phase of stiffness eta d C forms at the strain of healing "
                         "and follows the healed law on the strain since then, the old skeleton "
                         "held at its damage d (no jump; fem/materials/damage.h).");
+      prm.declare_entry("Healed skeleton", "held", Selection("held|damaging"),
+                        "Healing model = healed phase: the old skeleton is held at its damage at "
+                        "healing (a healed point cannot fail again), or damages on with the "
+                        "virgin law and its history (it can: for healing early, at a damage "
+                        "level, and reloading to failure).");
       prm.declare_entry("Healing region", "", dealii::Patterns::Anything(),
                         "Only the points in this box heal, two opposite corners 'x1, y1; x2, y2' "
                         "(3D: 'x1, y1, z1; x2, y2, z2'), e.g. around a notch; empty: every "
@@ -351,6 +374,7 @@ namespace fe2dem::fem
       d.healing_model = prm.get("Healing model") == "healed phase" ? HealingModel::healed_phase
                                                                    : HealingModel::residual_damage;
       d.healing_region = prm.get("Healing region");
+      d.damaging_skeleton = prm.get("Healed skeleton") == "damaging";
       d.healed.threshold_strain = prm.get_double("Healed threshold strain");
       d.healed.peak_strain = prm.get_double("Healed peak strain");
       d.healed.softening_strain = prm.get_double("Healed softening strain");

@@ -26,10 +26,11 @@
 //      stress = (1 - d_h) C : eps + eta d_h (1 - w_healed(kappa_h)) C : (eps - eps_h),
 //    kappa_h the history of the equivalent strain of eps - eps_h. No stress jump at healing; the
 //    stiffness right after it is 1 - (1 - eta) d_h, as in the other model (the DEM samples heal
-//    this way: docs/curves.md). The skeleton is held: once the phase has softened the point
-//    carries (1 - d_h) C : eps, however far it is strained (it cannot fail again; a skeleton
-//    damaging on with the virgin law cannot follow the DEM's healed curve, whose healing raises
-//    the adhesion of the old contacts too: docs/curves.md).
+//    this way: docs/curves.md). The skeleton is held by default: once the phase has softened
+//    the point carries (1 - d_h) C : eps, however far it is strained (it cannot fail again);
+//    with a damaging skeleton it damages on with the virgin law and history,
+//      stress = (1 - w(kappa)) C : eps + eta d_h (1 - w_healed(kappa_h)) C : (eps - eps_h),
+//    so that a point healed early (autonomous healing at a damage level) fails again.
 // Trigger: at a chosen time for every point, or for each point once its damage passes a level;
 // optionally only the points in a region (fem/healing_region.h).
 #include "../healing_region.h"
@@ -71,6 +72,9 @@ namespace fe2dem::fem
     double healing_level = 0.5;
     double healing_fraction = 1.0; ///< eta: 1 heals completely, 0 not at all
     HealingModel healing_model = HealingModel::residual_damage;
+    /// healed phase: the old skeleton held at its damage at healing (false), or damaging on
+    /// with the virgin law and its history (true: a healed point can fail again).
+    bool damaging_skeleton = false;
     /// Only points in this box heal: two corners "x1, y1[, z1]; x2, y2[, z2]"; "": everywhere.
     std::string healing_region;
     SofteningParameters healed;

@@ -293,3 +293,9 @@ set_tests_properties(cli.macro.error.malformed_command_line PROPERTIES
 set_tests_properties(cli.fe2.error.not_a_sample_file cli.fe2.error.zero_steps_per_increment
   cli.fe2.error.unknown_tangent cli.fe2.error.unstable_healing_adhesion PROPERTIES
   WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR} RESOURCE_LOCK fe2_samples)
+
+# The component study's continuum level (examples/component/study.sh --quick --levels
+# continuum) against its stored numbers (docs/component.md).
+add_test(NAME cli.component.quick_continuum_regression
+         COMMAND ${HERE}/component_quick_regression.sh ${FE2DEM}
+                 ${CMAKE_CURRENT_BINARY_DIR}/component_quick)

@@ -194,14 +194,24 @@ TEST(DamageMaterial, HealingAtATimeRestoresStiffnessAndUsesHealedLaw)
   EXPECT_NEAR(point->internal_variables()[0], 0.25 * d, 1e-14);
 }
 
+namespace
+{
+  /// Healing at t = 2 into a healed phase (eta = 0.7, healed k0, kp, ks = 2e-4, 1e-3, 2e-3).
+  DamageParameters healed_phase_parameters()
+  {
+    auto p = damage_parameters(TangentKind::consistent);
+    p.healing_trigger = HealingTrigger::time;
+    p.healing_time = 2.0;
+    p.healing_fraction = 0.7;
+    p.healing_model = HealingModel::healed_phase;
+    p.healed = {2e-4, 1e-3, 2e-3};
+    return p;
+  }
+} // namespace
+
 TEST(DamageMaterial, AHealedPhaseFormsStressFreeAtTheStrainOfHealing)
 {
-  auto p = damage_parameters(TangentKind::consistent);
-  p.healing_trigger = HealingTrigger::time;
-  p.healing_time = 2.0;
-  p.healing_fraction = 0.7;
-  p.healing_model = HealingModel::healed_phase;
-  p.healed = {2e-4, 1e-3, 2e-3};
+  auto p = healed_phase_parameters();
   DamageMaterial<2> material(p);
   auto point = material.create_point({});
   const auto C = isotropic_stiffness<2>(p.youngs_modulus, p.poisson_ratio);
@@ -240,6 +250,47 @@ TEST(DamageMaterial, AHealedPhaseFormsStressFreeAtTheStrainOfHealing)
   EXPECT_NEAR((r.stress - expected).norm(), 0.0, 1e-9 * expected.norm());
   // and its consistent tangent against central differences
   expect_tangent_matches_central_differences(*point, far, r);
+}
+
+TEST(DamageMaterial, ADamagingSkeletonLetsAHealedPointFailAgain)
+{
+  auto p = healed_phase_parameters();
+  auto held_parameters = p;
+  p.damaging_skeleton = true;
+  DamageMaterial<2> material(p), held_material(held_parameters);
+  const auto C = isotropic_stiffness<2>(p.youngs_modulus, p.poisson_ratio);
+  SymmetricTensor<2, 2> strain, far;
+  strain[0][0] = 3e-4;
+  far[0][0] = 4e-3;
+  far[0][1] = 5e-4;
+  auto point = material.create_point({}), held = held_material.create_point({});
+  for (auto *q : {point.get(), held.get()})
+  {
+    evaluate(*q, strain);
+    q->commit({1.0, 1.0});
+    q->commit({2.0, 1.0}); // heals at a small damage
+  }
+  const double d_h = held->internal_variables()[2];
+  ASSERT_GT(d_h, 0.0);
+  // far past healing: the skeleton on the virgin law and its history, the phase on its own
+  const auto r = evaluate(*point, far);
+  const SymmetricTensor<2, 2> total = strain + far;
+  const double E = p.youngs_modulus;
+  const double skeleton_eq = std::sqrt(total * (C * total) / E);
+  const double phase_eq = std::sqrt(far * (C * far) / E);
+  const double w_s = DamageMaterial<2>::softening(p.virgin, p.max_damage, skeleton_eq).first;
+  const double w_p = DamageMaterial<2>::softening(p.healed, p.max_damage, phase_eq).first;
+  const auto expected = (1 - w_s) * (C * total) + 0.7 * d_h * (1 - w_p) * (C * far);
+  EXPECT_NEAR((r.stress - expected).norm(), 0.0, 1e-9 * expected.norm());
+  expect_tangent_matches_central_differences(*point, far, r);
+  // the held skeleton carries (1 - d_h) C : eps however far: many times the damaging one
+  const auto h = evaluate(*held, far);
+  EXPECT_GT(h.stress.norm(), 5 * r.stress.norm());
+  // right after healing, unloading a little, both answer alike: the skeleton is at d_h
+  SymmetricTensor<2, 2> back;
+  back[0][0] = -1e-6;
+  const auto a = evaluate(*point, back), b = evaluate(*held, back);
+  EXPECT_NEAR((a.stress - b.stress).norm(), 0.0, 1e-12 * a.stress.norm());
 }
 
 TEST(DamageMaterial, HealingByDamageLevelOnlyWherePassed)

@@ -1,0 +1,139 @@
+#!/usr/bin/env bash
+# The component study of self-healing (docs/component.md): the notched bar of notched_bar.prm,
+# loaded past its peak under path following, healed under load, reloaded, with four healing
+# strategies (none; every point at t = 0.32; each point once its damage passes 0.02; every point
+# in a band around the notch at t = 0.32) at three levels of description:
+#   continuum  FE with the damage law calibrated (scripts/calibrate_damage.py) to homogenised
+#              curves of the very RVE samples (fe2dem curves calibration.prm)
+#   adaptive   FE^2 with frozen points (Material/RVE/Adaptivity)
+#   full       FE^2, a DEM RVE at every quadrature point
+# then tabulates peak, healed peak, recovered strength, wall time and DEM particle-steps
+# (scripts/component_study.py) and plots every curve in one PNG.
+# Usage: examples/component/study.sh [--quick] [--ranks N] [--levels "continuum adaptive full"]
+#          [--calibration-set KEY=VALUE ...]
+#   --quick: a 0.7-long bar, RVEs of 64 spheres, 300 DEM steps per increment (minutes);
+#   the full study: the 1-long bar, RVEs of 200 spheres, 1000 steps per increment.
+#   --calibration-set: a --set for the calibration's fe2dem curves (a perturbation).
+# Writes output/component[_quick]/ (FE2DEM=path/to/fe2dem if not build/fe2dem;
+# COMPONENT_OUTPUT=DIR instead; COMPONENT_SAMPLES=DIR caches the samples elsewhere than
+# output/fe2/samples). Run from anywhere.
+set -euo pipefail
+cd "$(dirname "$0")/../.."
+quick=false ranks=1 levels="continuum adaptive full" calibration_sets=()
+while [ $# -gt 0 ]; do
+  case "$1" in
+    --quick) quick=true ;;
+    --ranks) ranks=$2; shift ;;
+    --levels) levels=$2; shift ;;
+    --calibration-set) calibration_sets+=(--set "$2"); shift ;;
+    *) echo "usage: $0 [--quick] [--ranks N] [--levels \"continuum adaptive full\"]" >&2; exit 2 ;;
+  esac
+  shift
+done
+fe2dem=$(realpath "${FE2DEM:-build/fe2dem}")
+run=("$fe2dem")
+if [ "$ranks" -gt 1 ]; then
+  run=(mpirun -np "$ranks")
+  if [ "$(id -u)" = 0 ]; then run+=(--allow-run-as-root --oversubscribe); fi
+  run+=("$fe2dem")
+fi
+suffix="" ; $quick && suffix="_quick"
+out=${COMPONENT_OUTPUT:-output/component$suffix}
+mkdir -p "$out"
+out=$(realpath "$out")
+here=$(pwd)/examples/component
+cache=${COMPONENT_SAMPLES:-output/fe2/samples}
+heal_time=0.32 heal_level=0.02
+
+bar=() rve=(--set "Material/RVE/Sample/Cache folder=$cache")
+length=1 particles=200 steps=1000
+if $quick; then
+  length=0.7 particles=64 steps=300
+  bar=(--set "Mesh/Length=$length")
+  rve+=(--set "Material/RVE/Sample/Particle counts=$particles"
+        --set "Material/RVE/Steps per increment=$steps")
+fi
+middle=$(/usr/bin/python3 -c "print($length / 2)")
+lips="$(/usr/bin/python3 -c "print(f'{$middle - 0.05:g}, 0.4; {$middle + 0.05:g}, 0.4')")"
+region="$(/usr/bin/python3 -c "print(f'{$middle - 0.1:g}, 0; {$middle + 0.1:g}, 0.4')")"
+bar+=(--set "Path following/Opening points=$lips")
+
+# Level 1's law: calibrated to the samples' tension curve and the same curve healed at 0.9 %.
+if [[ " $levels " == *" continuum "* ]]; then
+  "$fe2dem" curves "$here/calibration.prm" --output "$out/calibration" \
+    --set "Sample/Particle counts=$particles" --set "Sample/Cache folder=$cache" \
+    --set "Path tension/Steps per increment=$steps" \
+    --set "Path tension_healed/Steps per increment=$steps" "${calibration_sets[@]}" \
+    > "$out/calibration.log"
+  /usr/bin/python3 scripts/calibrate_damage.py "$out/calibration/curves_tension.csv" \
+    --healed "$out/calibration/curves_tension_healed.csv" --healing-strain 0.009 \
+    --healing-model phase --prm "$out/damage_fit.prm" --plot "$out/damage_fit.png"
+  cat > "$out/continuum.prm" <<PRM
+# Level 1 of the component study: the bar with the damage law fitted to the RVEs' curves. The
+# law is fitted above the confinement, so the faces carry no pressure: compare forces above
+# the initial (step 0) force.
+include $here/notched_bar.prm
+subsection Material
+  set Model = damage
+  include $out/damage_fit.prm
+  subsection Damage
+    # the consistent tangent cycles between loading and unloading states of the localising
+    # points (docs/fem.md); the secant one converges, linearly, as the FE^2 levels do
+    set Tangent = secant
+  end
+end
+subsection Newton
+  set Maximum iterations = 100
+end
+PRM
+fi
+
+# One run: LEVEL STRATEGY; its wall time goes to DIR/wall_seconds.
+one() {
+  local level=$1 strategy=$2 dir="$out/$1/$2" job args=()
+  case "$level" in
+    continuum) job="$out/continuum.prm"
+      case "$strategy" in
+        none) args=(--set "Material/Damage/Healing trigger=none") ;;
+        all) args=(--set "Material/Damage/Healing trigger=time"
+                   --set "Material/Damage/Healing time=$heal_time") ;;
+        damaged) args=(--set "Material/Damage/Healing trigger=damage level"
+                       --set "Material/Damage/Healing level=$heal_level") ;;
+        region) args=(--set "Material/Damage/Healing trigger=time"
+                      --set "Material/Damage/Healing time=$heal_time"
+                      --set "Material/Damage/Healing region=$region") ;;
+      esac ;;
+    adaptive|full) job="$here/fe2.prm"
+      args=("${rve[@]}" --set "Material/RVE/Adaptivity/Enabled=$([ "$level" = adaptive ] && echo true || echo false)")
+      case "$strategy" in
+        none) args+=(--set "Material/RVE/Healing/Trigger=none") ;;
+        all) args+=(--set "Material/RVE/Healing/Trigger=time"
+                    --set "Material/RVE/Healing/Time=$heal_time") ;;
+        damaged) args+=(--set "Material/RVE/Healing/Trigger=damage"
+                        --set "Material/RVE/Healing/Level=$heal_level") ;;
+        region) args+=(--set "Material/RVE/Healing/Trigger=time"
+                       --set "Material/RVE/Healing/Time=$heal_time"
+                       --set "Material/RVE/Healing/Region=$region") ;;
+      esac ;;
+  esac
+  mkdir -p "$dir"
+  local start status=0
+  start=$(date +%s.%N)
+  "${run[@]}" macro "$job" --output "$dir" "${bar[@]}" "${args[@]}" > "$dir/run.log" 2>&1 ||
+    status=$?
+  /usr/bin/python3 -c "print($(date +%s.%N) - $start)" > "$dir/wall_seconds"
+  # exit status 3: the run stopped early (kept its results; the table says how far it got)
+  if [ "$status" != 0 ] && [ "$status" != 3 ]; then
+    tail -5 "$dir/run.log" >&2
+    exit "$status"
+  fi
+  echo "$level/$strategy: $(tail -1 "$dir/run.log" | cut -c1-100)"
+}
+
+for level in $levels; do
+  for strategy in none all damaged region; do
+    one "$level" "$strategy"
+  done
+done
+/usr/bin/python3 scripts/component_study.py "$out" --levels $levels --heal-time "$heal_time" \
+  --output "$out/component.png" --table "$out/table.md" --json "$out/numbers.json"

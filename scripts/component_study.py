@@ -1,0 +1,95 @@
+#!/usr/bin/python3
+"""The table and the figure of the component study (examples/component/study.sh).
+
+usage: /usr/bin/python3 scripts/component_study.py OUT [--levels continuum adaptive full]
+           [--heal-time T] [--output FILE.png] [--table FILE.md] [--json FILE.json]
+OUT/<level>/<strategy>/ holds each run's curve.csv, run.log and wall_seconds. Forces are those
+above the run's initial (step 0) force: the FE^2 bar starts at the samples' confinement, the
+continuum one (fitted above it) stress-free. The peak is the largest force of the run without
+healing; the healed peak the largest force after the healing time T of each run; recovered =
+healed peak / peak of the same level.
+"""
+import argparse
+import json
+import os
+import re
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt
+import numpy as np
+
+STRATEGIES = ("none", "all", "damaged", "region")
+LABELS = {"none": "no healing", "all": "every point at t_h", "damaged": "each point at damage 0.02",
+          "region": "the notch band at t_h"}
+LEVEL_LABELS = {"continuum": "FE, calibrated continuum law", "adaptive": "adaptive FE²",
+                "full": "full FE²"}
+
+
+def run(out, level, strategy):
+    folder = os.path.join(out, level, strategy)
+    data = np.genfromtxt(os.path.join(folder, "curve.csv"), delimiter=",", names=True)
+    with open(os.path.join(folder, "wall_seconds")) as f:
+        wall = float(f.read())
+    with open(os.path.join(folder, "run.log")) as f:
+        log = f.read()
+    steps = re.search(r"([0-9.e+]+) particle-steps in", log)
+    return {"time": data["time"], "u": data["u1_x"], "force": data["F1_x"] - data["F1_x"][0],
+            "wall": wall, "particle_steps": float(steps.group(1)) if steps else 0.0,
+            "stopped": "stopped at" in log}
+
+
+def main():
+    parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawTextHelpFormatter)
+    parser.add_argument("out")
+    parser.add_argument("--levels", nargs="+", default=["continuum", "adaptive", "full"])
+    parser.add_argument("--heal-time", type=float, default=0.32)
+    parser.add_argument("--output", default="component.png")
+    parser.add_argument("--table", default="table.md")
+    parser.add_argument("--json")
+    args = parser.parse_args()
+
+    rows, numbers = [], {}
+    fig, axes = plt.subplots(2, 2, figsize=(10, 7.2), sharex=True, sharey=True)
+    for level in args.levels:
+        runs = {s: run(args.out, level, s) for s in STRATEGIES}
+        peak = float(np.max(runs["none"]["force"]))
+        for s, r in runs.items():
+            after = r["time"] > args.heal_time * (1 + 1e-9)
+            healed = float(np.max(r["force"][after])) if np.any(after) else float("nan")
+            numbers[f"{level}/{s}"] = {"peak": peak, "healed_peak": healed,
+                                       "recovered": healed / peak, "time": float(r["time"][-1]),
+                                       "wall_seconds": r["wall"],
+                                       "particle_steps": r["particle_steps"]}
+            rows.append(f"| {LEVEL_LABELS[level]} | {LABELS[s]} | {peak:.3g} | {healed:.3g} | "
+                        f"{healed / peak:.2f} | {r['time'][-1]:.2f}{' (stopped)' if r['stopped'] else ''} | "
+                        f"{r['wall']:.0f} | {r['particle_steps']:.2g} |")
+            ax = axes.flat[STRATEGIES.index(s)]
+            ax.plot(r["u"], r["force"], marker=".", markersize=3, label=LEVEL_LABELS[level])
+    for ax, s in zip(axes.flat, STRATEGIES):
+        ax.set_title(LABELS[s], fontsize=10)
+        ax.grid(alpha=0.3)
+    for ax in axes[1]:
+        ax.set_xlabel("grip displacement u [m]")
+    for ax in axes[:, 0]:
+        ax.set_ylabel("force above the initial [N/m]")
+    axes.flat[0].legend(fontsize=8)
+    fig.suptitle(f"notched bar, healing under load at t_h = {args.heal_time} (opening control)")
+    fig.tight_layout()
+    fig.savefig(args.output, dpi=150)
+
+    header = ("| level | healing | peak [N/m] | healed peak [N/m] | recovered | reached t | "
+              "wall [s] | DEM particle-steps |\n|---|---|---|---|---|---|---|---|")
+    table = header + "\n" + "\n".join(rows) + "\n"
+    with open(args.table, "w") as f:
+        f.write(table)
+    if args.json:
+        with open(args.json, "w") as f:
+            json.dump(numbers, f, indent=1, sort_keys=True)
+    print(table)
+    print(f"wrote {args.output} and {args.table}")
+
+
+if __name__ == "__main__":
+    main()
