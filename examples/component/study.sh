@@ -12,7 +12,7 @@
 # Usage: examples/component/study.sh [--quick] [--ranks N] [--levels "continuum adaptive full"]
 #          [--calibration-set KEY=VALUE ...]
 #   --quick: a 0.7-long bar, RVEs of 64 spheres, 300 DEM steps per increment (minutes);
-#   the full study: the 1-long bar, RVEs of 200 spheres, 1000 steps per increment.
+#   the full study: the 1.1-long bar, RVEs of 200 spheres, 1000 steps per increment.
 #   --calibration-set: a --set for the calibration's fe2dem curves (a perturbation).
 # Writes output/component[_quick]/ (FE2DEM=path/to/fe2dem if not build/fe2dem;
 # COMPONENT_OUTPUT=DIR instead; COMPONENT_SAMPLES=DIR caches the samples elsewhere than
@@ -46,7 +46,7 @@ cache=${COMPONENT_SAMPLES:-output/fe2/samples}
 heal_time=0.32 heal_level=0.02
 
 bar=() rve=(--set "Material/RVE/Sample/Cache folder=$cache")
-length=1 particles=200 steps=1000
+length=1.1 particles=200 steps=1000
 if $quick; then
   length=0.7 particles=64 steps=300
   bar=(--set "Mesh/Length=$length")
