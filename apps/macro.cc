@@ -2,6 +2,7 @@
 #include "prm_dem.h"
 #include "subcommands.h"
 
+#include "fem/mesh.h"
 #include "fem/parameters.h"
 #include "fem/solid.h"
 
@@ -23,10 +24,27 @@ namespace fe2dem::apps
     const char *usage =
         "usage: fe2dem macro JOB.prm [--set \"Section/Name=value\"]... [--output DIR]\n"
         "       fe2dem macro [JOB.prm] --print-parameters\n"
+        "       fe2dem macro JOB.prm --check [--set ...]\n"
         "Runs the quasi-static solid mechanics job JOB.prm (MPI-parallel under mpirun).\n"
         "--print-parameters lists every parameter with its default and documentation.\n"
+        "--check reads the job, builds its coarse mesh and checks the boundary ids, without\n"
+        "building the material (an RVE material's samples) or solving.\n"
         "Exit status: 0 finished, 1 error, 2 bad command line, 3 stopped early (last converged\n"
         "state saved).\n";
+
+    /// --check: the job's parameters, coarse mesh and boundary ids are valid.
+    template <int dim>
+    int check(const fem::Parameters &parameters, const std::string &job)
+    {
+      dealii::Triangulation<dim> coarse;
+      fem::make_coarse_mesh(parameters.mesh, coarse);
+      fem::check_boundary_ids(coarse, parameters.boundary.conditions, parameters.mesh.type);
+      if (dealii::Utilities::MPI::this_mpi_process(MPI_COMM_WORLD) == 0)
+        std::cout << "fe2dem macro: " << job << ": a valid job (" << dim << "D, "
+                  << coarse.n_active_cells() << " coarse cells, material '"
+                  << parameters.material.model << "')" << std::endl;
+      return 0;
+    }
 
     /// Builds the job (a refused one writes nothing), records the parameters used, runs it.
     template <int dim>
@@ -50,7 +68,7 @@ namespace fe2dem::apps
   {
     std::string job, output;
     std::vector<std::string> assignments;
-    bool print_parameters = false;
+    bool print_parameters = false, check_only = false;
     for (int i = 1; i < argc; ++i)
     {
       const std::string arg = argv[i];
@@ -61,6 +79,8 @@ namespace fe2dem::apps
       }
       if (arg == "--print-parameters")
         print_parameters = true;
+      else if (arg == "--check")
+        check_only = true;
       else if ((arg == "--set" || arg == "--output") && i + 1 < argc)
         (arg == "--set" ? assignments.emplace_back() : output) = argv[++i];
       else if (arg.rfind("--", 0) == 0 || !job.empty())
@@ -93,6 +113,8 @@ namespace fe2dem::apps
 
     fem::Parameters parameters;
     parameters.parse(prm);
+    if (check_only)
+      return parameters.dimension == 2 ? check<2>(parameters, job) : check<3>(parameters, job);
     return parameters.dimension == 2 ? run<2>(parameters, prm) : run<3>(parameters, prm);
   }
 } // namespace fe2dem::apps

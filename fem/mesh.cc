@@ -158,6 +158,27 @@ namespace fe2dem::fem
       GridTools::distort_random(p.distortion, tria, true, 42);
   }
 
+  template <int dim>
+  void check_boundary_ids(const Triangulation<dim> &tria, const BoundaryConditions &conditions,
+                          const std::string &mesh_type)
+  {
+    const std::vector<types::boundary_id> present = tria.get_boundary_ids();
+    for (const auto id : conditions.boundary_ids())
+      if (std::find(present.begin(), present.end(), id) == present.end())
+      {
+        std::string list;
+        for (const auto i : present)
+          list += (list.empty() ? "" : ", ") + std::to_string(i);
+        throw std::runtime_error("Boundary conditions: boundary id " + std::to_string(id) +
+                                 " does not exist on this mesh (Mesh/Type = '" + mesh_type +
+                                 "' has boundary ids " + list + ")");
+      }
+  }
+
   template void make_coarse_mesh<2>(const MeshParameters &, Triangulation<2> &);
   template void make_coarse_mesh<3>(const MeshParameters &, Triangulation<3> &);
+  template void check_boundary_ids<2>(const Triangulation<2> &, const BoundaryConditions &,
+                                      const std::string &);
+  template void check_boundary_ids<3>(const Triangulation<3> &, const BoundaryConditions &,
+                                      const std::string &);
 } // namespace fe2dem::fem

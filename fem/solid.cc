@@ -68,7 +68,6 @@ namespace fe2dem::fem
       throw std::runtime_error("Solid<" + std::to_string(dim) +
                                "> built for Dimension = " + std::to_string(parameters.dimension));
     make_mesh();
-    check_boundary_ids();
     // only a job whose mesh and boundaries are right builds its material (an RVE material
     // prepares samples, minutes of work a refused job should not cost)
     if (!material)
@@ -109,6 +108,7 @@ namespace fe2dem::fem
   {
     Triangulation<dim> coarse;
     make_coarse_mesh(prm.mesh, coarse);
+    check_boundary_ids(coarse, prm.boundary.conditions, prm.mesh.type);
     triangulation.copy_triangulation(coarse);
     // A transfinite-interpolation manifold refers to the triangulation it was initialised with:
     // re-initialise the copies on the distributed one.
@@ -125,29 +125,6 @@ namespace fe2dem::fem
     // A restart loads the refined forest from the checkpoint instead.
     if (prm.output.restart_from.empty())
       triangulation.refine_global(prm.mesh.refinements);
-  }
-
-  template <int dim>
-  void Solid<dim>::check_boundary_ids() const
-  {
-    std::set<types::boundary_id> present;
-    for (const auto &cell : triangulation.active_cell_iterators())
-      if (!cell->is_artificial())
-        for (const auto &face : cell->face_iterators())
-          if (face->at_boundary())
-            present.insert(face->boundary_id());
-    std::vector<types::boundary_id> local(present.begin(), present.end());
-    const auto all = Utilities::MPI::compute_set_union(local, comm);
-    for (const auto id : prm.boundary.conditions.boundary_ids())
-      if (std::find(all.begin(), all.end(), id) == all.end())
-      {
-        std::string list;
-        for (const auto i : all)
-          list += (list.empty() ? "" : ", ") + std::to_string(i);
-        throw std::runtime_error("Boundary conditions: boundary id " + std::to_string(id) +
-                                 " does not exist on this mesh (Mesh/Type = '" + prm.mesh.type +
-                                 "' has boundary ids " + list + ")");
-      }
   }
 
   template <int dim>

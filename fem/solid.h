@@ -110,7 +110,6 @@ namespace fe2dem::fem
     static std::unique_ptr<Material<dim>> create_material(const Parameters &parameters,
                                                           MPI_Comm comm);
     void make_mesh();
-    void check_boundary_ids() const;
     void setup_system();
     void setup_quadrature_point_data();
     // The prescribed displacements: each programme read by @p value (at a time, on its line at

@@ -299,3 +299,17 @@ set_tests_properties(cli.fe2.error.not_a_sample_file cli.fe2.error.zero_steps_pe
 add_test(NAME cli.component.quick_continuum_regression
          COMMAND ${HERE}/component_quick_regression.sh ${FE2DEM}
                  ${CMAKE_CURRENT_BINARY_DIR}/component_quick)
+
+# Every macro job of the examples reads, meshes and names existing boundaries (fe2dem macro
+# --check: no samples, no solve), full variants included, which the quick runs do not cover.
+foreach(job macro/notched_bar macro/notched_bar_past_peak macro/lame_cylinder fe2/bar
+            fe2/biaxial fe2/notched_bar fe2/notched_cyclic component/notched_bar component/fe2)
+  string(REPLACE "/" "." name ${job})
+  add_test(NAME cli.examples.valid_job.${name}
+           COMMAND ${FE2DEM} macro ${PROJECT_SOURCE_DIR}/examples/${job}.prm --check)
+  set_tests_properties(cli.examples.valid_job.${name} PROPERTIES
+                       PASS_REGULAR_EXPRESSION "a valid job")
+endforeach()
+fe2dem_refused_scene(cli.macro.error.notch_off_the_cells
+  "the notches must be centred on whole cells"
+  macro ${FE2}/notched_bar.prm --check --set "Mesh/Length=1")
