@@ -1,5 +1,7 @@
 #include "prm_dem.h"
 
+#include "prm_includes.h"
+
 #include <filesystem>
 #include <fstream>
 #include <set>
@@ -358,24 +360,16 @@ namespace fe2dem::apps
   {
     if (!file.empty())
     {
-      std::ifstream in(file);
-      if (!in)
-        throw std::runtime_error("cannot open the parameter file '" + file + "'");
-      // `include` lines name files relative to the including file: parse from its folder.
-      const std::filesystem::path cwd = std::filesystem::current_path();
-      const std::filesystem::path folder = std::filesystem::absolute(file).parent_path();
+      const ExpandedPrm expanded = expand_includes(file);
       try
       {
-        std::filesystem::current_path(folder);
-        prm.parse_input(in, file, "", skip_undefined);
-        std::filesystem::current_path(cwd);
+        prm.parse_input_from_string(expanded.text, "", skip_undefined);
       }
       catch (const dealii::ExceptionBase &e)
       {
-        std::filesystem::current_path(cwd);
         std::ostringstream s;
         e.print_info(s);
-        throw std::invalid_argument("in '" + file + "': " + s.str() +
+        throw std::invalid_argument("in '" + file + "': " + locate(expanded, s.str()) +
                                     " (run with --print-parameters for every valid name)");
       }
     }

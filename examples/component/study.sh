@@ -10,23 +10,25 @@
 # then tabulates peak, healed peak, recovered strength, wall time and DEM particle-steps
 # (scripts/component_study.py) and plots every curve in one PNG.
 # Usage: examples/component/study.sh [--quick] [--ranks N] [--levels "continuum adaptive full"]
-#          [--calibration-set KEY=VALUE ...]
+#          [--calibration-set KEY=VALUE ...] [--resume]
 #   --quick: a 0.7-long bar, RVEs of 64 spheres, 300 DEM steps per increment (minutes);
 #   the full study: the 1.1-long bar, RVEs of 200 spheres, 1000 steps per increment.
 #   --calibration-set: a --set for the calibration's fe2dem curves (a perturbation).
+#   --resume: keep the calibration and the runs an interrupted study finished.
 # Writes output/component[_quick]/ (FE2DEM=path/to/fe2dem if not build/fe2dem;
 # COMPONENT_OUTPUT=DIR instead; COMPONENT_SAMPLES=DIR caches the samples elsewhere than
 # output/fe2/samples). Run from anywhere.
 set -euo pipefail
 cd "$(dirname "$0")/../.."
-quick=false ranks=1 levels="continuum adaptive full" calibration_sets=()
+quick=false ranks=1 levels="continuum adaptive full" calibration_sets=() resume=false
 while [ $# -gt 0 ]; do
   case "$1" in
     --quick) quick=true ;;
     --ranks) ranks=$2; shift ;;
     --levels) levels=$2; shift ;;
     --calibration-set) calibration_sets+=(--set "$2"); shift ;;
-    *) echo "usage: $0 [--quick] [--ranks N] [--levels \"continuum adaptive full\"]" >&2; exit 2 ;;
+    --resume) resume=true ;;
+    *) echo "usage: $0 [--quick] [--ranks N] [--levels \"continuum adaptive full\"] [--calibration-set KEY=VALUE] [--resume]" >&2; exit 2 ;;
   esac
   shift
 done
@@ -59,7 +61,7 @@ region="$(/usr/bin/python3 -c "print(f'{$middle - 0.1:g}, 0; {$middle + 0.1:g}, 
 bar+=(--set "Path following/Opening points=$lips")
 
 # Level 1's law: calibrated to the samples' tension curve and the same curve healed at 0.9 %.
-if [[ " $levels " == *" continuum "* ]]; then
+if [[ " $levels " == *" continuum "* ]] && ! { $resume && [ -f "$out/continuum.prm" ]; }; then
   "$fe2dem" curves "$here/calibration.prm" --output "$out/calibration" \
     --set "Sample/Particle counts=$particles" --set "Sample/Cache folder=$cache" \
     --set "Path tension/Steps per increment=$steps" \
@@ -116,6 +118,10 @@ one() {
                        --set "Material/RVE/Healing/Region=$region") ;;
       esac ;;
   esac
+  if $resume && [ -f "$dir/wall_seconds" ]; then
+    echo "$level/$strategy: kept ($(tail -1 "$dir/run.log" | cut -c1-80))"
+    return
+  fi
   mkdir -p "$dir"
   local start status=0
   start=$(date +%s.%N)

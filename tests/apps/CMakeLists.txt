@@ -313,3 +313,14 @@ endforeach()
 fe2dem_refused_scene(cli.macro.error.notch_off_the_cells
   "the notches must be centred on whole cells"
   macro ${FE2}/notched_bar.prm --check --set "Mesh/Length=1")
+
+# `include` lines resolve relative to the file that contains them (apps/prm_includes.h).
+set(INC ${HERE}/includes)
+fe2dem_refused_scene(cli.prm.error.include_of_a_missing_file
+  "includes/missing.prm, line 2: include 'no_such_file.prm': there is no file .*includes/no_such_file.prm"
+  macro ${INC}/missing.prm --check)
+fe2dem_refused_scene(cli.prm.error.include_of_itself
+  "includes/self.prm, line 2: include 'self.prm' includes itself" macro ${INC}/self.prm --check)
+fe2dem_refused_scene(cli.prm.error.names_the_included_file_and_line
+  "Line <3> of file <.*includes/unknown_entry.prm>: No entry with name <Polynomial degre>"
+  macro ${INC}/nested/job.prm --check)
