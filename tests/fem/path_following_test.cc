@@ -110,6 +110,31 @@ TEST(PathFollowing, FollowsTheNotchedBarPastSnapBackDissipatingTheCrackBandsFrac
   }
 }
 
+TEST(PathFollowing, AThreeDimensionalNotchedBarPassesItsSnapBack)
+{
+  // One layer of cells (thickness 0.05, z = 0 a symmetry plane); the opening between nodes on
+  // the upper notch's lips at z = 0.
+  std::string job = notched_bar_past_snap_back(0);
+  auto set = [&](const std::string &what, const std::string &by)
+  { job.replace(job.find(what), what.size(), by); };
+  set("set Dimension = 2", "set Dimension = 3");
+  set(" set Coarse cell size", " set Thickness = 0.05\n set Coarse cell size");
+  set("0: xy: 0; 1: x: 0 0, 1 1e-3", "0: xyz: 0; 1: x: 0 0, 1 1e-3\n set Symmetry = 4: z");
+  set("0.5, 0.4; 0.55, 0.4", "0.5, 0.4, 0; 0.55, 0.4, 0");
+  auto parameters = fe2dem::fem::testing::job(job);
+  parameters.stepping.end_time = 0.4;
+  Solid<3> solid(parameters, MPI_COMM_WORLD, fe2dem::fem::testing::quiet());
+  ASSERT_TRUE(solid.run().completed);
+  const auto curve = columns(parameters.output.directory + "/curve.csv");
+  const auto &u = curve.at("u1_x"), &f = curve.at("F1_x"), &opening = curve.at("opening");
+  for (std::size_t i = 0; i < u.size(); ++i)
+    EXPECT_NEAR(u[i], 1e-3 * curve.at("load_factor")[i], 1e-15);
+  EXPECT_NEAR(opening.back(), 0.4 * 6e-4, 1e-14);
+  const std::size_t peak = std::max_element(f.begin(), f.end()) - f.begin();
+  EXPECT_LT(*std::min_element(u.begin() + peak, u.end()), 0.9 * u[peak]) << "a snap-back";
+  EXPECT_LT(f.back(), 0.05 * f[peak]);
+}
+
 TEST(PathFollowing, DisplacementControlStopsAtTheSnapBack)
 {
   std::string job = notched_bar_past_snap_back(1);
