@@ -46,6 +46,24 @@ namespace
     return table;
   }
 
+  // The bar of notched_bar_past_snap_back followed to the opening @p final_opening: the grip
+  // displacement is the load factor's share of the programme (1e-3 per unit), the opening grows
+  // every step, the grip moves back by more than 10 % after the peak (a snap-back) and the bar
+  // is broken at the end.
+  void expect_followed_past_snap_back(const std::map<std::string, std::vector<double>> &curve,
+                                      const double final_opening)
+  {
+    const auto &u = curve.at("u1_x"), &f = curve.at("F1_x"), &opening = curve.at("opening");
+    for (std::size_t i = 0; i < u.size(); ++i)
+      EXPECT_NEAR(u[i], 1e-3 * curve.at("load_factor")[i], 1e-15);
+    EXPECT_NEAR(opening.back(), final_opening, 1e-14);
+    for (std::size_t i = 1; i < opening.size(); ++i)
+      EXPECT_GT(opening[i], opening[i - 1]);
+    const std::size_t peak = std::max_element(f.begin(), f.end()) - f.begin();
+    EXPECT_LT(*std::min_element(u.begin() + peak, u.end()), 0.9 * u[peak]) << "a snap-back";
+    EXPECT_LT(f.back(), 0.05 * f[peak]) << "the bar must be broken at the end";
+  }
+
   // The energy the bar has dissipated at the end of its curve: the work of the grip force less
   // the elastic energy still stored, F u / 2 (the damaged bar unloads linearly, secant).
   double dissipated_energy(const std::map<std::string, std::vector<double>> &curve)
@@ -88,18 +106,7 @@ TEST(PathFollowing, FollowsTheNotchedBarPastSnapBackDissipatingTheCrackBandsFrac
     Solid<2> solid(parameters, MPI_COMM_WORLD, fe2dem::fem::testing::quiet());
     ASSERT_TRUE(solid.run().completed);
     const auto curve = columns(parameters.output.directory + "/curve.csv");
-    const auto &u = curve.at("u1_x"), &f = curve.at("F1_x"), &opening = curve.at("opening");
-
-    // The grip displacement is the load factor's share of the programme (1e-3 per unit).
-    for (std::size_t i = 0; i < u.size(); ++i)
-      EXPECT_NEAR(u[i], 1e-3 * curve.at("load_factor")[i], 1e-15);
-    EXPECT_NEAR(opening.back(), 6e-4, 1e-14);
-    // Past the peak the grip moves back while the opening grows: a snap-back.
-    const std::size_t peak = std::max_element(f.begin(), f.end()) - f.begin();
-    EXPECT_LT(*std::min_element(u.begin() + peak, u.end()), u[peak]);
-    for (std::size_t i = 1; i < opening.size(); ++i)
-      EXPECT_GT(opening[i], opening[i - 1]);
-    EXPECT_LT(f.back(), 0.05 * f[peak]) << "the bar must be broken at the end";
+    expect_followed_past_snap_back(curve, 6e-4);
 
     // The band is one row of cells of size h: the crack band's fracture energy (within 2 %:
     // measured 0.7 % below on both meshes, the cells beside the band softening a little and
@@ -125,14 +132,7 @@ TEST(PathFollowing, AThreeDimensionalNotchedBarPassesItsSnapBack)
   parameters.stepping.end_time = 0.4;
   Solid<3> solid(parameters, MPI_COMM_WORLD, fe2dem::fem::testing::quiet());
   ASSERT_TRUE(solid.run().completed);
-  const auto curve = columns(parameters.output.directory + "/curve.csv");
-  const auto &u = curve.at("u1_x"), &f = curve.at("F1_x"), &opening = curve.at("opening");
-  for (std::size_t i = 0; i < u.size(); ++i)
-    EXPECT_NEAR(u[i], 1e-3 * curve.at("load_factor")[i], 1e-15);
-  EXPECT_NEAR(opening.back(), 0.4 * 6e-4, 1e-14);
-  const std::size_t peak = std::max_element(f.begin(), f.end()) - f.begin();
-  EXPECT_LT(*std::min_element(u.begin() + peak, u.end()), 0.9 * u[peak]) << "a snap-back";
-  EXPECT_LT(f.back(), 0.05 * f[peak]);
+  expect_followed_past_snap_back(columns(parameters.output.directory + "/curve.csv"), 0.4 * 6e-4);
 }
 
 TEST(PathFollowing, DisplacementControlStopsAtTheSnapBack)
