@@ -7,7 +7,7 @@ OUT/<level>/<strategy>/ holds each run's curve.csv, run.log and wall_seconds. Fo
 above the run's initial (step 0) force: the FE^2 bar starts at the samples' confinement, the
 continuum one (fitted above it) stress-free. The peak is the largest force of the run without
 healing; the healed peak the largest force after the healing time T of each run; recovered =
-healed peak / peak of the same level.
+healed peak / peak of the same level. A run not (yet) made is listed as such.
 """
 import argparse
 import json
@@ -29,6 +29,8 @@ LEVEL_LABELS = {"continuum": "FE, calibrated continuum law", "adaptive": "adapti
 
 def run(out, level, strategy):
     folder = os.path.join(out, level, strategy)
+    if not os.path.exists(os.path.join(folder, "wall_seconds")):
+        return None
     data = np.genfromtxt(os.path.join(folder, "curve.csv"), delimiter=",", names=True)
     with open(os.path.join(folder, "wall_seconds")) as f:
         wall = float(f.read())
@@ -54,8 +56,11 @@ def main():
     fig, axes = plt.subplots(2, 2, figsize=(10, 7.2), sharex=True, sharey=True)
     for level in args.levels:
         runs = {s: run(args.out, level, s) for s in STRATEGIES}
-        peak = float(np.max(runs["none"]["force"]))
+        peak = float(np.max(runs["none"]["force"])) if runs["none"] else float("nan")
         for s, r in runs.items():
+            if r is None:
+                rows.append(f"| {LEVEL_LABELS[level]} | {LABELS[s]} | not run | | | | | |")
+                continue
             after = r["time"] > args.heal_time * (1 + 1e-9)
             healed = float(np.max(r["force"][after])) if np.any(after) else float("nan")
             numbers[f"{level}/{s}"] = {"peak": peak, "healed_peak": healed,

@@ -10,25 +10,28 @@
 # then tabulates peak, healed peak, recovered strength, wall time and DEM particle-steps
 # (scripts/component_study.py) and plots every curve in one PNG.
 # Usage: examples/component/study.sh [--quick] [--ranks N] [--levels "continuum adaptive full"]
-#          [--calibration-set KEY=VALUE ...] [--resume]
+#          [--strategies "none all damaged region"] [--calibration-set KEY=VALUE ...] [--resume]
 #   --quick: a 0.7-long bar, RVEs of 64 spheres, 300 DEM steps per increment (minutes);
 #   the full study: the 1.1-long bar, RVEs of 200 spheres, 1000 steps per increment.
 #   --calibration-set: a --set for the calibration's fe2dem curves (a perturbation).
+#   --strategies: only these healing strategies.
 #   --resume: keep the calibration and the runs an interrupted study finished.
 # Writes output/component[_quick]/ (FE2DEM=path/to/fe2dem if not build/fe2dem;
 # COMPONENT_OUTPUT=DIR instead; COMPONENT_SAMPLES=DIR caches the samples elsewhere than
 # output/fe2/samples). Run from anywhere.
 set -euo pipefail
 cd "$(dirname "$0")/../.."
-quick=false ranks=1 levels="continuum adaptive full" calibration_sets=() resume=false
+quick=false ranks=1 levels="continuum adaptive full" strategies="none all damaged region"
+calibration_sets=() resume=false
 while [ $# -gt 0 ]; do
   case "$1" in
     --quick) quick=true ;;
     --ranks) ranks=$2; shift ;;
     --levels) levels=$2; shift ;;
+    --strategies) strategies=$2; shift ;;
     --calibration-set) calibration_sets+=(--set "$2"); shift ;;
     --resume) resume=true ;;
-    *) echo "usage: $0 [--quick] [--ranks N] [--levels \"continuum adaptive full\"] [--calibration-set KEY=VALUE] [--resume]" >&2; exit 2 ;;
+    *) echo "usage: $0 [--quick] [--ranks N] [--levels \"continuum adaptive full\"] [--strategies \"none all damaged region\"] [--calibration-set KEY=VALUE] [--resume]" >&2; exit 2 ;;
   esac
   shift
 done
@@ -137,7 +140,7 @@ one() {
 }
 
 for level in $levels; do
-  for strategy in none all damaged region; do
+  for strategy in $strategies; do
     one "$level" "$strategy"
   done
 done
