@@ -180,6 +180,13 @@ namespace fe2dem::fem
           {
           }
         }
+    // A run killed while writing its first checkpoint leaves only DIR.tmp, without a manifest.
+    if (!fs::exists(directory) && !fs::exists(directory + ".old") &&
+        fs::exists(directory + ".tmp") && !fs::exists(directory + ".tmp/" + manifest_name))
+      throw std::runtime_error("Output/Restart from: '" + directory +
+                               ".tmp' is the incomplete first checkpoint of a run killed while "
+                               "writing it, and there is no earlier one; nothing to restart "
+                               "from: run without Output/Restart from");
     if (!fs::exists(directory))
       throw std::runtime_error("Output/Restart from: no checkpoint in '" + directory +
                                "' (expected the directory OUTPUT/checkpoint written by an "

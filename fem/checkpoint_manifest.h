@@ -26,6 +26,6 @@ namespace fe2dem::fem
 
   /// The verified checkpoint to restart from: DIR; or, where a kill during the swap of a new
   /// checkpoint for the old one left no DIR, DIR.tmp if it is complete (the newer), else DIR.old.
-  /// Throws as verify_checkpoint() does.
+  /// Throws as verify_checkpoint() does, or naming a run killed during its first checkpoint.
   std::string resolve_checkpoint(const std::string &directory, const JobIdentity &job);
 } // namespace fe2dem::fem

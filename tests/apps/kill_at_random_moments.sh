@@ -41,12 +41,15 @@ case $mode in
     job=(macro "${job[@]}")
     prepare() { :; }
     command_for() { cmd=("$fe2dem" "${job[@]}" --output "$1"); }
+    # a kill before the first checkpoint was complete is refused as such: start afresh
     resume() {
-      local from=()
       if [ -e "$1/checkpoint" ] || [ -e "$1/checkpoint.tmp" ] || [ -e "$1/checkpoint.old" ]; then
-        from=(--set "Output/Restart from=$1/checkpoint")
+        local out
+        out=$("$fe2dem" "${job[@]}" --output "$1" --set "Output/Restart from=$1/checkpoint" 2>&1)
+        local rc=$?; echo "$out"; [ $rc = 0 ] && return
+        grep -q "incomplete first checkpoint.*nothing to restart from" <<<"$out" || return 1
       fi
-      "$fe2dem" "${job[@]}" --output "$1" "${from[@]}"
+      "$fe2dem" "${job[@]}" --output "$1"
     }
     results=(curve.csv) ;;
   *) echo "usage: $0 rve|curves|macro FE2DEM SOURCE_DIR WORKDIR [KILLS]"; exit 2 ;;

@@ -36,6 +36,22 @@ for file in "$work"/first/checkpoint/*; do
 done
 restart "$work/first/checkpoint" "$work/out_mesh" --set "Mesh/Global refinements=1"
 refused "belongs to another job: Mesh/Global refinements is 2 there and 1 here" "$work/out_mesh"
+# the states a kill leaves: during the first checkpoint (only an incomplete .tmp) and during
+# the swap of a new checkpoint for the old one (no checkpoint, a complete .tmp and .old)
+mkdir -p "$work/first_kill/checkpoint.tmp"
+cp "$work/first/checkpoint/state.txt" "$work/first_kill/checkpoint.tmp"
+restart "$work/first_kill/checkpoint" "$work/out_first_kill"
+refused "checkpoint.tmp' is the incomplete first checkpoint .* run without Output/Restart from" \
+  "$work/out_first_kill"
+mkdir -p "$work/swap"
+cp -r "$work/first/checkpoint" "$work/swap/checkpoint.tmp"
+cp -r "$work/first/checkpoint" "$work/swap/checkpoint.old"
+rm "$work/swap/checkpoint.old/manifest.txt"
+restart "$work/swap/checkpoint" "$work/out_swap" --set "Load stepping/End time=0.3"
+if [ "$rc" != 0 ] || ! grep -q "restarting from the complete '.*swap/checkpoint.tmp'" <<<"$out"; then
+  echo "a kill during the swap was not restarted from checkpoint.tmp (rc $rc): $out"
+  failures=$((failures + 1))
+fi
 restart "$work/first/checkpoint" "$work/out_intact" --set "Load stepping/End time=0.3"
 if [ "$rc" != 0 ]; then echo "the intact checkpoint did not restart: $out"; exit 1; fi
 [ "$failures" = 0 ] && echo "every damaged or foreign checkpoint was refused"
