@@ -130,6 +130,12 @@ namespace fe2dem::apps
                       "Density [kg/m^3] of each particle material, material 0 first. A particle "
                       "file names a particle's material in an optional 'material' column; "
                       "generated particles draw theirs with Generate/Material fractions.");
+    prm.declare_entry(
+        "Material regions", "", Anything(),
+        "Boxes whose particles take a material: 'm: x0, y0, z0, x1, y1, z1; ...' (lower and upper "
+        "corners as fractions of the sample's extent, the particles' bounding box). Applied to "
+        "the particles the run starts with: generated, read, or those of a saved state it "
+        "continues (e.g. a notch cut into a prepared sample as a material without adhesion).");
     prm.enter_subsection("Generate");
     prm.declare_entry("Count", "200", Integer(1), "Number of spheres.");
     declare_radius_parameters(prm);
@@ -234,6 +240,14 @@ namespace fe2dem::apps
     prm.enter_subsection("Particles");
     s.generate = prm.get("Source") == "generate";
     s.particle_file = prm.get("File");
+    try
+    {
+      s.material_regions = dem::parse_material_regions(prm.get("Material regions"));
+    }
+    catch (const std::invalid_argument &e)
+    {
+      throw std::invalid_argument(std::string("Particles/Material regions: ") + e.what());
+    }
     for (const std::string &d : dealii::Utilities::split_string_list(prm.get("Density")))
     {
       if (!(std::stod(d) > 0))
@@ -242,6 +256,12 @@ namespace fe2dem::apps
                                     "; every material needs a density > 0 (a particle's mass)");
       s.densities.push_back(std::stod(d));
     }
+    for (const dem::MaterialRegion &r : s.material_regions)
+      if (r.material >= s.densities.size())
+        throw std::invalid_argument("Particles/Material regions: material " +
+                                    std::to_string(r.material) + ", but Particles/Density gives " +
+                                    std::to_string(s.densities.size()) +
+                                    " materials (0-based): add its density");
     if (!s.generate && s.particle_file.empty())
       throw std::invalid_argument("Particles/Source = file needs Particles/File");
     prm.enter_subsection("Generate");

@@ -5,6 +5,7 @@
 #include "dem/contact_parameters.h"
 #include "dem/contact_table.h"
 #include "dem/generate.h"
+#include "dem/material_regions.h"
 #include "dem/runner.h"
 #include "dem/system.h"
 #include "dem/walls.h"
@@ -19,10 +20,11 @@ namespace fe2dem::apps
   struct RveScene
   {
     bool generate = true;
-    dem::PackingSpec packing;               ///< when generating
-    std::string particle_file;              ///< when reading
-    std::vector<double> densities;          ///< per material
-    std::vector<double> material_fractions; ///< per material, when generating
+    dem::PackingSpec packing;                          ///< when generating
+    std::string particle_file;                         ///< when reading
+    std::vector<double> densities;                     ///< per material
+    std::vector<double> material_fractions;            ///< per material, when generating
+    std::vector<dem::MaterialRegion> material_regions; ///< applied to the starting particles
     dem::Box box;
     std::vector<dem::Wall> walls;
     dem::ContactParameters contact; ///< the Contact section: pairs without a law of their own

@@ -183,6 +183,10 @@ namespace fe2dem::apps
     prm.declare_entry("Period", "4e-6", Double(0), "Period T of the cosine displacement [s].");
     prm.declare_entry("Lateral stress", "1e7", Double(0),
                       "Stress [Pa] held by the four lateral walls (> 0).");
+    prm.declare_entry("Plane strain axis", "none", Selection("none|x|y|z"),
+                      "A lateral axis whose two walls stay where they are (plane strain across "
+                      "it; adhesive walls, Walls/.../Adhesion, hold a contracting sample); "
+                      "none: all four lateral walls hold the lateral stress (uniaxial stress).");
     prm.declare_entry("Adhesion", "-1", Double(-1),
                       "Particle kc [N/m] at the start; -1: keep the sample's (after relaxation, "
                       "or the Relaxation/Adhesion when starting from a saved state).");
@@ -221,7 +225,8 @@ namespace fe2dem::apps
     prm.declare_entry("Material", "any", Anything(),
                       "Species: heal only the contacts (among those Where selects) that have a "
                       "particle of this material, e.g. 1 for the healing agent's (local healing, "
-                      "at once); any: every material.");
+                      "at once); any: the pairs of the Contact section's law (pairs with a law "
+                      "of their own, Contact a-b, keep theirs, as in a global event).");
     prm.leave_subsection();
     prm.leave_subsection();
     prm.leave_subsection();
@@ -261,6 +266,11 @@ namespace fe2dem::apps
     u.end_strain = prm.get_double("End strain");
     u.period = prm.get_double("Period");
     u.lateral_stress = prm.get_double("Lateral stress");
+    const std::string plane = prm.get("Plane strain axis");
+    u.plane_strain_axis = plane == "none" ? -1 : plane[0] - 'x';
+    if (u.plane_strain_axis == u.axis)
+      throw std::invalid_argument("Protocol/Uniaxial/Plane strain axis = " + plane +
+                                  " is the loading axis: choose a lateral axis, or none");
     const double kc = prm.get_double("Adhesion"), wall_kc = prm.get_double("Axial wall adhesion");
     u.pair_kc = kc < 0 ? NAN : kc;
     u.axial_wall_kc = wall_kc < 0 ? NAN : wall_kc;

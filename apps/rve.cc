@@ -37,6 +37,17 @@ namespace fe2dem::apps
       return P;
     }
 
+    /// Particles/Material regions on the particles a run starts with, saying how many moved.
+    void apply_material_regions(dem::Particles &P, const RveScene &scene)
+    {
+      if (scene.material_regions.empty())
+        return;
+      const std::size_t n =
+          dem::assign_material_regions(P, scene.material_regions, scene.densities);
+      std::cerr << "fe2dem rve: Particles/Material regions: " << n << " of " << P.size()
+                << " particles in the regions\n";
+    }
+
     /// Places every wall on its face of the (possibly resized) box.
     void place_walls(RveScene &scene)
     {
@@ -129,6 +140,11 @@ namespace fe2dem::apps
       if (!path->empty() && std::filesystem::path(*path).is_relative())
         *path = (folder / *path).string();
 
+    if (protocol.uniaxial.resume && !scene.material_regions.empty())
+      throw std::invalid_argument(
+          "Particles/Material regions with Protocol/Uniaxial/Resume = true: a resumed loading "
+          "continues its saved state exactly, materials included; remove the regions (the state "
+          "carries those of the run that saved it)");
     // A protocol continuing a saved sample takes its particles (and so its time step) from it.
     std::unique_ptr<dem::SystemState> saved;
     if (!protocol.stages.empty() && !scene.restart_file.empty())
@@ -144,7 +160,11 @@ namespace fe2dem::apps
     }
     dem::protocols::check_stage_order(protocol.stages, saved ? saved->protocol_stage : "none",
                                       protocol.uniaxial, scene.restart_file);
+    if (saved)
+      apply_material_regions(saved->particles, scene); // the restore takes them from there
     dem::Particles particles = saved ? saved->particles : make_particles(scene);
+    if (!saved && scene.restart_file.empty())
+      apply_material_regions(particles, scene);
     // ... and its box: the walls start where the saved ones are (restore moves them there anyway;
     // the check that every particle lies inside the walls must see the saved box)
     if (saved && saved->wall_position.size() == scene.walls.size())
@@ -164,7 +184,11 @@ namespace fe2dem::apps
     if (saved)
       restore_from(system, *saved, scene.restart_file, true); // a variant may add friction modes
     else if (!scene.restart_file.empty())
-      restore_from(system, dem::io::load_state(scene.restart_file), scene.restart_file, false);
+    {
+      dem::SystemState state = dem::io::load_state(scene.restart_file);
+      apply_material_regions(state.particles, scene);
+      restore_from(system, state, scene.restart_file, false);
+    }
     else
       dem::check_initial_scene(system, scene.allow_overlaps);
 

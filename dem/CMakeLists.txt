@@ -4,6 +4,7 @@ add_library(fe2dem_dem
   contact_table.cc
   generate.cc
   initial_scene.cc
+  material_regions.cc
   neighbour_list.cc
   observables.cc
   pair_kernels.cc

@@ -36,6 +36,10 @@ namespace fe2dem::dem::protocols
       const std::uint32_t i = pairs.i[c], j = pairs.j[c];
       if (e.material >= 0 && P.material[i] != e.material && P.material[j] != e.material)
         continue;
+      // A pair with a law of its own keeps its adhesion, as under a global event
+      // (set_pair_adhesion), unless the event names one of its materials.
+      if (e.material < 0 && laws.materials() > 1 && laws.own(P.material[i], P.material[j]))
+        continue;
       const ContactParameters &p =
           laws.materials() > 1 ? laws.law(P.material[i], P.material[j]) : laws.law(0, 0);
       Vec3 d = P.position[i] - P.position[j];

@@ -38,7 +38,8 @@ namespace fe2dem::dem::protocols
     int region_axis = 2;
     double region_from = 0, region_to = 1; ///< slab bounds, fractions of the sample's extent
     /// Species: only pairs with a particle of this material heal (a healing agent's contacts;
-    /// local healing, at once); -1: any pair.
+    /// local healing, at once); -1: the pairs of the scene's law (Contact), not those with a
+    /// law of their own (Contact a-b), as a global event.
     int material = -1;
 
     /// Acts on chosen contacts only (the system keeps a kc per contact).

@@ -7,7 +7,9 @@ namespace fe2dem::dem::protocols
 {
   std::string uniaxial_stage_label(const UniaxialConfig &c)
   {
-    return std::string("uniaxial ") + "xyz"[c.axis] + (c.tension ? " tension" : " compression");
+    return std::string("uniaxial ") + "xyz"[c.axis] + (c.tension ? " tension" : " compression") +
+           (c.plane_strain_axis >= 0 ? std::string(", plane strain ") + "xyz"[c.plane_strain_axis]
+                                     : std::string());
   }
 
   namespace

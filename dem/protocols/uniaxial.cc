@@ -59,6 +59,8 @@ namespace fe2dem::dem::protocols
     if (!(c.end_strain > 0) || !(c.period > 0) || !(c.lateral_stress > 0))
       throw std::invalid_argument(
           "uniaxial loading needs End strain > 0, Period > 0 and Lateral stress > 0");
+    if (c.plane_strain_axis == c.axis || c.plane_strain_axis < -1 || c.plane_strain_axis > 2)
+      throw std::invalid_argument("the plane strain axis must be a lateral axis, or -1 (none)");
     AxialWalls ax = axial_walls(system.walls(), c.axis);
     if (!ax.fixed || !ax.moving || system.walls().size() != 6)
       throw std::invalid_argument("uniaxial loading needs the six walls of the box");
@@ -80,7 +82,7 @@ namespace fe2dem::dem::protocols
     // Programmes are not part of a saved state: set them on resuming too.
     const double L0 = ax.moving->start_position - ax.fixed->position;
     for (Wall &w : system.walls())
-      if (w.axis != c.axis)
+      if (w.axis != c.axis && w.axis != c.plane_strain_axis)
         w.programme = {WallControl::stress,  0, 0, 0, c.lateral_stress, w.programme.servo_damping,
                        w.programme.max_speed};
       else

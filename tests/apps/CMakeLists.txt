@@ -149,6 +149,20 @@ add_test(NAME cli.rve.protocol.error.healing_material_not_in_the_scene
 add_test(NAME cli.rve.protocol.error.healing_material_not_a_number
          COMMAND ${ERR} "Healing/Material: 'agent' is neither 'any' nor a material index"
                  ${FE2DEM} rve ${PAPER}/chain.prm --set "Protocol/Uniaxial/Healing/Material=agent")
+add_test(NAME cli.rve.protocol.error.plane_strain_along_the_loading_axis
+         COMMAND ${ERR} "Plane strain axis = z is the loading axis" ${FE2DEM} rve
+                 ${PAPER}/chain.prm --set "Protocol/Uniaxial/Plane strain axis=z")
+fe2dem_refused_scene(cli.rve.error.material_region_without_a_density
+  "Particles/Material regions: material 1, but Particles/Density gives 1 materials"
+  rve ${EX}/random_packing.prm ${SHORT} --set "Particles/Material regions=1: 0, 0, 0, 1, 1, 0.5")
+fe2dem_refused_scene(cli.rve.error.material_region_malformed
+  "Particles/Material regions: material region '1: 0, 0, 0, 1, 1'.*six numbers needed"
+  rve ${EX}/random_packing.prm ${SHORT} --set "Particles/Density=2000, 2000"
+  --set "Particles/Generate/Material fractions=1, 0" --set "Particles/Material regions=1: 0, 0, 0, 1, 1")
+fe2dem_refused_scene(cli.rve.protocol.error.material_regions_on_a_resumed_loading
+  "Particles/Material regions with Protocol/Uniaxial/Resume = true.*remove the regions"
+  rve ${PAPER}/uniaxial.prm --set "Protocol/Uniaxial/Resume=true"
+  --set "Particles/Material regions=0: 0, 0, 0, 1, 1, 0.5")
 add_test(NAME cli.rve.protocol.error.missing_prepared_sample
          COMMAND ${ERR} "no_such_sample.h5" ${FE2DEM} rve ${PAPER}/uniaxial.prm
                  --set "Simulation/Restart file=no_such_sample.h5")

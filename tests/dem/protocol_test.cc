@@ -240,6 +240,59 @@ TEST(Uniaxial, WallFollowsTheCosineProgrammeAndStrainIsMeasuredBetweenTheWalls)
   EXPECT_GT(L0, 0);
 }
 
+// Plane strain across x: the x walls stay where they are and carry the stress that Poisson's
+// effect would have turned into lateral strain. For an elastic body with sigma_yy held, eps_xx = 0
+// gives d sigma_xx / d sigma_zz = -s_xz / s_xx (compliances), which by their symmetry (s_xz =
+// s_zx) is nu_xz = -d eps_zz / d eps_xx of the same sample compressed along x under uniaxial
+// stress: an independent run. (The prepared sample is anisotropic: nu_zx is 0.21, nu_xz 0.07.)
+TEST(Uniaxial, APlaneStrainAxisHoldsItsWallsAndTakesThePoissonStress)
+{
+  auto on_axis = [](const System &s, int axis, auto f)
+  {
+    double lo = 0, hi = 0;
+    for (const Wall &w : s.walls())
+      if (w.axis == axis)
+        (w.side > 0 ? lo : hi) = f(w);
+    return std::make_pair(lo, hi);
+  };
+  auto extent = [&](const System &s, int axis)
+  {
+    const auto [lo, hi] = on_axis(s, axis, [](const Wall &w) { return w.position; });
+    return hi - lo;
+  };
+  auto stress = [&](const System &s, int axis) // the mean of the axis' two walls
+  {
+    const auto [lo, hi] = on_axis(s, axis, [&](const Wall &w) { return wall_stress(s, w); });
+    return 0.5 * (lo + hi);
+  };
+  // uniaxial stress along x: nu_xz
+  System along_x = relaxed_copy();
+  UniaxialConfig u = study_loading(false, 0.003);
+  u.axis = 0;
+  const double Lz = extent(along_x, 2);
+  ASSERT_TRUE(load_uniaxially(along_x, u, nullptr).converged);
+  const double nu_xz = (extent(along_x, 2) - Lz) / Lz / u.end_strain; // expansion in compression
+
+  // along z with the x walls held
+  System held = relaxed_copy();
+  held.evaluate_forces(true);
+  const double sx0 = stress(held, 0), sz0 = stress(held, 2);
+  const auto x_walls = on_axis(held, 0, [](const Wall &w) { return w.position; });
+  u.axis = 2;
+  u.plane_strain_axis = 0;
+  ASSERT_TRUE(load_uniaxially(held, u, nullptr).converged);
+  EXPECT_EQ(on_axis(held, 0, [](const Wall &w) { return w.position; }), x_walls);
+  const double ratio = (stress(held, 0) - sx0) / (stress(held, 2) - sz0);
+  std::printf("nu_xz = %.3f; plane strain across x: d sigma_xx / d sigma_zz = %.3f (wall "
+              "stresses), sigma_yy %.3g Pa\n",
+              nu_xz, ratio, stress(held, 1));
+  EXPECT_GT(nu_xz, 0.02);
+  EXPECT_NEAR(ratio, nu_xz, 0.3 * nu_xz); // measured 0.055 against 0.067
+  EXPECT_NEAR(stress(held, 1), paper::kRelaxedPressure, 0.2 * paper::kRelaxedPressure);
+  EXPECT_EQ(held.walls()[2].programme.control, WallControl::stress);
+  EXPECT_EQ(held.walls()[0].programme.control, WallControl::fixed);
+}
+
 TEST(Uniaxial, CompressionAndTensionShareTheInitialStiffnessAndCompressionIsStronger)
 {
   Rows rc, rt;

@@ -3,6 +3,8 @@
 // one-law kernels.
 #include "dem/contact_law.h"
 #include "dem/contact_table.h"
+#include "dem/material_regions.h"
+#include "dem/protocols/healing.h"
 #include "scenes.h"
 
 #include <gtest/gtest.h>
@@ -219,6 +221,57 @@ TEST(Species, AProtocolAdhesionChangesOnlyThePairsWithoutALawOfTheirOwn)
       EXPECT_EQ(pairs.history.kc[2], 300);
     }
   }
+}
+
+// A local healing event selects as a global one changes: the pairs of the scene's law, not a
+// pair with a law of its own (a notch cut as a non-adhesive material stays cut), unless the
+// event names one of its materials (a healing agent).
+TEST(Species, ALocalHealingEventLeavesThePairsWithALawOfTheirOwnUnlessItNamesTheirMaterial)
+{
+  ContactTable table(2, luding_law(1e3, 0.5, 10, 0.05));
+  table.set(1, 1, luding_law(1e3, 0.5, 300, 0.05));
+  SimulationSettings st = settings(1e-7);
+  st.local_adhesion = true;
+  System s(three_pairs(0), big_box(), {}, table, st);
+  ASSERT_EQ(s.neighbours().pairs.size(), 3u); // 0-0, 0-1, 1-1 in that order
+  protocols::HealingEvent slab;
+  slab.where = protocols::HealingWhere::region;
+  slab.region_axis = 0;
+  EXPECT_EQ(protocols::pairs_to_heal(s, slab), (std::vector<std::uint8_t>{1, 1, 0}));
+  protocols::HealingEvent agent;
+  agent.material = 1;
+  EXPECT_EQ(protocols::pairs_to_heal(s, agent), (std::vector<std::uint8_t>{0, 1, 1}));
+  protocols::HealingEvent matrix;
+  matrix.material = 0;
+  EXPECT_EQ(protocols::pairs_to_heal(s, matrix), (std::vector<std::uint8_t>{1, 1, 0}));
+}
+
+// Particles/Material regions: the particles whose centres lie in a box, given as fractions of
+// the particles' bounding box (radii included), take its material and density; a later box
+// wins where boxes overlap.
+TEST(Species, MaterialRegionsGiveTheParticlesInsideTheirMaterialAndDensity)
+{
+  Particles P;
+  for (int k = 0; k <= 10; ++k) // centres x = k on a line, radius 0.5: the extent is [-0.5, 10.5]
+    P.add(Vec3(k, 0, 0), 0.5, kDensity);
+  const std::vector<double> densities = {kDensity, kDenseDensity, 5 * kDensity};
+  std::vector<MaterialRegion> regions = parse_material_regions(
+      "1: 0.3, 0, 0, 0.7, 1, 1; 2: 0.6, 0, 0, 1, 1, 1"); // x in [2.8, 7.2] and [6.1, 10.5]
+  ASSERT_EQ(regions.size(), 2u);
+  EXPECT_EQ(assign_material_regions(P, regions, densities), 8u);
+  const int expected[] = {0, 0, 0, 1, 1, 1, 1, 2, 2, 2, 2};
+  for (int k = 0; k <= 10; ++k)
+  {
+    EXPECT_EQ(P.material[k], expected[k]) << "particle at x = " << k;
+    EXPECT_DOUBLE_EQ(P.mass[k], densities[expected[k]] * 4.0 / 3.0 * M_PI * 0.125);
+  }
+  EXPECT_THROW(assign_material_regions(P, parse_material_regions("3: 0, 0, 0, 1, 1, 1"), densities),
+               std::invalid_argument);
+  for (const char *bad :
+       {"1 0, 0, 0, 1, 1, 1", "x: 0, 0, 0, 1, 1, 1", "1: 0, 0, 0, 1, 1", "1: 0, 0, 0, 1, 1, 1, 1",
+        "1: 0, 0, 0, 1.5, 1, 1", "1: 0.5, 0, 0, 0.5, 1, 1", "1: 0, 0, a, 1, 1, 1"})
+    EXPECT_THROW(parse_material_regions(bad), std::invalid_argument) << bad;
+  EXPECT_TRUE(parse_material_regions(" ").empty());
 }
 
 // A floor meeting each material by its own law: e = exp(-eta tc) with the particle's own mass.
