@@ -7,7 +7,9 @@ OUT/<level>/<strategy>/ holds each run's curve.csv, run.log and wall_seconds. Fo
 above the run's initial (step 0) force: the FE^2 bar starts at the samples' confinement, the
 continuum one (fitted above it) stress-free. The peak is the largest force of the run without
 healing; the healed peak the largest force after the healing time T of each run; recovered =
-healed peak / peak of the same level. A run not (yet) made is listed as such.
+healed peak / peak of the same level; where that largest force is the run's last (the healed
+branch still rising when the run ends) it is no peak but a lower bound, marked ">=". A run not
+(yet) made is listed as such.
 """
 import argparse
 import json
@@ -63,12 +65,15 @@ def main():
                 continue
             after = r["time"] > args.heal_time * (1 + 1e-9)
             healed = float(np.max(r["force"][after])) if np.any(after) else float("nan")
+            rising = bool(np.any(after)) and int(np.argmax(r["force"][after])) == int(np.sum(after)) - 1
+            bound = ">= " if rising else ""
             numbers[f"{level}/{s}"] = {"peak": peak, "healed_peak": healed,
                                        "recovered": healed / peak, "time": float(r["time"][-1]),
+                                       "healed_still_rising": rising,
                                        "wall_seconds": r["wall"],
                                        "particle_steps": r["particle_steps"]}
-            rows.append(f"| {LEVEL_LABELS[level]} | {LABELS[s]} | {peak:.3g} | {healed:.3g} | "
-                        f"{healed / peak:.2f} | {r['time'][-1]:.2f}{' (stopped)' if r['stopped'] else ''} | "
+            rows.append(f"| {LEVEL_LABELS[level]} | {LABELS[s]} | {peak:.3g} | {bound}{healed:.3g} | "
+                        f"{bound}{healed / peak:.2f} | {r['time'][-1]:.2f}{' (stopped)' if r['stopped'] else ''} | "
                         f"{r['wall']:.0f} | {r['particle_steps']:.2g} |")
             ax = axes.flat[STRATEGIES.index(s)]
             ax.plot(r["u"], r["force"], marker=".", markersize=3, label=LEVEL_LABELS[level])
