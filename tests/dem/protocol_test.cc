@@ -293,6 +293,37 @@ TEST(Uniaxial, APlaneStrainAxisHoldsItsWallsAndTakesThePoissonStress)
   EXPECT_EQ(held.walls()[0].programme.control, WallControl::fixed);
 }
 
+// A cut made by materials (the component study's notches, docs/component.md): a slab across the
+// whole section given a second material whose contacts have no adhesion and no friction carries
+// no tension, while the uncut sample is as strong as ever; healing everything (a protocol's
+// adhesion) leaves the cut open.
+TEST(Uniaxial, ASlabOfANonAdhesiveFrictionlessMaterialAcrossTheSampleCarriesNoTension)
+{
+  const System plain = study_system(216, 0.02);
+  ContactParameters cut = paper::pair_law();
+  cut.kc = 0;
+  cut.sliding.mu = 0;
+  ContactTable laws(2, paper::pair_law());
+  laws.set(0, 1, cut);
+  laws.set(1, 1, cut);
+  System s(plain.particles(), plain.box(), plain.walls(), laws, plain.settings());
+  s.restore(prepared_sample().relaxed, true);
+  std::size_t in_slab = 0;
+  for (std::size_t i = 0; i < s.particles().size(); ++i)
+    if (const double z = s.particles().position[i][2]; z > 4.5e-5 && z < 5.5e-5)
+      s.particles().material[i] = 1, ++in_slab;
+  EXPECT_GT(in_slab, 10u);
+  s.set_pair_adhesion(paper::kWeakKc);
+  EXPECT_EQ(s.pair_laws().law(0, 1).kc, 0);
+  System whole = relaxed_copy();
+  const UniaxialConfig u = study_loading(true, 0.01);
+  const UniaxialOutcome o_cut = load_uniaxially(s, u, nullptr),
+                        o_whole = load_uniaxially(whole, u, nullptr);
+  std::printf("tensile peak: cut %g, whole %g Pa\n", o_cut.peak_stress, o_whole.peak_stress);
+  EXPECT_LT(o_whole.peak_stress, -20 * paper::kRelaxedPressure);
+  EXPECT_GT(o_cut.peak_stress, 0.02 * o_whole.peak_stress);
+}
+
 TEST(Uniaxial, CompressionAndTensionShareTheInitialStiffnessAndCompressionIsStronger)
 {
   Rows rc, rt;
