@@ -136,7 +136,7 @@ def main():
                                   "wall": r["wall"], "particle_steps": r["particle_steps"],
                                   "peak": float(np.max(none["stress"])),
                                   "peak_strain": float(none["strain"][np.argmax(none["stress"])])}
-            if heal is not None:
+            if heal is not None and "healed" not in labels[level]:
                 labels[level] += f", healed at {heal:.3g}"
     for level in args.levels:
         for s in STRATEGIES:

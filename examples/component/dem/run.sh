@@ -5,7 +5,7 @@
 # branch (every contact; only the band 0.1 on either side of the notches, as the study's region
 # strategy) and pulled on: each healed run continues the unhealed run's state saved at HEAL.
 # Usage: examples/component/dem/run.sh [--quick] [--heal STRAIN] [--strategies "none all region"]
-#   --quick: 2000 spheres (minutes); the full check: 10^4 spheres (see docs/component.md for the cost).
+#   --quick: 2000 spheres (18 min); the full check: 10^4 spheres (about 1 h; docs/component.md).
 # Writes output/component/dem[_quick]/ (COMPONENT_DEM_OUTPUT=DIR instead; FE2DEM=path/to/fe2dem
 # if not build/fe2dem). Run from anywhere.
 set -euo pipefail
