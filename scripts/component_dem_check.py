@@ -5,7 +5,7 @@
 
 usage: /usr/bin/python3 scripts/component_dem_check.py DEM_OUT STUDY_OUT [--levels full ...]
            [--more-dem DEM_OUT ...]
-           [--heal STRAIN] [--length L] [--width W] [--output FILE.png] [--table FILE.md]
+           [--heal-time T] [--length L] [--width W] [--output FILE.png] [--table FILE.md]
            [--json FILE.json] [--fields START.h5 END.h5 [END.h5 ...] --fields-output FILE.png]
 DEM_OUT/<strategy>/ holds the particle bar's curve.csv and wall_seconds (none; all and region
 continue the state none saved at the healing strain); STUDY_OUT/<level>/<strategy>/ the FE runs.
@@ -30,7 +30,7 @@ import matplotlib.pyplot as plt
 import numpy as np
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from component_study import LEVEL_LABELS, run as study_run  # noqa: E402
+from component_study import LEVEL_LABELS, healed_peak, run as study_run  # noqa: E402
 
 STRATEGIES = ("none", "all", "region")
 COLOURS = {"dem0": "C0", "dem1": "C9", "dem2": "C8", "continuum": "C1", "adaptive": "C4",
@@ -169,8 +169,7 @@ def main():
             if c["heal"] is not None:
                 after = (c["time"] > args.heal_time * (1 + 1e-9)) if "time" in c else \
                     (c["strain"] > c["heal"])
-                healed = float(np.max(c["stress"][after]))
-                rising = int(np.argmax(c["stress"][after])) == int(np.sum(after)) - 1
+                healed, rising = healed_peak(c["stress"], after)
             numbers[f"{level}/{s}"] = {"peak": peak, "peak_strain": peak_strain,
                                        "healed_peak": healed, "recovered": healed / peak,
                                        "healed_still_rising": rising,

@@ -44,6 +44,16 @@ def run(out, level, strategy):
             "stopped": "stopped at" in log}
 
 
+def healed_peak(force, after):
+    """The largest force where `after` holds, and whether it is the last of them (the branch still
+    rising when the run ends: a lower bound, not a peak)."""
+    if not np.any(after):
+        return float("nan"), False
+    f = force[after]
+    k = int(np.argmax(f))
+    return float(f[k]), k == len(f) - 1
+
+
 def main():
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawTextHelpFormatter)
     parser.add_argument("out")
@@ -64,8 +74,7 @@ def main():
                 rows.append(f"| {LEVEL_LABELS[level]} | {LABELS[s]} | not run | | | | | |")
                 continue
             after = r["time"] > args.heal_time * (1 + 1e-9)
-            healed = float(np.max(r["force"][after])) if np.any(after) else float("nan")
-            rising = bool(np.any(after)) and int(np.argmax(r["force"][after])) == int(np.sum(after)) - 1
+            healed, rising = healed_peak(r["force"], after)
             bound = ">= " if rising else ""
             numbers[f"{level}/{s}"] = {"peak": peak, "healed_peak": healed,
                                        "recovered": healed / peak, "time": float(r["time"][-1]),
