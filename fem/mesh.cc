@@ -69,17 +69,21 @@ namespace fe2dem::fem
           }
     }
 
+    /// The bar with notches of the given depth and width at x = L/2, centred on whole cells:
+    /// cut from y = 0 and from y = W (@p both_sides) or from y = 0 only.
     template <int dim>
-    void notched_bar(const MeshParameters &p, Triangulation<dim> &tria)
+    void notched_box(const MeshParameters &p, const bool both_sides, Triangulation<dim> &tria)
     {
       const double h = p.coarse_cell_size;
       const auto n = box_cells<dim>(p);
       const unsigned int depth = cells_along(p.notch_depth, h, "Notch depth");
       const unsigned int width = cells_along(p.notch_width, h, "Notch width");
-      if ((n[0] - width) % 2 != 0 || 2 * depth >= n[1])
-        throw std::runtime_error("Mesh: the notches must be centred on whole cells (Length - "
-                                 "Notch width an even number of cells) and leave a ligament "
-                                 "(2 Notch depth < Width)");
+      const unsigned int notches = both_sides ? 2 : 1;
+      if ((n[0] - width) % 2 != 0 || notches * depth >= n[1])
+        throw std::runtime_error("Mesh: the notch" + std::string(both_sides ? "es" : "") +
+                                 " must be centred on whole cells (Length - Notch width an even "
+                                 "number of cells) and leave a ligament (" +
+                                 (both_sides ? "2 " : "") + "Notch depth < Width)");
       Triangulation<dim> box;
       GridGenerator::subdivided_hyper_rectangle(box, n, Point<dim>(), box_corner<dim>(p));
       std::set<typename Triangulation<dim>::active_cell_iterator> notch;
@@ -87,10 +91,22 @@ namespace fe2dem::fem
       {
         const Point<dim> c = cell->center();
         if (std::abs(c[0] - 0.5 * p.length) < 0.5 * p.notch_width &&
-            (c[1] < p.notch_depth || c[1] > p.width - p.notch_depth))
+            (c[1] < p.notch_depth || (both_sides && c[1] > p.width - p.notch_depth)))
           notch.insert(cell);
       }
       GridGenerator::create_triangulation_with_removed_cells(box, notch, tria);
+    }
+
+    /// The notched beam's load patch, taken out of the top face (3): the faces whose centres lie
+    /// within Load width of x = L/2, 9 (symmetric, as the mesh is about x = L/2).
+    template <int dim>
+    void number_load_patch(const MeshParameters &p, Triangulation<dim> &tria)
+    {
+      for (const auto &cell : tria.active_cell_iterators())
+        for (const auto &face : cell->face_iterators())
+          if (face->at_boundary() && face->boundary_id() == 3 &&
+              std::abs(face->center()[0] - 0.5 * p.length) < 0.5 * p.load_width)
+            face->set_boundary_id(9);
     }
   } // namespace
 
@@ -105,8 +121,14 @@ namespace fe2dem::fem
     }
     else if (p.type == "notched bar")
     {
-      notched_bar(p, tria);
+      notched_box(p, true, tria);
       number_box_faces(p, tria);
+    }
+    else if (p.type == "notched beam")
+    {
+      notched_box(p, false, tria);
+      number_box_faces(p, tria);
+      number_load_patch(p, tria);
     }
     else if (p.type == "plate with hole")
     {

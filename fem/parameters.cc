@@ -20,24 +20,33 @@ namespace fe2dem::fem
   void MeshParameters::declare(ParameterHandler &prm)
   {
     prm.enter_subsection("Mesh");
-    prm.declare_entry("Type", "bar",
-                      Selection("bar|notched bar|plate with hole|quarter annulus|gmsh"),
-                      "Geometry. bar: box [0,L]x[0,W]x[0,T]; notched bar: the bar with two "
-                      "opposite notches of the given depth and width at x = L/2 (cut from y = 0 "
-                      "and y = W); both number their faces x=0: 0, x=L: 1, y=0: 2, y=W: 3, z=0: 4, "
-                      "z=T: 5, notch faces: 6. plate with hole: [0,L]x[0,W] (x T in 3D) with a "
-                      "central hole (deal.II plate_with_a_hole ids: x: 0/1, y: 2/3, hole: 4, "
-                      "z: 5/6). quarter annulus (2D): inner radius 0, outer 1, x=0 edge 2, y=0 "
-                      "edge 3. gmsh: read 'File' (physical tags become boundary ids).");
+    prm.declare_entry(
+        "Type", "bar",
+        Selection("bar|notched bar|notched beam|plate with hole|quarter annulus|gmsh"),
+        "Geometry. bar: box [0,L]x[0,W]x[0,T]; notched bar: the bar with two "
+        "opposite notches of the given depth and width at x = L/2 (cut from y = 0 "
+        "and y = W); both number their faces x=0: 0, x=L: 1, y=0: 2, y=W: 3, z=0: 4, "
+        "z=T: 5, notch faces: 6. notched beam: the bar with one notch, cut from "
+        "y = 0, for three-point bending; its faces as the bar's, except the load "
+        "patch, the top faces within Load width of x = L/2 (9). "
+        "plate with hole: [0,L]x[0,W] (x T in 3D) with a "
+        "central hole (deal.II plate_with_a_hole ids: x: 0/1, y: 2/3, hole: 4, "
+        "z: 5/6). quarter annulus (2D): inner radius 0, outer 1, x=0 edge 2, y=0 "
+        "edge 3. gmsh: read 'File' (physical tags become boundary ids).");
     prm.declare_entry("File", "", dealii::Patterns::Anything(), "Gmsh .msh file for Type = gmsh.");
     prm.declare_entry("Length", "1", positive, "L: extent in x.");
     prm.declare_entry("Width", "0.2", positive, "W: extent in y.");
     prm.declare_entry("Thickness", "0.1", positive, "T: extent in z (3D only).");
     prm.declare_entry("Coarse cell size", "0.1", positive,
-                      "Edge length of the coarse cells of bar and notched bar (L, W, T and the "
-                      "notch must be multiples of it for the notched bar).");
-    prm.declare_entry("Notch depth", "0.05", positive, "Depth of each notch (notched bar).");
-    prm.declare_entry("Notch width", "0.1", positive, "Width of the notches in x (notched bar).");
+                      "Edge length of the coarse cells of bar, notched bar and notched beam (L, W, "
+                      "T and the notch must be multiples of it for the notched ones).");
+    prm.declare_entry("Notch depth", "0.05", positive,
+                      "Depth of each notch (notched bar, notched beam).");
+    prm.declare_entry("Notch width", "0.1", positive,
+                      "Width of the notches in x (notched bar, notched beam).");
+    prm.declare_entry("Load width", "0.1", positive,
+                      "Width of the load patch centred on the top face (notched beam): wide "
+                      "enough that the load does not crush the material under it.");
     prm.declare_entry("Hole radius", "0.05", positive,
                       "Radius of the hole (plate with hole), < W/2.");
     prm.declare_entry("Inner radius", "0.5", positive, "Inner radius (quarter annulus).");
@@ -61,6 +70,7 @@ namespace fe2dem::fem
     coarse_cell_size = prm.get_double("Coarse cell size");
     notch_depth = prm.get_double("Notch depth");
     notch_width = prm.get_double("Notch width");
+    load_width = prm.get_double("Load width");
     hole_radius = prm.get_double("Hole radius");
     inner_radius = prm.get_double("Inner radius");
     outer_radius = prm.get_double("Outer radius");

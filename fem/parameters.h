@@ -16,11 +16,13 @@ namespace fe2dem::fem
 
   struct MeshParameters
   {
-    std::string type = "bar"; // bar | notched bar | plate with hole | quarter annulus | gmsh
+    std::string type =
+        "bar"; // bar | notched bar | notched beam | plate with hole | quarter annulus | gmsh
     std::string file;
     double length = 1.0, width = 0.2, thickness = 0.1;
     double coarse_cell_size = 0.1;
     double notch_depth = 0.05, notch_width = 0.1;
+    double load_width = 0.1;
     double hole_radius = 0.05;
     double inner_radius = 0.5, outer_radius = 1.0;
     unsigned int refinements = 0;

@@ -45,6 +45,40 @@ namespace fe2dem::fem
       return r;
     }
 
+    /// eps_eq of @p strain (elastic stress C : strain) and its derivative, d eps_eq / d strain
+    /// = factor * direction: C : strain / (E eps_eq) for the energy norm (kept in this form so
+    /// that its tangent is the symmetric outer product of the elastic stress), and the positive
+    /// part of the strain over eps_eq for Mazars' (the gradient of the spectral function
+    /// sum <eps_i>^2 / 2 is that positive part; its tangent is not symmetric).
+    template <int dim>
+    struct Equivalent
+    {
+      double value = 0.0, factor = 0.0;
+      SymmetricTensor<2, dim> direction;
+    };
+
+    template <int dim>
+    Equivalent<dim> equivalent_strain(const EquivalentStrain kind,
+                                      const SymmetricTensor<2, dim> &strain,
+                                      const SymmetricTensor<2, dim> &elastic_stress, const double E)
+    {
+      Equivalent<dim> eq;
+      if (kind == EquivalentStrain::energy)
+      {
+        eq.value = std::sqrt(std::max(0.0, strain * elastic_stress / E));
+        eq.factor = 1.0 / (E * eq.value);
+        eq.direction = elastic_stress;
+        return eq;
+      }
+      // (in 2D the plane-strain eps_33 = 0 adds nothing)
+      for (const auto &[eigenvalue, vector] : dealii::eigenvectors(strain))
+        if (eigenvalue > 0.0)
+          eq.direction += eigenvalue * dealii::symmetrize(dealii::outer_product(vector, vector));
+      eq.value = std::sqrt(eq.direction * eq.direction);
+      eq.factor = 1.0 / eq.value;
+      return eq;
+    }
+
     template <int dim>
     class DamagePoint : public MaterialPoint<dim>
     {
@@ -71,12 +105,12 @@ namespace fe2dem::fem
         }
         const SymmetricTensor<2, dim> elastic_stress = stiffness * strain;
         const double E = parameters.youngs_modulus;
-        const double eps_eq = std::sqrt(std::max(0.0, strain * elastic_stress / E));
-        const bool loading = eps_eq > committed.kappa;
+        const auto eq = equivalent_strain(parameters.equivalent_strain, strain, elastic_stress, E);
+        const bool loading = eq.value > committed.kappa;
 
         trial = committed;
         trial.strain = to_3d(strain);
-        trial.kappa = loading ? eps_eq : committed.kappa;
+        trial.kappa = loading ? eq.value : committed.kappa;
 
         const auto [w, dw] = DamageMaterial<dim>::softening(current_law(), parameters.max_damage,
                                                             trial.kappa, softening_scale);
@@ -88,8 +122,8 @@ namespace fe2dem::fem
         case TangentKind::consistent:
           response.tangent = (1.0 - trial.damage) * stiffness;
           if (loading && dw > 0.0)
-            response.tangent -= (1.0 - committed.residual_damage) * dw / (E * eps_eq) *
-                                dealii::outer_product(elastic_stress, elastic_stress);
+            response.tangent -= (1.0 - committed.residual_damage) * dw * eq.factor *
+                                dealii::outer_product(elastic_stress, eq.direction);
           break;
         case TangentKind::secant:
           response.tangent = (1.0 - trial.damage) * stiffness;
@@ -152,24 +186,26 @@ namespace fe2dem::fem
         const double share = parameters.healing_fraction * d_h; // the phase's stiffness share
         const SymmetricTensor<2, dim> phase_strain = strain - from_3d<dim>(committed.healed_strain);
         const SymmetricTensor<2, dim> phase_stress = stiffness * phase_strain;
-        const double eps_eq = std::sqrt(std::max(0.0, phase_strain * phase_stress / E));
-        const bool loading = eps_eq > committed.phase_kappa;
+        const auto eq =
+            equivalent_strain(parameters.equivalent_strain, phase_strain, phase_stress, E);
+        const bool loading = eq.value > committed.phase_kappa;
         trial = committed;
         trial.strain = to_3d(strain);
-        trial.phase_kappa = loading ? eps_eq : committed.phase_kappa;
+        trial.phase_kappa = loading ? eq.value : committed.phase_kappa;
         const auto [w, dw] = DamageMaterial<dim>::softening(
             parameters.healed, parameters.max_damage, trial.phase_kappa, softening_scale);
 
         // the skeleton: d_h held, or the virgin law on its own history
         const SymmetricTensor<2, dim> elastic_stress = stiffness * strain;
-        double d_s = d_h, dws = 0.0, skeleton_eq = 0.0;
+        double d_s = d_h, dws = 0.0;
+        Equivalent<dim> skeleton_eq;
         if (parameters.damaging_skeleton)
         {
-          skeleton_eq = std::sqrt(std::max(0.0, strain * elastic_stress / E));
-          trial.kappa = std::max(committed.kappa, skeleton_eq);
+          skeleton_eq = equivalent_strain(parameters.equivalent_strain, strain, elastic_stress, E);
+          trial.kappa = std::max(committed.kappa, skeleton_eq.value);
           std::tie(d_s, dws) = DamageMaterial<dim>::softening(
               parameters.virgin, parameters.max_damage, trial.kappa, softening_scale);
-          if (!(skeleton_eq > committed.kappa))
+          if (!(skeleton_eq.value > committed.kappa))
             dws = 0.0; // unloading or reloading below the history: secant
         }
         trial.damage = d_s - share * (1.0 - w); // the stiffness lost, of the virgin one
@@ -180,10 +216,10 @@ namespace fe2dem::fem
           response.tangent = (1.0 - d_s + share * (1.0 - w)) * stiffness;
           if (loading && dw > 0.0)
             response.tangent -=
-                share * dw / (E * eps_eq) * dealii::outer_product(phase_stress, phase_stress);
+                share * dw * eq.factor * dealii::outer_product(phase_stress, eq.direction);
           if (dws > 0.0)
-            response.tangent -=
-                dws / (E * skeleton_eq) * dealii::outer_product(elastic_stress, elastic_stress);
+            response.tangent -= dws * skeleton_eq.factor *
+                                dealii::outer_product(elastic_stress, skeleton_eq.direction);
           break;
         case TangentKind::secant:
           response.tangent = (1.0 - d_s + share * (1.0 - w)) * stiffness;
@@ -314,6 +350,12 @@ namespace fe2dem::fem
                         "l > 0: crack-band regularisation, the softening strain becomes ks l / h "
                         "in a cell of size h (mesh-independent dissipation, as if the damage band "
                         "were l wide); 0: none (softening is mesh dependent).");
+      prm.declare_entry("Equivalent strain", "energy", Selection("energy|Mazars"),
+                        "What drives damage: energy, sqrt(strain : C : strain / E), as much in "
+                        "compression as in tension; Mazars, sqrt(sum of the squared positive "
+                        "principal strains): extension only, so compression is stronger by about "
+                        "1/(sqrt(2) nu) (its consistent tangent is not symmetric: use the direct "
+                        "or GMRES solver). Both equal the axial strain in uniaxial tension.");
       prm.declare_entry("Tangent", "consistent", Selection("consistent|secant|elastic"),
                         "Tangent returned to Newton: consistent (quadratic convergence), secant "
                         "(1-d)C or elastic C (both linear convergence; stand-ins for an RVE whose "
@@ -360,6 +402,8 @@ namespace fe2dem::fem
       d.virgin.softening_strain = prm.get_double("Softening strain");
       d.max_damage = prm.get_double("Maximum damage");
       d.crack_band_length = prm.get_double("Crack band length");
+      d.equivalent_strain = prm.get("Equivalent strain") == "Mazars" ? EquivalentStrain::mazars
+                                                                     : EquivalentStrain::energy;
       const std::string tangent = prm.get("Tangent");
       d.tangent = tangent == "consistent" ? TangentKind::consistent
                   : tangent == "secant"   ? TangentKind::secant

@@ -2,11 +2,15 @@
 // Scalar isotropic damage with a hardening and an exponential softening branch, and healing.
 //
 //   stress = (1 - d) C : strain,   d = 1 - (1 - d_r) (1 - w(kappa)),
-//   kappa  = max over the history of eps_eq = sqrt(strain : C : strain / E),
+//   kappa  = max over the history of the equivalent strain eps_eq, by default the energy norm
+//            sqrt(strain : C : strain / E) (as much damage in compression as in tension), or
+//            Mazars' sqrt(sum of <eps_i>^2 over the positive principal strains) (damage from
+//            extension only: in uniaxial compression it starts at k0 / (sqrt(2) nu), so the
+//            compressive strength is some 1 / (sqrt(2) nu) times the tensile one),
 //   1 - w  = 1                                           for k <= k0,
 //            exp(-(k - k0) / kp)                         for k0 < k <= kp,
 //            (kp / k) exp(-(kp - k0) / kp - (k - kp) / ks)  for k > kp     (w capped at w_max).
-// In uniaxial stress eps_eq equals the axial strain, so the uniaxial curve sigma = E eps (1 - w)
+// In uniaxial tension both equal the axial strain, so the uniaxial curve sigma = E eps (1 - w)
 // is linear up to k0, hardens to its peak at eps = kp (sigma_p = E kp exp(k0/kp - 1)), then
 // decays as sigma_p exp(-(eps - kp) / ks). k0 (end of linearity), kp (peak strain) and ks
 // (softening strain: larger is more ductile) are the numbers to fit to a homogenised DEM curve.
@@ -51,6 +55,12 @@ namespace fe2dem::fem
     healed_phase     ///< a stress-free healed phase of stiffness eta d_h C forms at the strain then
   };
 
+  enum class EquivalentStrain
+  {
+    energy, ///< sqrt(strain : C : strain / E): symmetric in tension and compression
+    mazars  ///< sqrt(sum <eps_i>_+^2): the positive principal strains only
+  };
+
   struct SofteningParameters
   {
     double threshold_strain = 1e-4; ///< k0: damage starts when eps_eq exceeds it
@@ -65,6 +75,7 @@ namespace fe2dem::fem
     SofteningParameters virgin;
     double max_damage = 0.99;       ///< cap of w: keeps a residual stiffness
     double crack_band_length = 0.0; ///< l: 0 leaves ks unscaled (no regularisation)
+    EquivalentStrain equivalent_strain = EquivalentStrain::energy;
     TangentKind tangent = TangentKind::consistent;
 
     HealingTrigger healing_trigger = HealingTrigger::none;

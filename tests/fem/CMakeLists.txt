@@ -11,6 +11,7 @@ add_executable(fem_tests
   checkpoint_integrity_test.cc
   load_stepping_test.cc
   path_following_test.cc
+  beam_test.cc
   refusal_test.cc
   output_test.cc
   batch_test.cc

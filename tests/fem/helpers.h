@@ -7,8 +7,13 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <fstream>
+#include <iterator>
+#include <map>
 #include <ostream>
+#include <sstream>
 #include <string>
+#include <vector>
 
 namespace fe2dem::fem::testing
 {
@@ -29,6 +34,34 @@ namespace fe2dem::fem::testing
       std::filesystem::remove_all(dir);
     MPI_Barrier(MPI_COMM_WORLD);
     return dir.string();
+  }
+
+  /// The whole text of a file ("" if it cannot be read).
+  inline std::string contents(const std::string &path)
+  {
+    std::ifstream in(path);
+    return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+  }
+
+  /// The columns of a curve.csv by name.
+  inline std::map<std::string, std::vector<double>> columns(const std::string &path)
+  {
+    std::istringstream in(contents(path));
+    std::string line, name;
+    std::getline(in, line);
+    std::vector<std::string> names;
+    std::istringstream header(line);
+    while (std::getline(header, name, ','))
+      names.push_back(name);
+    std::map<std::string, std::vector<double>> table;
+    while (std::getline(in, line))
+    {
+      std::istringstream row(line);
+      std::string value;
+      for (unsigned int i = 0; std::getline(row, value, ','); ++i)
+        table[names.at(i)].push_back(std::stod(value));
+    }
+    return table;
   }
 
   /// Parameters from .prm text; output goes to a scratch directory without VTU files.

@@ -145,6 +145,83 @@ TEST(DamageMaterial, ConsistentTangentMatchesFiniteDifferences)
   }
 }
 
+TEST(DamageMaterial, MazarsDamagesAsTheEnergyNormInTensionAndOnlyPastK0OverSqrt2NuInCompression)
+{
+  // Uniaxial stress in 3D. Tension: the only positive principal strain is the axial one, so
+  // eps_eq = eps as with the energy norm, and both follow the same curve. Compression: the two
+  // lateral strains nu |eps| are the positive ones, eps_eq = sqrt(2) nu |eps|.
+  auto p = damage_parameters(TangentKind::consistent);
+  auto energy_parameters = p;
+  p.equivalent_strain = EquivalentStrain::mazars;
+  DamageMaterial<3> mazars(p), energy(energy_parameters);
+  auto uniaxial_stress = [&](const DamageMaterial<3> &material, double eps)
+  {
+    auto point = material.create_point({});
+    SymmetricTensor<2, 3> strain;
+    strain[0][0] = eps;
+    strain[1][1] = strain[2][2] = -p.poisson_ratio * eps;
+    return evaluate(*point, strain).stress[0][0];
+  };
+  const double E = p.youngs_modulus, nu = p.poisson_ratio, k0 = p.virgin.threshold_strain;
+  for (const double eps : {0.5e-4, 2e-4, 8e-4, 2e-3, 6e-3})
+    EXPECT_NEAR(uniaxial_stress(mazars, eps), uniaxial_stress(energy, eps), 1e-9 * E * eps)
+        << "eps = " << eps;
+  const double onset = k0 / (std::sqrt(2.0) * nu); // 3.5 k0 for nu = 0.2
+  EXPECT_NEAR(uniaxial_stress(mazars, -0.99 * onset), -0.99 * E * onset, 1e-9 * E * onset)
+      << "no damage below the onset";
+  for (const double eps : {1.5 * onset, 4.0 * onset})
+  {
+    const double w =
+        DamageMaterial<3>::softening(p.virgin, p.max_damage, std::sqrt(2.0) * nu * eps).first;
+    ASSERT_GT(w, 0.05);
+    EXPECT_NEAR(uniaxial_stress(mazars, -eps), -E * eps * (1 - w), 1e-9 * E * eps)
+        << "eps = -" << eps;
+  }
+  // and the energy norm, for contrast, damages in compression as in tension
+  EXPECT_NEAR(uniaxial_stress(energy, -2e-3), -uniaxial_stress(energy, 2e-3), 1e-9 * E * 2e-3);
+}
+
+TEST(DamageMaterial, MazarsConsistentTangentMatchesFiniteDifferences)
+{
+  // The tangent is not symmetric (the stress times the positive part of the strain); checked
+  // component by component, with one and with two positive principal strains, on the
+  // hardening and the softening branch, and in a healed phase over a damaging skeleton.
+  auto p = damage_parameters(TangentKind::consistent);
+  p.equivalent_strain = EquivalentStrain::mazars;
+  DamageMaterial<2> material(p);
+  auto point = material.create_point({});
+  for (const double scale : {1.0, 4.0})
+    for (const double lateral : {-0.5e-4, 1e-4})
+    {
+      SymmetricTensor<2, 2> strain;
+      strain[0][0] = 3e-4 * scale;
+      strain[1][1] = lateral * scale;
+      strain[0][1] = 1e-4 * scale;
+      SCOPED_TRACE("scale " + std::to_string(scale) + ", lateral " + std::to_string(lateral));
+      const auto r = evaluate(*point, strain);
+      ASSERT_GT(r.tangent[0][0][1][1] - r.tangent[1][1][0][0], 1e-3 * p.youngs_modulus)
+          << "a test of the non-symmetric tangent";
+      expect_tangent_matches_central_differences(*point, strain, r);
+    }
+  p.healing_trigger = HealingTrigger::time;
+  p.healing_time = 2.0;
+  p.healing_fraction = 0.7;
+  p.healing_model = HealingModel::healed_phase;
+  p.damaging_skeleton = true;
+  p.healed = {2e-4, 1e-3, 2e-3};
+  DamageMaterial<2> healing(p);
+  auto healed = healing.create_point({});
+  SymmetricTensor<2, 2> strain, far;
+  strain[0][0] = 3e-4;
+  far[0][0] = 4e-3;
+  far[1][1] = 1e-3;
+  far[0][1] = 5e-4;
+  evaluate(*healed, strain);
+  healed->commit({1.0, 1.0});
+  ASSERT_TRUE(healed->commit({2.0, 1.0}));
+  expect_tangent_matches_central_differences(*healed, far, evaluate(*healed, far));
+}
+
 TEST(DamageMaterial, UnloadsSecantAndKeepsHistoryUntilCommitOrRollback)
 {
   const auto p = damage_parameters(TangentKind::consistent);

@@ -8,10 +8,8 @@
 
 #include <gtest/gtest.h>
 
-#include <fstream>
-#include <iterator>
-
 using namespace fe2dem::fem;
+using fe2dem::fem::testing::contents;
 
 namespace
 {
@@ -52,12 +50,6 @@ namespace
     double damage, reference_damage;
     std::string curve, reference_curve;
   };
-
-  std::string contents(const std::string &path)
-  {
-    std::ifstream in(path);
-    return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
-  }
 
   // A checkpoint written by 2 ranks at t = 0.4, continued by each rank alone to t = 1, against
   // one rank from t = 0.

@@ -9,43 +9,14 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <fstream>
-#include <iterator>
-#include <map>
-#include <sstream>
 
 using namespace fe2dem::fem;
+using fe2dem::fem::testing::columns;
+using fe2dem::fem::testing::contents;
 using fe2dem::fem::testing::notched_bar_past_snap_back;
 
 namespace
 {
-  std::string contents(const std::string &path)
-  {
-    std::ifstream in(path);
-    return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
-  }
-
-  // The columns of curve.csv by name.
-  std::map<std::string, std::vector<double>> columns(const std::string &path)
-  {
-    std::istringstream in(contents(path));
-    std::string line, name;
-    std::getline(in, line);
-    std::vector<std::string> names;
-    std::istringstream header(line);
-    while (std::getline(header, name, ','))
-      names.push_back(name);
-    std::map<std::string, std::vector<double>> table;
-    while (std::getline(in, line))
-    {
-      std::istringstream row(line);
-      std::string value;
-      for (unsigned int i = 0; std::getline(row, value, ','); ++i)
-        table[names.at(i)].push_back(std::stod(value));
-    }
-    return table;
-  }
-
   // The bar of notched_bar_past_snap_back followed to the opening @p final_opening: the grip
   // displacement is the load factor's share of the programme (1e-3 per unit), the opening grows
   // every step, the grip moves back by more than 10 % after the peak (a snap-back) and the bar
