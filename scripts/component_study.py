@@ -2,14 +2,17 @@
 """The table and the figure of the component study (examples/component/study.sh).
 
 usage: /usr/bin/python3 scripts/component_study.py OUT [--levels continuum adaptive full]
-           [--heal-time T] [--output FILE.png] [--table FILE.md] [--json FILE.json]
+           [--heal-time T] [--force [-]COLUMN] [--title TEXT] [--output FILE.png]
+           [--table FILE.md] [--json FILE.json]
 OUT/<level>/<strategy>/ holds each run's curve.csv, run.log and wall_seconds. Forces are those
 above the run's initial (step 0) force: the FE^2 bar starts at the samples' confinement, the
-continuum one (fitted above it) stress-free. The peak is the largest force of the run without
-healing; the healed peak the largest force after the healing time T of each run; recovered =
-healed peak / peak of the same level; where that largest force is the run's last (the healed
-branch still rising when the run ends) it is no peak but a lower bound, marked ">=". A run not
-(yet) made is listed as such.
+continuum one (fitted above it) stress-free. --force names the curve.csv column of the
+load (default F1_x, the bar's grip; --force=-F9_y for the beam's load patch pushed down: a
+leading minus flips the sign), plotted against the displacement of the same boundary. The peak
+is the largest force of the run without healing; the healed peak the largest force after the
+healing time T of each run; recovered = healed peak / peak of the same level; where that
+largest force is the run's last (the healed branch still rising when the run ends) it is no
+peak but a lower bound, marked ">=". A run not (yet) made is listed as such.
 """
 import argparse
 import json
@@ -29,7 +32,7 @@ LEVEL_LABELS = {"continuum": "FE, calibrated continuum law", "adaptive": "adapti
                 "full": "full FE²"}
 
 
-def run(out, level, strategy):
+def run(out, level, strategy, force_column):
     folder = os.path.join(out, level, strategy)
     if not os.path.exists(os.path.join(folder, "wall_seconds")):
         return None
@@ -39,7 +42,10 @@ def run(out, level, strategy):
     with open(os.path.join(folder, "run.log")) as f:
         log = f.read()
     steps = re.search(r"([0-9.e+]+) particle-steps in", log)
-    return {"time": data["time"], "u": data["u1_x"], "force": data["F1_x"] - data["F1_x"][0],
+    sign = -1.0 if force_column.startswith("-") else 1.0
+    column = force_column.lstrip("-")
+    force = sign * data[column]
+    return {"time": data["time"], "u": sign * data["u" + column[1:]], "force": force - force[0],
             "wall": wall, "particle_steps": float(steps.group(1)) if steps else 0.0,
             "stopped": "stopped at" in log}
 
@@ -59,6 +65,8 @@ def main():
     parser.add_argument("out")
     parser.add_argument("--levels", nargs="+", default=["continuum", "adaptive", "full"])
     parser.add_argument("--heal-time", type=float, default=0.32)
+    parser.add_argument("--force", default="F1_x")
+    parser.add_argument("--title", default="notched bar in tension")
     parser.add_argument("--output", default="component.png")
     parser.add_argument("--table", default="table.md")
     parser.add_argument("--json")
@@ -67,7 +75,7 @@ def main():
     rows, numbers = [], {}
     fig, axes = plt.subplots(2, 2, figsize=(10, 7.2), sharex=True, sharey=True)
     for level in args.levels:
-        runs = {s: run(args.out, level, s) for s in STRATEGIES}
+        runs = {s: run(args.out, level, s, args.force) for s in STRATEGIES}
         peak = float(np.max(runs["none"]["force"])) if runs["none"] else float("nan")
         for s, r in runs.items():
             if r is None:
@@ -90,11 +98,11 @@ def main():
         ax.set_title(LABELS[s], fontsize=10)
         ax.grid(alpha=0.3)
     for ax in axes[1]:
-        ax.set_xlabel("grip displacement u [m]")
+        ax.set_xlabel("load displacement u [m]")
     for ax in axes[:, 0]:
         ax.set_ylabel("force above the initial [N/m]")
     axes.flat[0].legend(fontsize=8)
-    fig.suptitle(f"notched bar, healing under load at t_h = {args.heal_time} (opening control)")
+    fig.suptitle(f"{args.title}, healing under load at t_h = {args.heal_time} (opening control)")
     fig.tight_layout()
     fig.savefig(args.output, dpi=150)
 

@@ -1,40 +1,51 @@
 #!/usr/bin/env bash
-# The component study of self-healing (docs/component.md): the notched bar of notched_bar.prm,
-# loaded past its peak under path following, healed under load, reloaded, with four healing
-# strategies (none; every point at t = 0.32; each point once its damage passes 0.02; every point
-# in a band around the notch at t = 0.32) at three levels of description:
+# The component study of self-healing (docs/component.md): a notched component loaded past its
+# peak under path following, healed under load, reloaded, with four healing strategies (none;
+# every point at t_h; each point once its damage passes 0.02; every point in a band around the
+# notch at t_h) at three levels of description:
 #   continuum  FE with the damage law calibrated (scripts/calibrate_damage.py) to homogenised
 #              curves of the very RVE samples (fe2dem curves calibration.prm)
 #   adaptive   FE^2 with frozen points (Material/RVE/Adaptivity)
 #   full       FE^2, a DEM RVE at every quadrature point
 # then tabulates peak, healed peak, recovered strength, wall time and DEM particle-steps
 # (scripts/component_study.py) and plots every curve in one PNG.
-# Usage: examples/component/study.sh [--quick] [--ranks N] [--levels "continuum adaptive full"]
-#          [--strategies "none all damaged region"] [--calibration-set KEY=VALUE ...] [--resume]
-#   --quick: a 0.7-long bar, RVEs of 64 spheres, 300 DEM steps per increment (minutes);
-#   the full study: the 1.1-long bar, RVEs of 200 spheres, 1000 steps per increment.
+# Usage: examples/component/study.sh [--quick] [--component bar|beam] [--ranks N]
+#          [--levels "continuum adaptive full"] [--strategies "none all damaged region"]
+#          [--calibration-set KEY=VALUE ...] [--resume]
+#   --component: bar (default), the double-notched bar in tension of notched_bar.prm (t_h =
+#     0.32), or beam, the notched beam in three-point bending of notched_beam.prm (t_h = 0.7;
+#     its continuum law uses Mazars' tension-driven equivalent strain: the load patch
+#     compresses the beam's top).
+#   --quick: a smaller component (bar 0.7 long; beam 0.9 x 0.3), RVEs of 64 spheres, 300 DEM
+#     steps per increment (minutes); the full study: RVEs of 200 spheres, 1000 steps.
 #   --calibration-set: a --set for the calibration's fe2dem curves (a perturbation).
 #   --strategies: only these healing strategies.
 #   --resume: keep the calibration and the runs an interrupted study finished.
-# Writes output/component[_quick]/ (FE2DEM=path/to/fe2dem if not build/fe2dem;
+# Writes output/component[_beam][_quick]/ (FE2DEM=path/to/fe2dem if not build/fe2dem;
 # COMPONENT_OUTPUT=DIR instead; COMPONENT_SAMPLES=DIR caches the samples elsewhere than
 # output/fe2/samples). Run from anywhere.
 set -euo pipefail
 cd "$(dirname "$0")/../.."
-quick=false ranks=1 levels="continuum adaptive full" strategies="none all damaged region"
+quick=false component=bar ranks=1 levels="continuum adaptive full"
+strategies="none all damaged region"
 calibration_sets=() resume=false
 while [ $# -gt 0 ]; do
   case "$1" in
     --quick) quick=true ;;
+    --component) component=$2; shift ;;
     --ranks) ranks=$2; shift ;;
     --levels) levels=$2; shift ;;
     --strategies) strategies=$2; shift ;;
     --calibration-set) calibration_sets+=(--set "$2"); shift ;;
     --resume) resume=true ;;
-    *) echo "usage: $0 [--quick] [--ranks N] [--levels \"continuum adaptive full\"] [--strategies \"none all damaged region\"] [--calibration-set KEY=VALUE] [--resume]" >&2; exit 2 ;;
+    *) echo "usage: $0 [--quick] [--component bar|beam] [--ranks N] [--levels \"continuum adaptive full\"] [--strategies \"none all damaged region\"] [--calibration-set KEY=VALUE] [--resume]" >&2; exit 2 ;;
   esac
   shift
 done
+case "$component" in
+  bar|beam) ;;
+  *) echo "$0: --component must be bar or beam, not '$component'" >&2; exit 2 ;;
+esac
 fe2dem=$(realpath "${FE2DEM:-build/fe2dem}")
 run=("$fe2dem")
 if [ "$ranks" -gt 1 ]; then
@@ -43,25 +54,40 @@ if [ "$ranks" -gt 1 ]; then
   run+=("$fe2dem")
 fi
 suffix="" ; $quick && suffix="_quick"
+[ "$component" = beam ] && suffix="_beam$suffix"
 out=${COMPONENT_OUTPUT:-output/component$suffix}
 mkdir -p "$out"
 out=$(realpath "$out")
 here=$(pwd)/examples/component
 cache=${COMPONENT_SAMPLES:-output/fe2/samples}
-heal_time=0.32 heal_level=0.02
+heal_level=0.02
 
-bar=() rve=(--set "Material/RVE/Sample/Cache folder=$cache")
-length=1.1 particles=200 steps=1000
+rve=(--set "Material/RVE/Sample/Cache folder=$cache")
+particles=200 steps=1000
 if $quick; then
-  length=0.7 particles=64 steps=300
-  bar=(--set "Mesh/Length=$length")
+  particles=64 steps=300
   rve+=(--set "Material/RVE/Sample/Particle counts=$particles"
         --set "Material/RVE/Steps per increment=$steps")
 fi
-middle=$(/usr/bin/python3 -c "print($length / 2)")
-lips="$(/usr/bin/python3 -c "print(f'{$middle - 0.05:g}, 0.4; {$middle + 0.05:g}, 0.4')")"
-region="$(/usr/bin/python3 -c "print(f'{$middle - 0.1:g}, 0; {$middle + 0.1:g}, 0.4')")"
-bar+=(--set "Path following/Opening points=$lips")
+# Per component: its job files, geometry, the opening's points, the healing band, t_h and the
+# load whose force-displacement curve the table reads.
+geometry=() equivalent=energy
+if [ "$component" = bar ]; then
+  geometry_prm=$here/notched_bar.prm fe2_prm=$here/fe2.prm heal_time=0.32
+  length=1.1 width=0.4
+  $quick && length=0.7 && geometry=(--set "Mesh/Length=$length")
+  read -r lips region < <(/usr/bin/python3 -c "m = $length / 2; print(f'{m - 0.05:g},{$width:g};{m + 0.05:g},{$width:g} {m - 0.1:g},0;{m + 0.1:g},{$width:g}')")
+  load=(--force F1_x --title "notched bar in tension")
+else
+  geometry_prm=$here/notched_beam.prm fe2_prm=$here/fe2_beam.prm heal_time=0.7
+  length=1.7 width=0.4
+  $quick && length=0.9 width=0.3 && geometry=(--set "Mesh/Length=$length" --set "Mesh/Width=$width")
+  read -r lips region < <(/usr/bin/python3 -c "m = $length / 2; print(f'{m - 0.05:g},0;{m + 0.05:g},0 {m - 0.1:g},0;{m + 0.1:g},{$width:g}')")
+  equivalent=Mazars
+  load=(--force=-F9_y --title "notched beam in three-point bending")
+fi
+geometry+=(--set "Path following/Opening points=${lips/;/; }")
+region=${region/;/; }
 
 # Level 1's law: calibrated to the samples' tension curve and the same curve healed at 0.9 %.
 if [[ " $levels " == *" continuum "* ]] && ! { $resume && [ -f "$out/continuum.prm" ]; }; then
@@ -77,7 +103,7 @@ if [[ " $levels " == *" continuum "* ]] && ! { $resume && [ -f "$out/continuum.p
 # Level 1 of the component study: the bar with the damage law fitted to the RVEs' curves. The
 # law is fitted above the confinement, so the faces carry no pressure: compare forces above
 # the initial (step 0) force.
-include $here/notched_bar.prm
+include $geometry_prm
 subsection Material
   set Model = damage
   include $out/damage_fit.prm
@@ -85,6 +111,8 @@ subsection Material
     # the consistent tangent cycles between loading and unloading states of the localising
     # points (docs/fem.md); the secant one converges, linearly, as the FE^2 levels do
     set Tangent = secant
+    # energy for the bar; Mazars (extension only) for the beam, whose top the load compresses
+    set Equivalent strain = $equivalent
   end
 end
 subsection Newton
@@ -108,7 +136,7 @@ one() {
                       --set "Material/Damage/Healing time=$heal_time"
                       --set "Material/Damage/Healing region=$region") ;;
       esac ;;
-    adaptive|full) job="$here/fe2.prm"
+    adaptive|full) job="$fe2_prm"
       args=("${rve[@]}" --set "Material/RVE/Adaptivity/Enabled=$([ "$level" = adaptive ] && echo true || echo false)")
       case "$strategy" in
         none) args+=(--set "Material/RVE/Healing/Trigger=none") ;;
@@ -128,7 +156,7 @@ one() {
   mkdir -p "$dir"
   local start status=0
   start=$(date +%s.%N)
-  "${run[@]}" macro "$job" --output "$dir" "${bar[@]}" "${args[@]}" > "$dir/run.log" 2>&1 ||
+  "${run[@]}" macro "$job" --output "$dir" "${geometry[@]}" "${args[@]}" > "$dir/run.log" 2>&1 ||
     status=$?
   /usr/bin/python3 -c "print($(date +%s.%N) - $start)" > "$dir/wall_seconds"
   # exit status 3: the run stopped early (kept its results; the table says how far it got)
@@ -144,5 +172,5 @@ for level in $levels; do
     one "$level" "$strategy"
   done
 done
-/usr/bin/python3 scripts/component_study.py "$out" --levels $levels --heal-time "$heal_time" \
+/usr/bin/python3 scripts/component_study.py "$out" --levels $levels --heal-time "$heal_time" "${load[@]}" \
   --output "$out/component.png" --table "$out/table.md" --json "$out/numbers.json"

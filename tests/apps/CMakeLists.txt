@@ -313,11 +313,15 @@ set_tests_properties(cli.fe2.error.not_a_sample_file cli.fe2.error.zero_steps_pe
 add_test(NAME cli.component.quick_continuum_regression
          COMMAND ${HERE}/component_quick_regression.sh ${FE2DEM}
                  ${CMAKE_CURRENT_BINARY_DIR}/component_quick)
+add_test(NAME cli.component.quick_continuum_regression_beam
+         COMMAND ${HERE}/component_quick_regression.sh ${FE2DEM}
+                 ${CMAKE_CURRENT_BINARY_DIR}/component_beam_quick beam)
 
 # Every macro job of the examples reads, meshes and names existing boundaries (fe2dem macro
 # --check: no samples, no solve), full variants included, which the quick runs do not cover.
 foreach(job macro/notched_bar macro/notched_bar_past_peak macro/lame_cylinder fe2/bar
-            fe2/biaxial fe2/notched_bar fe2/notched_cyclic component/notched_bar component/fe2)
+            fe2/biaxial fe2/notched_bar fe2/notched_cyclic component/notched_bar component/fe2
+            component/notched_beam component/fe2_beam)
   string(REPLACE "/" "." name ${job})
   add_test(NAME cli.examples.valid_job.${name}
            COMMAND ${FE2DEM} macro ${PROJECT_SOURCE_DIR}/examples/${job}.prm --check)
