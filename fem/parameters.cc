@@ -45,8 +45,9 @@ namespace fe2dem::fem
     prm.declare_entry("Notch width", "0.1", positive,
                       "Width of the notches in x (notched bar, notched beam).");
     prm.declare_entry("Load width", "0.1", positive,
-                      "Width of the load patch centred on the top face (notched beam): wide "
-                      "enough that the load does not crush the material under it.");
+                      "Width of the load patch centred on the top face (notched beam): the top "
+                      "faces whose centres lie within it (one cell wide keeps the crack straight: "
+                      "a wider rigid patch splits it towards its corners, docs/fem.md).");
     prm.declare_entry("Hole radius", "0.05", positive,
                       "Radius of the hole (plate with hole), < W/2.");
     prm.declare_entry("Inner radius", "0.5", positive, "Inner radius (quarter annulus).");

@@ -19,8 +19,10 @@ strains. The law is symmetric in tension and compression: given a compression cu
 says by how much its peak differs from the law's prediction.
 
 HEALED.csv: the same loading healed at the control strain EH (a healing path of fe2dem curves).
---skeleton damaging (phase model): the old skeleton damages on with the virgin law after healing
-(1 - d) E e becomes E e (1 - w(e)) below), so that a healed point can fail again.
+--skeleton (phase model; the law's Healed skeleton): held (default), the old skeleton's
+(1 - d) E e below; damaging, E e (1 - w(e)) with the virgin law, so that a healed point can fail
+again; strengthened, (1 - max(d, w_healed(e))) E e, held until the healed law overtakes it (its
+contacts strengthened by the healing, as the DEM's): the healed point peaks and fails again.
 eta (Healing fraction) and the healed k0, kp, ks are fitted to the curve past EH, with E and the
 virgin parameters from TENSION.csv and d = d(EH), for the law's Healing model:
   residual (residual damage): the damage drops to d_r = (1 - eta) d and restarts its softening,
@@ -79,10 +81,10 @@ def fit(strain, stress):
     return parameters(result.x)
 
 
-def fit_healed(strain, stress, E, d, eh, phase, skeleton=None):
+def fit_healed(strain, stress, E, d, eh, phase, skeleton="held", virgin=None):
     """eta, k0, kp, ks healed through the curve past the healing strain eh (s - s0), where the
-    virgin damage is d; phase: the healed-phase model, else the residual-damage one; skeleton:
-    the virgin (k0, kp, ks) of a skeleton that damages on (phase model), None: held."""
+    virgin damage is d; phase: the healed-phase model, else the residual-damage one; skeleton
+    (phase model): held, damaging (with the virgin (k0, kp, ks)) or strengthened."""
     def parameters(x):
         eta = 1 / (1 + np.exp(-x[0]))  # in (0, 1)
         k0, a, ks = np.exp(x[1:])
@@ -90,8 +92,14 @@ def fit_healed(strain, stress, E, d, eh, phase, skeleton=None):
 
     def model(e, eta, k0, kp, ks):
         if phase:
-            held = law(e, E, *skeleton) if skeleton else (1 - d) * E * e
-            return held + eta * d * law(e - eh, E, k0, kp, ks)
+            if skeleton == "damaging":
+                old = law(e, E, *virgin)
+            elif skeleton == "strengthened":  # the history of a monotonic path: its largest e
+                w = 1 - one_minus_w(np.maximum.accumulate(e), k0, kp, ks)
+                old = (1 - np.maximum(d, w)) * E * e
+            else:
+                old = (1 - d) * E * e
+            return old + eta * d * law(e - eh, E, k0, kp, ks)
         return (1 - (1 - eta) * d) * law(e, E, k0, kp, ks)
 
     peak = np.argmax(stress)
@@ -103,11 +111,13 @@ def fit_healed(strain, stress, E, d, eh, phase, skeleton=None):
         strain_scale = strain
     scale = max(np.max(np.abs(stress)), 1e-300)
     best = None
-    starts = [(eta0, f) for eta0 in (0.2, 0.5, 0.8) for f in (0.8, 1.5)]
-    for eta0, f in starts:  # the logistic's flat ends and the threshold's kink: several starts
-        k00 = f * strain_scale[0]
+    starts = [(eta0, f * strain_scale[0], kp0) for eta0 in (0.2, 0.5, 0.8) for f in (0.8, 1.5)]
+    if skeleton == "strengthened":  # the law also acts on the total strain: its peak's scale
+        starts += [(eta0, f * eh, g * strain[peak]) for eta0 in (0.2, 0.5, 0.8)
+                   for f in (0.01, 0.2, 0.5) for g in (0.7, 1.0, 1.4)]
+    for eta0, k00, kp_start in starts:  # the logistic's flat ends, the kinks: several starts
         guess = [np.log(eta0 / (1 - eta0)), np.log(k00),
-                 np.log(max(kp0 - k00, 0.1 * strain_scale[0])), np.log(kp0)]
+                 np.log(max(kp_start - k00, 0.1 * strain_scale[0])), np.log(kp_start)]
         with np.errstate(over="ignore", invalid="ignore"):  # the search's far excursions
             r = least_squares(lambda x: (model(strain, *parameters(x)) - stress) / scale, guess,
                               method="lm", xtol=1e-14, ftol=1e-14, max_nfev=20000)
@@ -136,9 +146,11 @@ def main():
     parser.add_argument("--healing-strain", type=float)
     parser.add_argument("--healing-model", choices=("residual", "phase"), default="residual",
                         help="the law's Healing model to fit (residual damage or healed phase)")
-    parser.add_argument("--skeleton", choices=("held", "damaging"), default="held",
-                        help="healed phase: the old skeleton held at its damage, or damaging on "
-                             "with the virgin law (Healed skeleton)")
+    parser.add_argument("--skeleton", choices=("held", "damaging", "strengthened"),
+                        default="held",
+                        help="healed phase: the old skeleton held at its damage, damaging on "
+                             "with the virgin law, or held until the healed law overtakes it "
+                             "(Healed skeleton)")
     parser.add_argument("--prm", default="damage_fit.prm")
     parser.add_argument("--plot", default="damage_fit.png")
     args = parser.parse_args()
@@ -185,9 +197,9 @@ def main():
             raise SystemExit(f"{args.healed}: fewer than 5 rows past the healing strain {eh}")
         d = 1 - one_minus_w(np.array([eh]), k0, kp, ks)[0]
         phase = args.healing_model == "phase"
-        damaging = phase and args.skeleton == "damaging"
-        (eta, hk0, hkp, hks), model = fit_healed(he[past], hs[past], E, d, eh, phase,
-                                                 (k0, kp, ks) if damaging else None)
+        skeleton = args.skeleton if phase else "held"
+        (eta, hk0, hkp, hks), model = fit_healed(he[past], hs[past], E, d, eh, phase, skeleton,
+                                                 (k0, kp, ks))
         law_slope = (1 - (1 - eta) * d) * E
         hfit = model(he[past], eta, hk0, hkp, hks)
         hpeak = np.max(hs[past])
@@ -195,7 +207,7 @@ def main():
         first = np.argmax(past)  # the first row past the healing, and the next: the healed slope
         slope = (hs[first + 1] - hs[first]) / (he[first + 1] - he[first])
         lines += [f"healed at e = {eh:.4g} (virgin damage {d:.3g}), {args.healing_model} model"
-                  f"{', damaging skeleton' if damaging else ''}: "
+                  f"{'' if skeleton == 'held' else f', {skeleton} skeleton'}: "
                   f"healing fraction eta = "
                   f"{eta:.4g}, healed k0 = {hk0:.6g}, kp = {hkp:.6g}, ks = {hks:.6g}",
                   f"healed rms misfit {100 * hrms:.2f} % of the healed peak {hpeak:.4g} Pa "

@@ -195,16 +195,20 @@ namespace fe2dem::fem
         const auto [w, dw] = DamageMaterial<dim>::softening(
             parameters.healed, parameters.max_damage, trial.phase_kappa, softening_scale);
 
-        // the skeleton: d_h held, or the virgin law on its own history
+        // the skeleton: d_h held, or a law (virgin or healed) on its own history
         const SymmetricTensor<2, dim> elastic_stress = stiffness * strain;
         double d_s = d_h, dws = 0.0;
         Equivalent<dim> skeleton_eq;
-        if (parameters.damaging_skeleton)
+        if (parameters.healed_skeleton != HealedSkeleton::held)
         {
           skeleton_eq = equivalent_strain(parameters.equivalent_strain, strain, elastic_stress, E);
           trial.kappa = std::max(committed.kappa, skeleton_eq.value);
-          std::tie(d_s, dws) = DamageMaterial<dim>::softening(
-              parameters.virgin, parameters.max_damage, trial.kappa, softening_scale);
+          const bool strengthened = parameters.healed_skeleton == HealedSkeleton::strengthened;
+          std::tie(d_s, dws) =
+              DamageMaterial<dim>::softening(strengthened ? parameters.healed : parameters.virgin,
+                                             parameters.max_damage, trial.kappa, softening_scale);
+          if (strengthened && d_s <= d_h)
+            std::tie(d_s, dws) = std::make_pair(d_h, 0.0); // still held
           if (!(skeleton_eq.value > committed.kappa))
             dws = 0.0; // unloading or reloading below the history: secant
         }
@@ -376,11 +380,15 @@ namespace fe2dem::fem
                         "stress-free phase of stiffness eta d C forms at the strain of healing "
                         "and follows the healed law on the strain since then, the old skeleton "
                         "held at its damage d (no jump; fem/materials/damage.h).");
-      prm.declare_entry("Healed skeleton", "held", Selection("held|damaging"),
+      prm.declare_entry("Healed skeleton", "held", Selection("held|damaging|strengthened"),
                         "Healing model = healed phase: the old skeleton is held at its damage at "
-                        "healing (a healed point cannot fail again), or damages on with the "
-                        "virgin law and its history (it can: for healing early, at a damage "
-                        "level, and reloading to failure).");
+                        "healing (a healed point cannot fail again); damaging: it damages on with "
+                        "the virgin law and its history (it can: for healing early, at a damage "
+                        "level, and reloading to failure); strengthened: it is held until the "
+                        "healed law on its history damages it further (its contacts strengthened "
+                        "by the healing, as the DEM's: the healed point peaks and fails again at "
+                        "the healed law's strains; scripts/calibrate_damage.py --skeleton "
+                        "strengthened fits it).");
       prm.declare_entry("Healing region", "", dealii::Patterns::Anything(),
                         "Only the points in this box heal, two opposite corners 'x1, y1; x2, y2' "
                         "(3D: 'x1, y1, z1; x2, y2, z2'), e.g. around a notch; empty: every "
@@ -418,7 +426,10 @@ namespace fe2dem::fem
       d.healing_model = prm.get("Healing model") == "healed phase" ? HealingModel::healed_phase
                                                                    : HealingModel::residual_damage;
       d.healing_region = prm.get("Healing region");
-      d.damaging_skeleton = prm.get("Healed skeleton") == "damaging";
+      const std::string skeleton = prm.get("Healed skeleton");
+      d.healed_skeleton = skeleton == "damaging"       ? HealedSkeleton::damaging
+                          : skeleton == "strengthened" ? HealedSkeleton::strengthened
+                                                       : HealedSkeleton::held;
       d.healed.threshold_strain = prm.get_double("Healed threshold strain");
       d.healed.peak_strain = prm.get_double("Healed peak strain");
       d.healed.softening_strain = prm.get_double("Healed softening strain");

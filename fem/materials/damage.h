@@ -34,7 +34,12 @@
 //    the point carries (1 - d_h) C : eps, however far it is strained (it cannot fail again);
 //    with a damaging skeleton it damages on with the virgin law and history,
 //      stress = (1 - w(kappa)) C : eps + eta d_h (1 - w_healed(kappa_h)) C : (eps - eps_h),
-//    so that a point healed early (autonomous healing at a damage level) fails again.
+//    so that a point healed early (autonomous healing at a damage level) fails again; with a
+//    strengthened skeleton (its contacts strengthened by the healing too, as the DEM's are) it is
+//    held at d_h until the healed law on its own history damages it further,
+//      stress = (1 - max(d_h, w_healed(kappa))) C : eps + eta d_h (1 - w_healed(kappa_h)) C : (eps
+//      - eps_h),
+//    so that the healed point peaks and fails again at the healed law's strains.
 // Trigger: at a chosen time for every point, or for each point once its damage passes a level;
 // optionally only the points in a region (fem/healing_region.h).
 #include "../healing_region.h"
@@ -61,6 +66,14 @@ namespace fe2dem::fem
     mazars  ///< sqrt(sum <eps_i>_+^2): the positive principal strains only
   };
 
+  /// The old skeleton of a point healed by the healed-phase model.
+  enum class HealedSkeleton
+  {
+    held,        ///< at its damage at healing, elastic from then on: it cannot fail again
+    damaging,    ///< damaging on with the virgin law and its history
+    strengthened ///< held until the healed law, on its history, damages it further
+  };
+
   struct SofteningParameters
   {
     double threshold_strain = 1e-4; ///< k0: damage starts when eps_eq exceeds it
@@ -83,9 +96,8 @@ namespace fe2dem::fem
     double healing_level = 0.5;
     double healing_fraction = 1.0; ///< eta: 1 heals completely, 0 not at all
     HealingModel healing_model = HealingModel::residual_damage;
-    /// healed phase: the old skeleton held at its damage at healing (false), or damaging on
-    /// with the virgin law and its history (true: a healed point can fail again).
-    bool damaging_skeleton = false;
+    /// healed phase: what the old skeleton does after healing.
+    HealedSkeleton healed_skeleton = HealedSkeleton::held;
     /// Only points in this box heal: two corners "x1, y1[, z1]; x2, y2[, z2]"; "": everywhere.
     std::string healing_region;
     SofteningParameters healed;

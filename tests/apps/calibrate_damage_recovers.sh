@@ -2,7 +2,7 @@
 # calibrate_damage_recovers.sh FE2DEM SOURCE_DIR WORKDIR: scripts/calibrate_damage.py recovers
 # the parameters of uniaxial-stress curves that the damage material itself produced (one 3D
 # element of fe2dem macro pulled past its peak into softening, and the same healed part-way by
-# either healing model), within 0.5 %.
+# either healing model, the healed phase also with a strengthened skeleton), within 0.5 %.
 set -euo pipefail
 fe2dem=$1 src=$2 work=$3
 rm -rf "$work"; mkdir -p "$work"; cd "$work"
@@ -57,28 +57,44 @@ sed -e 's/set Healing fraction = 0.7/&\
     set Healing model = healed phase/' -e 's/Healed threshold strain = 1.5e-3/Healed threshold strain = 5e-4/' \
     -e 's/Healed peak strain = 2.5e-3/Healed peak strain = 1.5e-3/' healed.prm > phase.prm
 "$fe2dem" macro phase.prm --output phase > phase.log
+# and with a strengthened skeleton: held at 0.90 until the healed law, on the total strain,
+# overtakes it near e = 3.2e-3 (the run goes to 4e-3)
+sed -e 's/set Healing model = healed phase/&\
+    set Healed skeleton = strengthened/' phase.prm > strengthened.prm
+"$fe2dem" macro strengthened.prm --output strengthened > strengthened.log
 # the unit cube's face 1 (x = 1) and face 3 (y = 1) give the axial and lateral strains
 /usr/bin/python3 - <<'PY'
 import numpy as np
 for run, name in (("run", "curve_as_curves.csv"), ("healed", "healed_as_curves.csv"),
-                  ("phase", "phase_as_curves.csv")):
+                  ("phase", "phase_as_curves.csv"),
+                  ("strengthened", "strengthened_as_curves.csv")):
     d = np.genfromtxt(f"{run}/curve.csv", delimiter=",", names=True)
     with open(name, "w") as f:
         f.write("control_strain,control_stress,eps_xx,eps_yy,eps_zz\n")
         for r in d:
             f.write(f"{r['u1_x']:.17g},{r['F1_x']:.17g},{r['u1_x']:.17g},{r['u3_y']:.17g},{r['u3_y']:.17g}\n")
+# the strengthened skeleton must have failed again by the end (else it would be the phase run)
+end = {run: np.genfromtxt(f"{run}/curve.csv", delimiter=",", names=True)["F1_x"][-1]
+       for run in ("phase", "strengthened")}
+assert end["strengthened"] < 0.8 * end["phase"], end
 PY
 /usr/bin/python3 "$src/scripts/calibrate_damage.py" curve_as_curves.csv --healed healed_as_curves.csv \
   --healing-strain 1.04e-3 --prm fit.prm --plot fit.png
 /usr/bin/python3 "$src/scripts/calibrate_damage.py" curve_as_curves.csv --healed phase_as_curves.csv \
   --healing-strain 1.04e-3 --healing-model phase --prm fit_phase.prm --plot fit_phase.png
+/usr/bin/python3 "$src/scripts/calibrate_damage.py" curve_as_curves.csv --healed strengthened_as_curves.csv \
+  --healing-strain 1.04e-3 --healing-model phase --skeleton strengthened --prm fit_strengthened.prm \
+  --plot fit_strengthened.png
+grep -q "set Healed skeleton = strengthened" fit_strengthened.prm
 /usr/bin/python3 - <<'PY'
 import re
 virgin = {"Young's modulus": 2e9, "Poisson's ratio": 0.2, "Threshold strain": 1e-4,
           "Peak strain": 4e-4, "Softening strain": 1e-3, "Healing fraction": 0.7,
           "Healed softening strain": 2e-3}
 for prm, healed in (("fit.prm", {"Healed threshold strain": 1.5e-3, "Healed peak strain": 2.5e-3}),
-                    ("fit_phase.prm", {"Healed threshold strain": 5e-4, "Healed peak strain": 1.5e-3})):
+                    ("fit_phase.prm", {"Healed threshold strain": 5e-4, "Healed peak strain": 1.5e-3}),
+                    ("fit_strengthened.prm", {"Healed threshold strain": 5e-4,
+                                              "Healed peak strain": 1.5e-3})):
     text = open(prm).read()
     get = lambda name: float(re.search(rf"set {name}\s*=\s*(\S+)", text).group(1))
     for name, value in {**virgin, **healed}.items():

@@ -207,7 +207,7 @@ TEST(DamageMaterial, MazarsConsistentTangentMatchesFiniteDifferences)
   p.healing_time = 2.0;
   p.healing_fraction = 0.7;
   p.healing_model = HealingModel::healed_phase;
-  p.damaging_skeleton = true;
+  p.healed_skeleton = HealedSkeleton::damaging;
   p.healed = {2e-4, 1e-3, 2e-3};
   DamageMaterial<2> healing(p);
   auto healed = healing.create_point({});
@@ -333,7 +333,7 @@ TEST(DamageMaterial, ADamagingSkeletonLetsAHealedPointFailAgain)
 {
   auto p = healed_phase_parameters();
   auto held_parameters = p;
-  p.damaging_skeleton = true;
+  p.healed_skeleton = HealedSkeleton::damaging;
   DamageMaterial<2> material(p), held_material(held_parameters);
   const auto C = isotropic_stiffness<2>(p.youngs_modulus, p.poisson_ratio);
   SymmetricTensor<2, 2> strain, far;
@@ -368,6 +368,60 @@ TEST(DamageMaterial, ADamagingSkeletonLetsAHealedPointFailAgain)
   back[0][0] = -1e-6;
   const auto a = evaluate(*point, back), b = evaluate(*held, back);
   EXPECT_NEAR((a.stress - b.stress).norm(), 0.0, 1e-12 * a.stress.norm());
+}
+
+TEST(DamageMaterial, AStrengthenedSkeletonIsHeldUntilTheHealedLawOvertakesItThenFailsAgain)
+{
+  auto p = healed_phase_parameters(); // healed (k0, kp, ks) = (2e-4, 1e-3, 2e-3)
+  p.healed_skeleton = HealedSkeleton::strengthened;
+  auto held_parameters = healed_phase_parameters();
+  DamageMaterial<2> material(p), held_material(held_parameters);
+  const auto C = isotropic_stiffness<2>(p.youngs_modulus, p.poisson_ratio);
+  const double E = p.youngs_modulus;
+  SymmetricTensor<2, 2> strain;
+  strain[0][0] = 3e-4;
+  auto point = material.create_point({}), held = held_material.create_point({});
+  const auto before = evaluate(*point, strain);
+  for (auto *q : {point.get(), held.get()})
+  {
+    evaluate(*q, strain);
+    q->commit({1.0, 1.0});
+    ASSERT_TRUE(q->commit({2.0, 1.0}));
+  }
+  const double d_h = point->internal_variables()[2];
+  ASSERT_GT(d_h, 0.1);
+  // no stress jump at healing
+  const auto after = evaluate(*point, SymmetricTensor<2, 2>());
+  EXPECT_NEAR((after.stress - before.stress).norm(), 0.0, 1e-9 * before.stress.norm());
+  auto expected = [&](const SymmetricTensor<2, 2> &far)
+  {
+    const SymmetricTensor<2, 2> total = strain + far;
+    const double skeleton_eq = std::sqrt(total * (C * total) / E);
+    const double phase_eq = std::sqrt(far * (C * far) / E);
+    const double w_s = DamageMaterial<2>::softening(p.healed, p.max_damage, skeleton_eq).first;
+    const double w_p = DamageMaterial<2>::softening(p.healed, p.max_damage, phase_eq).first;
+    return std::make_pair(SymmetricTensor<2, 2>((1 - std::max(d_h, w_s)) * (C * total) +
+                                                0.7 * d_h * (1 - w_p) * (C * far)),
+                          w_s > d_h);
+  };
+  SymmetricTensor<2, 2> near, far;
+  near[0][0] = 1e-4; // the healed law's damage at 4e-4 is below d_h: the skeleton is held
+  near[0][1] = 2e-5;
+  far[0][0] = 4e-3; // far past the healed peak: overtaken, the point fails again
+  far[0][1] = 5e-4;
+  for (const bool past : {false, true})
+  {
+    const SymmetricTensor<2, 2> &increment = past ? far : near;
+    const auto [stress, overtaken] = expected(increment);
+    EXPECT_EQ(overtaken, past);
+    const auto r = evaluate(*point, increment);
+    EXPECT_NEAR((r.stress - stress).norm(), 0.0, 1e-9 * stress.norm());
+    expect_tangent_matches_central_differences(*point, increment, r);
+  }
+  // held, the near step answers alike; far past, the held skeleton carries many times more
+  const auto n = evaluate(*held, near);
+  EXPECT_NEAR((n.stress - evaluate(*point, near).stress).norm(), 0.0, 1e-9 * n.stress.norm());
+  EXPECT_GT(evaluate(*held, far).stress.norm(), 5 * evaluate(*point, far).stress.norm());
 }
 
 TEST(DamageMaterial, HealingByDamageLevelOnlyWherePassed)

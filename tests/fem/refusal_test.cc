@@ -77,8 +77,10 @@ TEST(Refusal, RefusedIncrementsAreCutUntilAccepted)
                     { return r.failure.find("strain increment too large") != std::string::npos; });
   EXPECT_GE(refused, 4) << "1 -> 0.5 -> 0.25 -> 0.125 -> 0.0625 needs four cuts at least";
   for (const auto &r : reports)
+  {
     if (r.converged)
       EXPECT_LE(r.step_size * 1e-3, strain_limit * 1.0000001);
+  }
   // Plane strain, free lateral contraction: sigma_xx = E / (1 - nu^2) eps_xx over width 0.2.
   EXPECT_NEAR(solid.boundary_results()[1].force[0], E / (1 - nu * nu) * 1e-3 * 0.2,
               1e-8 * E * 1e-3 * 0.2);
