@@ -21,8 +21,9 @@ says by how much its peak differs from the law's prediction.
 HEALED.csv: the same loading healed at the control strain EH (a healing path of fe2dem curves).
 --skeleton (phase model; the law's Healed skeleton): held (default), the old skeleton's
 (1 - d) E e below; damaging, E e (1 - w(e)) with the virgin law, so that a healed point can fail
-again; strengthened, (1 - max(d, w_healed(e))) E e, held until the healed law overtakes it (its
-contacts strengthened by the healing, as the DEM's): the healed point peaks and fails again.
+again; strengthened, (1 - d) E e (1 - w_healed(e)) / (1 - w_healed(EH)), losing stiffness from
+d as the healed law does since EH (its contacts strengthened by the healing, as the DEM's): the
+healed point peaks and fails again.
 eta (Healing fraction) and the healed k0, kp, ks are fitted to the curve past EH, with E and the
 virgin parameters from TENSION.csv and d = d(EH), for the law's Healing model:
   residual (residual damage): the damage drops to d_r = (1 - eta) d and restarts its softening,
@@ -95,8 +96,8 @@ def fit_healed(strain, stress, E, d, eh, phase, skeleton="held", virgin=None):
             if skeleton == "damaging":
                 old = law(e, E, *virgin)
             elif skeleton == "strengthened":  # the history of a monotonic path: its largest e
-                w = 1 - one_minus_w(np.maximum.accumulate(e), k0, kp, ks)
-                old = (1 - np.maximum(d, w)) * E * e
+                intact = one_minus_w(np.maximum.accumulate(np.maximum(e, eh)), k0, kp, ks)
+                old = (1 - d) * intact / one_minus_w(np.array([eh]), k0, kp, ks)[0] * E * e
             else:
                 old = (1 - d) * E * e
             return old + eta * d * law(e - eh, E, k0, kp, ks)
@@ -149,8 +150,8 @@ def main():
     parser.add_argument("--skeleton", choices=("held", "damaging", "strengthened"),
                         default="held",
                         help="healed phase: the old skeleton held at its damage, damaging on "
-                             "with the virgin law, or held until the healed law overtakes it "
-                             "(Healed skeleton)")
+                             "with the virgin law, or losing stiffness from it as the healed "
+                             "law does since healing (Healed skeleton)")
     parser.add_argument("--prm", default="damage_fit.prm")
     parser.add_argument("--plot", default="damage_fit.png")
     args = parser.parse_args()

@@ -28,8 +28,9 @@ import numpy as np
 STRATEGIES = ("none", "all", "damaged", "region")
 LABELS = {"none": "no healing", "all": "every point at t_h", "damaged": "each point at damage 0.02",
           "region": "the notch band at t_h"}
-LEVEL_LABELS = {"continuum": "FE, calibrated continuum law", "adaptive": "adaptive FE²",
-                "full": "full FE²"}
+LEVEL_LABELS = {"continuum": "FE, calibrated continuum law",
+                "strengthened": "FE, calibrated law, strengthened skeleton",
+                "adaptive": "adaptive FE²", "full": "full FE²"}
 
 
 def run(out, level, strategy, force_column):

@@ -5,12 +5,14 @@
 # notch at t_h) at three levels of description:
 #   continuum  FE with the damage law calibrated (scripts/calibrate_damage.py) to homogenised
 #              curves of the very RVE samples (fe2dem curves calibration.prm)
+#   strengthened  the same, with a strengthened skeleton fitted to the healed curve followed
+#              past its peak: healed points fail again (not in the default levels)
 #   adaptive   FE^2 with frozen points (Material/RVE/Adaptivity)
 #   full       FE^2, a DEM RVE at every quadrature point
 # then tabulates peak, healed peak, recovered strength, wall time and DEM particle-steps
 # (scripts/component_study.py) and plots every curve in one PNG.
 # Usage: examples/component/study.sh [--quick] [--component bar|beam] [--ranks N]
-#          [--levels "continuum adaptive full"] [--strategies "none all damaged region"]
+#          [--levels "continuum [strengthened] adaptive full"] [--strategies "none all damaged region"]
 #          [--calibration-set KEY=VALUE ...] [--resume]
 #   --component: bar (default), the double-notched bar in tension of notched_bar.prm (t_h =
 #     0.32), or beam, the notched beam in three-point bending of notched_beam.prm (t_h = 0.7;
@@ -89,24 +91,30 @@ fi
 geometry+=(--set "Path following/Opening points=${lips/;/; }")
 region=${region/;/; }
 
-# Level 1's law: calibrated to the samples' tension curve and the same curve healed at 0.9 %.
-if [[ " $levels " == *" continuum "* ]] && ! { $resume && [ -f "$out/continuum.prm" ]; }; then
-  "$fe2dem" curves "$here/calibration.prm" --output "$out/calibration" \
+# Level 1's law: calibrated to the samples' tension curve and the same curve healed at 0.9 %
+# (LEVEL continuum: the healed phase on a held skeleton, the healed curve to 1.2 %; LEVEL
+# strengthened: on a strengthened skeleton, the healed curve followed to 3.6 %, past its peak).
+calibrate() {
+  local level=$1 skeleton=$2 healed_path=()
+  [ "$skeleton" = strengthened ] &&
+    healed_path=(--set "Path tension_healed/Strain=0.036" --set "Path tension_healed/Increments=144")
+  "$fe2dem" curves "$here/calibration.prm" --output "$out/calibration_$level" \
     --set "Sample/Particle counts=$particles" --set "Sample/Cache folder=$cache" \
     --set "Path tension/Steps per increment=$steps" \
-    --set "Path tension_healed/Steps per increment=$steps" "${calibration_sets[@]}" \
-    > "$out/calibration.log"
-  /usr/bin/python3 scripts/calibrate_damage.py "$out/calibration/curves_tension.csv" \
-    --healed "$out/calibration/curves_tension_healed.csv" --healing-strain 0.009 \
-    --healing-model phase --prm "$out/damage_fit.prm" --plot "$out/damage_fit.png"
-  cat > "$out/continuum.prm" <<PRM
-# Level 1 of the component study: the bar with the damage law fitted to the RVEs' curves. The
-# law is fitted above the confinement, so the faces carry no pressure: compare forces above
-# the initial (step 0) force.
+    --set "Path tension_healed/Steps per increment=$steps" "${healed_path[@]}" \
+    "${calibration_sets[@]}" > "$out/calibration_$level.log"
+  /usr/bin/python3 scripts/calibrate_damage.py "$out/calibration_$level/curves_tension.csv" \
+    --healed "$out/calibration_$level/curves_tension_healed.csv" --healing-strain 0.009 \
+    --healing-model phase --skeleton "$skeleton" --prm "$out/damage_fit_$level.prm" \
+    --plot "$out/damage_fit_$level.png"
+  cat > "$out/$level.prm" <<PRM
+# Level 1 of the component study: the component with the damage law fitted to the RVEs'
+# curves ($skeleton skeleton). The law is fitted above the confinement, so the faces carry no
+# pressure: compare forces above the initial (step 0) force.
 include $geometry_prm
 subsection Material
   set Model = damage
-  include $out/damage_fit.prm
+  include $out/damage_fit_$level.prm
   subsection Damage
     # the consistent tangent cycles between loading and unloading states of the localising
     # points (docs/fem.md); the secant one converges, linearly, as the FE^2 levels do
@@ -119,13 +127,19 @@ subsection Newton
   set Maximum iterations = 100
 end
 PRM
-fi
+}
+for level in continuum strengthened; do
+  skeleton=held; [ "$level" = strengthened ] && skeleton=strengthened
+  if [[ " $levels " == *" $level "* ]] && ! { $resume && [ -f "$out/$level.prm" ]; }; then
+    calibrate "$level" "$skeleton"
+  fi
+done
 
 # One run: LEVEL STRATEGY; its wall time goes to DIR/wall_seconds.
 one() {
   local level=$1 strategy=$2 dir="$out/$1/$2" job args=()
   case "$level" in
-    continuum) job="$out/continuum.prm"
+    continuum|strengthened) job="$out/$level.prm"
       case "$strategy" in
         none) args=(--set "Material/Damage/Healing trigger=none") ;;
         all) args=(--set "Material/Damage/Healing trigger=time"

@@ -23,6 +23,7 @@ namespace fe2dem::fem
       // the healed phase (HealingModel::healed_phase): the strain it formed at, its history
       SymmetricTensor<2, 3> healed_strain;
       double phase_kappa = 0.0;
+      double kappa_at_healing = 0.0; // the skeleton's history then (a strengthened skeleton)
     };
 
     template <int dim>
@@ -145,6 +146,7 @@ namespace fe2dem::fem
           committed.damage *= 1.0 - parameters.healing_fraction;
           committed.healed_strain = committed.strain;
           committed.phase_kappa = parameters.healed.threshold_strain;
+          committed.kappa_at_healing = committed.kappa;
           committed.healed = 1.0;
         }
         else if (heals)
@@ -195,7 +197,7 @@ namespace fe2dem::fem
         const auto [w, dw] = DamageMaterial<dim>::softening(
             parameters.healed, parameters.max_damage, trial.phase_kappa, softening_scale);
 
-        // the skeleton: d_h held, or a law (virgin or healed) on its own history
+        // the skeleton: d_h held, or damaging by a law (virgin or healed) on its own history
         const SymmetricTensor<2, dim> elastic_stress = stiffness * strain;
         double d_s = d_h, dws = 0.0;
         Equivalent<dim> skeleton_eq;
@@ -203,12 +205,21 @@ namespace fe2dem::fem
         {
           skeleton_eq = equivalent_strain(parameters.equivalent_strain, strain, elastic_stress, E);
           trial.kappa = std::max(committed.kappa, skeleton_eq.value);
-          const bool strengthened = parameters.healed_skeleton == HealedSkeleton::strengthened;
-          std::tie(d_s, dws) =
-              DamageMaterial<dim>::softening(strengthened ? parameters.healed : parameters.virgin,
-                                             parameters.max_damage, trial.kappa, softening_scale);
-          if (strengthened && d_s <= d_h)
-            std::tie(d_s, dws) = std::make_pair(d_h, 0.0); // still held
+          if (parameters.healed_skeleton == HealedSkeleton::strengthened)
+          {
+            // 1 - d_s = (1 - d_h) (1 - w_healed(kappa)) / (1 - w_healed(kappa at healing))
+            const auto [w_s, dw_s] = DamageMaterial<dim>::softening(
+                parameters.healed, parameters.max_damage, trial.kappa, softening_scale);
+            const double intact_then =
+                1.0 - DamageMaterial<dim>::softening(parameters.healed, parameters.max_damage,
+                                                     committed.kappa_at_healing, softening_scale)
+                          .first;
+            d_s = 1.0 - (1.0 - d_h) * (1.0 - w_s) / intact_then;
+            dws = (1.0 - d_h) * dw_s / intact_then;
+          }
+          else
+            std::tie(d_s, dws) = DamageMaterial<dim>::softening(
+                parameters.virgin, parameters.max_damage, trial.kappa, softening_scale);
           if (!(skeleton_eq.value > committed.kappa))
             dws = 0.0; // unloading or reloading below the history: secant
         }
@@ -380,15 +391,16 @@ namespace fe2dem::fem
                         "stress-free phase of stiffness eta d C forms at the strain of healing "
                         "and follows the healed law on the strain since then, the old skeleton "
                         "held at its damage d (no jump; fem/materials/damage.h).");
-      prm.declare_entry("Healed skeleton", "held", Selection("held|damaging|strengthened"),
-                        "Healing model = healed phase: the old skeleton is held at its damage at "
-                        "healing (a healed point cannot fail again); damaging: it damages on with "
-                        "the virgin law and its history (it can: for healing early, at a damage "
-                        "level, and reloading to failure); strengthened: it is held until the "
-                        "healed law on its history damages it further (its contacts strengthened "
-                        "by the healing, as the DEM's: the healed point peaks and fails again at "
-                        "the healed law's strains; scripts/calibrate_damage.py --skeleton "
-                        "strengthened fits it).");
+      prm.declare_entry(
+          "Healed skeleton", "held", Selection("held|damaging|strengthened"),
+          "Healing model = healed phase: the old skeleton is held at its damage at "
+          "healing (a healed point cannot fail again); damaging: it damages on with "
+          "the virgin law and its history (it can: for healing early, at a damage "
+          "level, and reloading to failure); strengthened: from its damage at healing "
+          "it loses stiffness as the healed law does on its history since then (its "
+          "contacts strengthened by the healing, as the DEM's: the healed point "
+          "peaks and fails again at the healed law's strains; "
+          "scripts/calibrate_damage.py --skeleton strengthened fits it).");
       prm.declare_entry("Healing region", "", dealii::Patterns::Anything(),
                         "Only the points in this box heal, two opposite corners 'x1, y1; x2, y2' "
                         "(3D: 'x1, y1, z1; x2, y2, z2'), e.g. around a notch; empty: every "

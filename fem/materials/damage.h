@@ -35,11 +35,12 @@
 //    with a damaging skeleton it damages on with the virgin law and history,
 //      stress = (1 - w(kappa)) C : eps + eta d_h (1 - w_healed(kappa_h)) C : (eps - eps_h),
 //    so that a point healed early (autonomous healing at a damage level) fails again; with a
-//    strengthened skeleton (its contacts strengthened by the healing too, as the DEM's are) it is
-//    held at d_h until the healed law on its own history damages it further,
-//      stress = (1 - max(d_h, w_healed(kappa))) C : eps + eta d_h (1 - w_healed(kappa_h)) C : (eps
-//      - eps_h),
-//    so that the healed point peaks and fails again at the healed law's strains.
+//    strengthened skeleton (its contacts strengthened by the healing too, as the DEM's are) it
+//    loses stiffness from d_h as the healed law does on its history since healing (kappa_0 then),
+//      1 - d_s = (1 - d_h) (1 - w_healed(kappa)) / (1 - w_healed(kappa_0)),
+//      stress = (1 - d_s) C : eps + eta d_h (1 - w_healed(kappa_h)) C : (eps - eps_h),
+//    so that the healed point peaks and fails again at the healed law's strains, with no jump
+//    at healing however early or late it heals.
 // Trigger: at a chosen time for every point, or for each point once its damage passes a level;
 // optionally only the points in a region (fem/healing_region.h).
 #include "../healing_region.h"
@@ -71,7 +72,7 @@ namespace fe2dem::fem
   {
     held,        ///< at its damage at healing, elastic from then on: it cannot fail again
     damaging,    ///< damaging on with the virgin law and its history
-    strengthened ///< held until the healed law, on its history, damages it further
+    strengthened ///< from d_h, losing stiffness as the healed law does on its history since
   };
 
   struct SofteningParameters

@@ -57,8 +57,8 @@ sed -e 's/set Healing fraction = 0.7/&\
     set Healing model = healed phase/' -e 's/Healed threshold strain = 1.5e-3/Healed threshold strain = 5e-4/' \
     -e 's/Healed peak strain = 2.5e-3/Healed peak strain = 1.5e-3/' healed.prm > phase.prm
 "$fe2dem" macro phase.prm --output phase > phase.log
-# and with a strengthened skeleton: held at 0.90 until the healed law, on the total strain,
-# overtakes it near e = 3.2e-3 (the run goes to 4e-3)
+# and with a strengthened skeleton: from 0.90 it loses stiffness as the healed law does since
+# healing (on the total strain), failing again within the run (to 4e-3)
 sed -e 's/set Healing model = healed phase/&\
     set Healed skeleton = strengthened/' phase.prm > strengthened.prm
 "$fe2dem" macro strengthened.prm --output strengthened > strengthened.log

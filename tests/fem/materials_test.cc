@@ -370,7 +370,7 @@ TEST(DamageMaterial, ADamagingSkeletonLetsAHealedPointFailAgain)
   EXPECT_NEAR((a.stress - b.stress).norm(), 0.0, 1e-12 * a.stress.norm());
 }
 
-TEST(DamageMaterial, AStrengthenedSkeletonIsHeldUntilTheHealedLawOvertakesItThenFailsAgain)
+TEST(DamageMaterial, AStrengthenedSkeletonLosesStiffnessAsTheHealedLawSinceHealingAndFailsAgain)
 {
   auto p = healed_phase_parameters(); // healed (k0, kp, ks) = (2e-4, 1e-3, 2e-3)
   p.healed_skeleton = HealedSkeleton::strengthened;
@@ -390,6 +390,9 @@ TEST(DamageMaterial, AStrengthenedSkeletonIsHeldUntilTheHealedLawOvertakesItThen
   }
   const double d_h = point->internal_variables()[2];
   ASSERT_GT(d_h, 0.1);
+  // the healed law's damage on the history at healing: the skeleton starts from d_h there
+  const double kappa_then = std::sqrt(strain * (C * strain) / E);
+  const double w_then = DamageMaterial<2>::softening(p.healed, p.max_damage, kappa_then).first;
   // no stress jump at healing
   const auto after = evaluate(*point, SymmetricTensor<2, 2>());
   EXPECT_NEAR((after.stress - before.stress).norm(), 0.0, 1e-9 * before.stress.norm());
@@ -398,22 +401,25 @@ TEST(DamageMaterial, AStrengthenedSkeletonIsHeldUntilTheHealedLawOvertakesItThen
     const SymmetricTensor<2, 2> total = strain + far;
     const double skeleton_eq = std::sqrt(total * (C * total) / E);
     const double phase_eq = std::sqrt(far * (C * far) / E);
-    const double w_s = DamageMaterial<2>::softening(p.healed, p.max_damage, skeleton_eq).first;
+    const double w_s =
+        DamageMaterial<2>::softening(p.healed, p.max_damage, std::max(kappa_then, skeleton_eq))
+            .first;
     const double w_p = DamageMaterial<2>::softening(p.healed, p.max_damage, phase_eq).first;
-    return std::make_pair(SymmetricTensor<2, 2>((1 - std::max(d_h, w_s)) * (C * total) +
-                                                0.7 * d_h * (1 - w_p) * (C * far)),
-                          w_s > d_h);
+    const double d_s = 1 - (1 - d_h) * (1 - w_s) / (1 - w_then);
+    return std::make_pair(
+        SymmetricTensor<2, 2>((1 - d_s) * (C * total) + 0.7 * d_h * (1 - w_p) * (C * far)),
+        d_s > d_h);
   };
   SymmetricTensor<2, 2> near, far;
-  near[0][0] = 1e-4; // the healed law's damage at 4e-4 is below d_h: the skeleton is held
+  near[0][0] = -1e-4; // unloading a little: the skeleton's history does not grow, d_s = d_h
   near[0][1] = 2e-5;
-  far[0][0] = 4e-3; // far past the healed peak: overtaken, the point fails again
+  far[0][0] = 4e-3; // far past the healed peak: the skeleton fails again
   far[0][1] = 5e-4;
   for (const bool past : {false, true})
   {
     const SymmetricTensor<2, 2> &increment = past ? far : near;
-    const auto [stress, overtaken] = expected(increment);
-    EXPECT_EQ(overtaken, past);
+    const auto [stress, failing] = expected(increment);
+    EXPECT_EQ(failing, past);
     const auto r = evaluate(*point, increment);
     EXPECT_NEAR((r.stress - stress).norm(), 0.0, 1e-9 * stress.norm());
     expect_tangent_matches_central_differences(*point, increment, r);
