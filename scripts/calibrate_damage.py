@@ -4,7 +4,8 @@ damage.h) to a homogenised uniaxial-stress curve in tension, writes the fitted p
 .prm fragment to include in the job's `subsection Material`, and plots the fit.
 
 usage: /usr/bin/python3 scripts/calibrate_damage.py TENSION.csv [--compression COMPRESSION.csv]
-           [--healed HEALED.csv --healing-strain EH [--healing-model residual|phase]]
+           [--healed HEALED.csv --healing-strain EH [--healed ... --healing-strain ...]
+            [--healing-model residual|phase] [--skeleton held|damaging|strengthened]]
            [--prm FILE.prm] [--plot FILE.png]
 TENSION.csv, COMPRESSION.csv: curves of `fe2dem curves` (curves_<path>.csv of a uniaxial-stress
 path; several samples of one size give the mean, which is fitted, and the band, which is drawn),
@@ -18,7 +19,10 @@ E, k0, kp and ks are fitted by least squares; Poisson's ratio from the first inc
 strains. The law is symmetric in tension and compression: given a compression curve, the script
 says by how much its peak differs from the law's prediction.
 
-HEALED.csv: the same loading healed at the control strain EH (a healing path of fe2dem curves).
+HEALED.csv: the same loading healed at the control strain EH (a healing path of fe2dem curves);
+given twice (--healed A --healing-strain EA --healed B --healing-strain EB), one healed law is
+fitted through both (two healing states pin how much of it is the phase and how much the
+strengthened skeleton).
 --skeleton (phase model; the law's Healed skeleton): held (default), the old skeleton's
 (1 - d) E e below; damaging, E e (1 - w(e)) with the virgin law, so that a healed point can fail
 again; strengthened, (1 - d) E e (1 - w_healed(e)) / (1 - w_healed(EH)), losing stiffness from
@@ -82,15 +86,10 @@ def fit(strain, stress):
     return parameters(result.x)
 
 
-def fit_healed(strain, stress, E, d, eh, phase, skeleton="held", virgin=None):
-    """eta, k0, kp, ks healed through the curve past the healing strain eh (s - s0), where the
-    virgin damage is d; phase: the healed-phase model, else the residual-damage one; skeleton
+def healed_model(E, d, eh, phase, skeleton="held", virgin=None):
+    """The healed curve s - s0 of a point healed at the strain eh and damage d, as a function of
+    (e, eta, k0, kp, ks): phase, the healed-phase model, else the residual-damage one; skeleton
     (phase model): held, damaging (with the virgin (k0, kp, ks)) or strengthened."""
-    def parameters(x):
-        eta = 1 / (1 + np.exp(-x[0]))  # in (0, 1)
-        k0, a, ks = np.exp(x[1:])
-        return eta, k0, k0 + a, ks
-
     def model(e, eta, k0, kp, ks):
         if phase:
             if skeleton == "damaging":
@@ -102,7 +101,20 @@ def fit_healed(strain, stress, E, d, eh, phase, skeleton="held", virgin=None):
                 old = (1 - d) * E * e
             return old + eta * d * law(e - eh, E, k0, kp, ks)
         return (1 - (1 - eta) * d) * law(e, E, k0, kp, ks)
+    return model
 
+
+def healed_parameters(x):
+    eta = 1 / (1 + np.exp(-x[0]))  # in (0, 1)
+    k0, a, ks = np.exp(x[1:4])
+    return eta, k0, k0 + a, ks
+
+
+def fit_healed(strain, stress, E, d, eh, phase, skeleton="held", virgin=None):
+    """eta, k0, kp, ks healed through the curve past the healing strain eh (s - s0), where the
+    virgin damage is d (healed_model says the rest), and the model."""
+    parameters = healed_parameters
+    model = healed_model(E, d, eh, phase, skeleton, virgin)
     peak = np.argmax(stress)
     kp0 = strain[peak] if peak > 0 else strain[-1]
     if phase:  # the phase's parameters are strains since eh
@@ -127,6 +139,29 @@ def fit_healed(strain, stress, E, d, eh, phase, skeleton="held", virgin=None):
     return parameters(best.x), model
 
 
+def fit_healed_jointly(curves, E, phase, skeleton, virgin, start):
+    """eta, k0, kp, ks through several healed curves at once, each (strain, stress, d, eh) past
+    its healing strain, from the single curve fit @p start (eta, k0, kp, ks)."""
+    models = [healed_model(E, d, eh, phase, skeleton, virgin) for _, _, d, eh in curves]
+    scale = max(np.max(np.abs(c[1])) for c in curves)
+
+    def residuals(x):
+        eta, k0, kp, ks = healed_parameters(x)
+        return np.concatenate([(m(e, eta, k0, kp, ks) - s) / scale
+                               for m, (e, s, _, _) in zip(models, curves)])
+
+    best = None
+    for eta0 in (min(start[0], 0.95), 0.2, 0.5):  # the first curve's eta, and two others
+        eta, k0, kp, ks = start
+        guess = [np.log(eta0 / (1 - eta0)), np.log(k0), np.log(kp - k0), np.log(ks)]
+        with np.errstate(over="ignore", invalid="ignore"):
+            r = least_squares(residuals, guess, method="lm", xtol=1e-14, ftol=1e-14,
+                              max_nfev=20000)
+        if best is None or r.cost < best.cost:
+            best = r
+    return healed_parameters(best.x), models
+
+
 def poisson(data):
     names = data.dtype.names
     components = [c for c in ("eps_xx", "eps_yy", "eps_zz") if c in names]
@@ -143,8 +178,10 @@ def main():
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawTextHelpFormatter)
     parser.add_argument("tension")
     parser.add_argument("--compression")
-    parser.add_argument("--healed", help="the tension curve healed at --healing-strain")
-    parser.add_argument("--healing-strain", type=float)
+    parser.add_argument("--healed", action="append",
+                        help="the tension curve healed at --healing-strain (twice, with two "
+                             "healing strains: one healed law fitted through both)")
+    parser.add_argument("--healing-strain", type=float, action="append")
     parser.add_argument("--healing-model", choices=("residual", "phase"), default="residual",
                         help="the law's Healing model to fit (residual damage or healed phase)")
     parser.add_argument("--skeleton", choices=("held", "damaging", "strengthened"),
@@ -155,8 +192,8 @@ def main():
     parser.add_argument("--prm", default="damage_fit.prm")
     parser.add_argument("--plot", default="damage_fit.png")
     args = parser.parse_args()
-    if (args.healed is None) != (args.healing_strain is None):
-        parser.error("--healed and --healing-strain go together")
+    if len(args.healed or []) != len(args.healing_strain or []) or len(args.healed or []) > 2:
+        parser.error("--healed and --healing-strain go together, once or twice")
 
     data = read(args.tension)
     strain, stress = data["control_strain"], data["control_stress"]
@@ -189,37 +226,43 @@ def main():
                      f"x{measured / predicted:.3g} (the law is symmetric; the sample is not)")
         ax.plot(-ce, -(cs - cs0), "s", markersize=3, label=f"{args.compression} (compression, -)")
     healed = None
-    if args.healed:
-        h = read(args.healed)
+    phase = args.healing_model == "phase"
+    skeleton = args.skeleton if phase else "held"
+    curves = []
+    for path, eh in zip(args.healed or [], args.healing_strain or []):
+        h = read(path)
         he, hs = h["control_strain"], h["control_stress"] - s0
-        eh = args.healing_strain
         past = he > eh * (1 + 1e-9)
         if np.count_nonzero(past) < 5:
-            raise SystemExit(f"{args.healed}: fewer than 5 rows past the healing strain {eh}")
+            raise SystemExit(f"{path}: fewer than 5 rows past the healing strain {eh}")
         d = 1 - one_minus_w(np.array([eh]), k0, kp, ks)[0]
-        phase = args.healing_model == "phase"
-        skeleton = args.skeleton if phase else "held"
-        (eta, hk0, hkp, hks), model = fit_healed(he[past], hs[past], E, d, eh, phase, skeleton,
-                                                 (k0, kp, ks))
-        law_slope = (1 - (1 - eta) * d) * E
-        hfit = model(he[past], eta, hk0, hkp, hks)
-        hpeak = np.max(hs[past])
-        hrms = np.sqrt(np.mean((hfit - hs[past]) ** 2)) / hpeak
-        first = np.argmax(past)  # the first row past the healing, and the next: the healed slope
-        slope = (hs[first + 1] - hs[first]) / (he[first + 1] - he[first])
-        lines += [f"healed at e = {eh:.4g} (virgin damage {d:.3g}), {args.healing_model} model"
-                  f"{'' if skeleton == 'held' else f', {skeleton} skeleton'}: "
-                  f"healing fraction eta = "
-                  f"{eta:.4g}, healed k0 = {hk0:.6g}, kp = {hkp:.6g}, ks = {hks:.6g}",
-                  f"healed rms misfit {100 * hrms:.2f} % of the healed peak {hpeak:.4g} Pa "
-                  f"(virgin peak {peak:.4g} Pa: recovered x{hpeak / peak:.3g})",
-                  f"first slope after healing {slope:.4g} Pa against the law's "
-                  f"(1 - (1 - eta) d) E = {law_slope:.4g} Pa (virgin E {E:.4g} Pa)"]
+        curves.append((he[past], hs[past], d, eh, path, he, hs))
+    if curves:
+        he, hs, d, eh = curves[0][:4]
+        (eta, hk0, hkp, hks), model = fit_healed(he, hs, E, d, eh, phase, skeleton, (k0, kp, ks))
+        models = [model]
+        if len(curves) == 2:
+            (eta, hk0, hkp, hks), models = fit_healed_jointly(
+                [c[:4] for c in curves], E, phase, skeleton, (k0, kp, ks), (eta, hk0, hkp, hks))
         healed = (eta, hk0, hkp, hks)
-        ax.plot(he, hs, "^", markersize=3, label=f"{args.healed} (healed at {eh:g})")
-        eh_grid = np.linspace(eh, he.max(), 300)
-        ax.plot(eh_grid, model(eh_grid, *healed), "-",
-                label=f"fitted healed law ({args.healing_model} model)")
+        for (he, hs, d, eh, path, all_e, all_s), model in zip(curves, models):
+            law_slope = (1 - (1 - eta) * d) * E
+            hfit = model(he, eta, hk0, hkp, hks)
+            hpeak = np.max(hs)
+            hrms = np.sqrt(np.mean((hfit - hs) ** 2)) / hpeak
+            slope = (hs[1] - hs[0]) / (he[1] - he[0])  # the healed slope: the first two rows past
+            lines += [f"healed at e = {eh:.4g} (virgin damage {d:.3g}), {args.healing_model} model"
+                      f"{'' if skeleton == 'held' else f', {skeleton} skeleton'}: "
+                      f"healing fraction eta = {eta:.4g}, healed k0 = {hk0:.6g}, kp = {hkp:.6g}, "
+                      f"ks = {hks:.6g}",
+                      f"healed rms misfit {100 * hrms:.2f} % of the healed peak {hpeak:.4g} Pa "
+                      f"(virgin peak {peak:.4g} Pa: recovered x{hpeak / peak:.3g})",
+                      f"first slope after healing {slope:.4g} Pa against the law's "
+                      f"(1 - (1 - eta) d) E = {law_slope:.4g} Pa (virgin E {E:.4g} Pa)"]
+            ax.plot(all_e, all_s, "^", markersize=3, label=f"{path} (healed at {eh:g})")
+            eh_grid = np.linspace(eh, all_e.max(), 300)
+            ax.plot(eh_grid, model(eh_grid, eta, hk0, hkp, hks), "-",
+                    label=f"fitted healed law ({args.healing_model} model), healed at {eh:g}")
     ax.set_xlabel("axial strain")
     ax.set_ylabel("axial stress above the confinement [Pa]")
     ax.grid(alpha=0.3)

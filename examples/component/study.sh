@@ -93,18 +93,23 @@ region=${region/;/; }
 
 # Level 1's law: calibrated to the samples' tension curve and the same curve healed at 0.9 %
 # (LEVEL continuum: the healed phase on a held skeleton, the healed curve to 1.2 %; LEVEL
-# strengthened: on a strengthened skeleton, the healed curve followed to 3.6 %, past its peak).
+# strengthened: on a strengthened skeleton, through the healed curve followed to 3.6 %, past its
+# peak, and a second healed at 2 %: calibration_strengthened.prm).
 calibrate() {
-  local level=$1 skeleton=$2 healed_path=()
-  [ "$skeleton" = strengthened ] &&
-    healed_path=(--set "Path tension_healed/Strain=0.036" --set "Path tension_healed/Increments=144")
-  "$fe2dem" curves "$here/calibration.prm" --output "$out/calibration_$level" \
+  local level=$1 skeleton=$2 file=calibration.prm late=() curves=$out/calibration_$1
+  if [ "$skeleton" = strengthened ]; then
+    file=calibration_strengthened.prm
+    late=(--set "Path tension_healed_late/Steps per increment=$steps")
+  fi
+  "$fe2dem" curves "$here/$file" --output "$curves" \
     --set "Sample/Particle counts=$particles" --set "Sample/Cache folder=$cache" \
     --set "Path tension/Steps per increment=$steps" \
-    --set "Path tension_healed/Steps per increment=$steps" "${healed_path[@]}" \
+    --set "Path tension_healed/Steps per increment=$steps" ${late[@]+"${late[@]}"} \
     "${calibration_sets[@]}" > "$out/calibration_$level.log"
-  /usr/bin/python3 scripts/calibrate_damage.py "$out/calibration_$level/curves_tension.csv" \
-    --healed "$out/calibration_$level/curves_tension_healed.csv" --healing-strain 0.009 \
+  [ "$skeleton" = strengthened ] &&
+    late=(--healed "$curves/curves_tension_healed_late.csv" --healing-strain 0.02)
+  /usr/bin/python3 scripts/calibrate_damage.py "$curves/curves_tension.csv" \
+    --healed "$curves/curves_tension_healed.csv" --healing-strain 0.009 ${late[@]+"${late[@]}"} \
     --healing-model phase --skeleton "$skeleton" --prm "$out/damage_fit_$level.prm" \
     --plot "$out/damage_fit_$level.png"
   cat > "$out/$level.prm" <<PRM
