@@ -2,7 +2,8 @@
 # calibrate_damage_recovers.sh FE2DEM SOURCE_DIR WORKDIR: scripts/calibrate_damage.py recovers
 # the parameters of uniaxial-stress curves that the damage material itself produced (one 3D
 # element of fe2dem macro pulled past its peak into softening, and the same healed part-way by
-# either healing model, the healed phase also with a strengthened skeleton), within 0.5 %.
+# either healing model, the healed phase also with a strengthened skeleton, healed once or, one
+# law through two curves, at two strains), within 0.5 %.
 set -euo pipefail
 fe2dem=$1 src=$2 work=$3
 rm -rf "$work"; mkdir -p "$work"; cd "$work"
@@ -62,12 +63,15 @@ sed -e 's/set Healing fraction = 0.7/&\
 sed -e 's/set Healing model = healed phase/&\
     set Healed skeleton = strengthened/' phase.prm > strengthened.prm
 "$fe2dem" macro strengthened.prm --output strengthened > strengthened.log
+# and the same healed later (t = 0.46, e = 1.84e-3, virgin damage 0.98): one law through both
+sed -e 's/set Healing time = 0.25/set Healing time = 0.45/' strengthened.prm > late.prm
+"$fe2dem" macro late.prm --output late > late.log
 # the unit cube's face 1 (x = 1) and face 3 (y = 1) give the axial and lateral strains
 /usr/bin/python3 - <<'PY'
 import numpy as np
 for run, name in (("run", "curve_as_curves.csv"), ("healed", "healed_as_curves.csv"),
                   ("phase", "phase_as_curves.csv"),
-                  ("strengthened", "strengthened_as_curves.csv")):
+                  ("strengthened", "strengthened_as_curves.csv"), ("late", "late_as_curves.csv")):
     d = np.genfromtxt(f"{run}/curve.csv", delimiter=",", names=True)
     with open(name, "w") as f:
         f.write("control_strain,control_stress,eps_xx,eps_yy,eps_zz\n")
@@ -86,6 +90,9 @@ PY
   --healing-strain 1.04e-3 --healing-model phase --skeleton strengthened --prm fit_strengthened.prm \
   --plot fit_strengthened.png
 grep -q "set Healed skeleton = strengthened" fit_strengthened.prm
+/usr/bin/python3 "$src/scripts/calibrate_damage.py" curve_as_curves.csv --healed strengthened_as_curves.csv \
+  --healing-strain 1.04e-3 --healed late_as_curves.csv --healing-strain 1.84e-3 \
+  --healing-model phase --skeleton strengthened --prm fit_both.prm --plot fit_both.png
 /usr/bin/python3 - <<'PY'
 import re
 virgin = {"Young's modulus": 2e9, "Poisson's ratio": 0.2, "Threshold strain": 1e-4,
@@ -94,7 +101,8 @@ virgin = {"Young's modulus": 2e9, "Poisson's ratio": 0.2, "Threshold strain": 1e
 for prm, healed in (("fit.prm", {"Healed threshold strain": 1.5e-3, "Healed peak strain": 2.5e-3}),
                     ("fit_phase.prm", {"Healed threshold strain": 5e-4, "Healed peak strain": 1.5e-3}),
                     ("fit_strengthened.prm", {"Healed threshold strain": 5e-4,
-                                              "Healed peak strain": 1.5e-3})):
+                                              "Healed peak strain": 1.5e-3}),
+                    ("fit_both.prm", {"Healed threshold strain": 5e-4, "Healed peak strain": 1.5e-3})):
     text = open(prm).read()
     get = lambda name: float(re.search(rf"set {name}\s*=\s*(\S+)", text).group(1))
     for name, value in {**virgin, **healed}.items():
