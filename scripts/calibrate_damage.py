@@ -20,9 +20,10 @@ strains. The law is symmetric in tension and compression: given a compression cu
 says by how much its peak differs from the law's prediction.
 
 HEALED.csv: the same loading healed at the control strain EH (a healing path of fe2dem curves);
-given twice (--healed A --healing-strain EA --healed B --healing-strain EB), one healed law is
-fitted through both (two healing states pin how much of it is the phase and how much the
-strengthened skeleton).
+given several times (--healed A --healing-strain EA --healed B --healing-strain EB ...), one
+healed law is fitted through all (two healing states pin how much of it is the phase and how
+much the strengthened skeleton), with --fit-decay also its Healing decay strain k_eta: a point
+healed at EH heals eta exp(-EH / k_eta).
 --skeleton (phase model; the law's Healed skeleton): held (default), the old skeleton's
 (1 - d) E e below; damaging, E e (1 - w(e)) with the virgin law, so that a healed point can fail
 again; strengthened, (1 - d) E e (1 - w_healed(e)) / (1 - w_healed(EH)), losing stiffness from
@@ -139,27 +140,32 @@ def fit_healed(strain, stress, E, d, eh, phase, skeleton="held", virgin=None):
     return parameters(best.x), model
 
 
-def fit_healed_jointly(curves, E, phase, skeleton, virgin, start):
-    """eta, k0, kp, ks through several healed curves at once, each (strain, stress, d, eh) past
+def fit_healed_jointly(curves, E, phase, skeleton, virgin, start, decay=False):
+    """eta, k0, kp, ks (and, with @p decay, the Healing decay strain k_eta of eta exp(-eh /
+    k_eta), else None) through several healed curves at once, each (strain, stress, d, eh) past
     its healing strain, from the single curve fit @p start (eta, k0, kp, ks)."""
     models = [healed_model(E, d, eh, phase, skeleton, virgin) for _, _, d, eh in curves]
     scale = max(np.max(np.abs(c[1])) for c in curves)
 
     def residuals(x):
         eta, k0, kp, ks = healed_parameters(x)
-        return np.concatenate([(m(e, eta, k0, kp, ks) - s) / scale
-                               for m, (e, s, _, _) in zip(models, curves)])
+        k_eta = np.exp(x[4]) if decay else np.inf
+        return np.concatenate([(m(e, eta * np.exp(-eh / k_eta), k0, kp, ks) - s) / scale
+                               for m, (e, s, _, eh) in zip(models, curves)])
 
     best = None
     for eta0 in (min(start[0], 0.95), 0.2, 0.5):  # the first curve's eta, and two others
-        eta, k0, kp, ks = start
-        guess = [np.log(eta0 / (1 - eta0)), np.log(k0), np.log(kp - k0), np.log(ks)]
-        with np.errstate(over="ignore", invalid="ignore"):
-            r = least_squares(residuals, guess, method="lm", xtol=1e-14, ftol=1e-14,
-                              max_nfev=20000)
-        if best is None or r.cost < best.cost:
-            best = r
-    return healed_parameters(best.x), models
+        for k_eta0 in ((0.5, 2.0, 8.0) if decay else (None,)):  # in units of the largest eh
+            eta, k0, kp, ks = start
+            guess = [np.log(eta0 / (1 - eta0)), np.log(k0), np.log(kp - k0), np.log(ks)]
+            if decay:
+                guess.append(np.log(k_eta0 * max(c[3] for c in curves)))
+            with np.errstate(over="ignore", invalid="ignore"):
+                r = least_squares(residuals, guess, method="lm", xtol=1e-14, ftol=1e-14,
+                                  max_nfev=20000)
+            if best is None or r.cost < best.cost:
+                best = r
+    return healed_parameters(best.x), (float(np.exp(best.x[4])) if decay else None), models
 
 
 def poisson(data):
@@ -182,6 +188,9 @@ def main():
                         help="the tension curve healed at --healing-strain (twice, with two "
                              "healing strains: one healed law fitted through both)")
     parser.add_argument("--healing-strain", type=float, action="append")
+    parser.add_argument("--fit-decay", action="store_true",
+                        help="with two or more healed curves: fit the Healing decay strain k_eta "
+                             "too (a point healed at eh heals eta exp(-eh / k_eta))")
     parser.add_argument("--healing-model", choices=("residual", "phase"), default="residual",
                         help="the law's Healing model to fit (residual damage or healed phase)")
     parser.add_argument("--skeleton", choices=("held", "damaging", "strengthened"),
@@ -192,8 +201,10 @@ def main():
     parser.add_argument("--prm", default="damage_fit.prm")
     parser.add_argument("--plot", default="damage_fit.png")
     args = parser.parse_args()
-    if len(args.healed or []) != len(args.healing_strain or []) or len(args.healed or []) > 2:
-        parser.error("--healed and --healing-strain go together, once or twice")
+    if len(args.healed or []) != len(args.healing_strain or []):
+        parser.error("--healed and --healing-strain go together")
+    if args.fit_decay and len(args.healed or []) < 2:
+        parser.error("--fit-decay needs two healed curves at least")
 
     data = read(args.tension)
     strain, stress = data["control_strain"], data["control_stress"]
@@ -226,6 +237,7 @@ def main():
                      f"x{measured / predicted:.3g} (the law is symmetric; the sample is not)")
         ax.plot(-ce, -(cs - cs0), "s", markersize=3, label=f"{args.compression} (compression, -)")
     healed = None
+    k_eta = None
     phase = args.healing_model == "phase"
     skeleton = args.skeleton if phase else "held"
     curves = []
@@ -241,27 +253,30 @@ def main():
         he, hs, d, eh = curves[0][:4]
         (eta, hk0, hkp, hks), model = fit_healed(he, hs, E, d, eh, phase, skeleton, (k0, kp, ks))
         models = [model]
-        if len(curves) == 2:
-            (eta, hk0, hkp, hks), models = fit_healed_jointly(
-                [c[:4] for c in curves], E, phase, skeleton, (k0, kp, ks), (eta, hk0, hkp, hks))
+        if len(curves) > 1:
+            (eta, hk0, hkp, hks), k_eta, models = fit_healed_jointly(
+                [c[:4] for c in curves], E, phase, skeleton, (k0, kp, ks), (eta, hk0, hkp, hks),
+                args.fit_decay)
         healed = (eta, hk0, hkp, hks)
         for (he, hs, d, eh, path, all_e, all_s), model in zip(curves, models):
-            law_slope = (1 - (1 - eta) * d) * E
-            hfit = model(he, eta, hk0, hkp, hks)
+            eta_h = eta * np.exp(-eh / k_eta) if k_eta else eta  # the fraction healed at eh
+            law_slope = (1 - (1 - eta_h) * d) * E
+            hfit = model(he, eta_h, hk0, hkp, hks)
             hpeak = np.max(hs)
             hrms = np.sqrt(np.mean((hfit - hs) ** 2)) / hpeak
             slope = (hs[1] - hs[0]) / (he[1] - he[0])  # the healed slope: the first two rows past
             lines += [f"healed at e = {eh:.4g} (virgin damage {d:.3g}), {args.healing_model} model"
                       f"{'' if skeleton == 'held' else f', {skeleton} skeleton'}: "
-                      f"healing fraction eta = {eta:.4g}, healed k0 = {hk0:.6g}, kp = {hkp:.6g}, "
-                      f"ks = {hks:.6g}",
+                      f"healing fraction eta = {eta:.4g}"
+                      f"{f' exp(-eh / {k_eta:.4g}) = {eta_h:.4g}' if k_eta else ''}, "
+                      f"healed k0 = {hk0:.6g}, kp = {hkp:.6g}, ks = {hks:.6g}",
                       f"healed rms misfit {100 * hrms:.2f} % of the healed peak {hpeak:.4g} Pa "
                       f"(virgin peak {peak:.4g} Pa: recovered x{hpeak / peak:.3g})",
                       f"first slope after healing {slope:.4g} Pa against the law's "
                       f"(1 - (1 - eta) d) E = {law_slope:.4g} Pa (virgin E {E:.4g} Pa)"]
             ax.plot(all_e, all_s, "^", markersize=3, label=f"{path} (healed at {eh:g})")
             eh_grid = np.linspace(eh, all_e.max(), 300)
-            ax.plot(eh_grid, model(eh_grid, eta, hk0, hkp, hks), "-",
+            ax.plot(eh_grid, model(eh_grid, eta_h, hk0, hkp, hks), "-",
                     label=f"fitted healed law ({args.healing_model} model), healed at {eh:g}")
     ax.set_xlabel("axial strain")
     ax.set_ylabel("axial stress above the confinement [Pa]")
@@ -289,6 +304,8 @@ def main():
             if phase:
                 out.write(f"  set Healed skeleton = {args.skeleton}\n")
             out.write(f"  set Healing fraction = {healed[0]:.9g}\n")
+            if k_eta:
+                out.write(f"  set Healing decay strain = {k_eta:.9g}\n")
             out.write(f"  set Healed threshold strain = {healed[1]:.9g}\n")
             out.write(f"  set Healed peak strain = {healed[2]:.9g}\n")
             out.write(f"  set Healed softening strain = {healed[3]:.9g}\n")

@@ -23,7 +23,7 @@ namespace fe2dem::fem
       // the healed phase (HealingModel::healed_phase): the strain it formed at, its history
       SymmetricTensor<2, 3> healed_strain;
       double phase_kappa = 0.0;
-      double kappa_at_healing = 0.0; // the skeleton's history then (a strengthened skeleton)
+      double kappa_at_healing = 0.0; // the history then (strengthened skeleton, healing decay)
     };
 
     template <int dim>
@@ -143,7 +143,7 @@ namespace fe2dem::fem
         if (heals && parameters.healing_model == HealingModel::healed_phase)
         {
           committed.residual_damage = committed.damage; // the skeleton's, held
-          committed.damage *= 1.0 - parameters.healing_fraction;
+          committed.damage *= 1.0 - parameters.fraction_healed(committed.kappa);
           committed.healed_strain = committed.strain;
           committed.phase_kappa = parameters.healed.threshold_strain;
           committed.kappa_at_healing = committed.kappa;
@@ -151,7 +151,8 @@ namespace fe2dem::fem
         }
         else if (heals)
         {
-          committed.residual_damage = (1.0 - parameters.healing_fraction) * committed.damage;
+          committed.residual_damage =
+              (1.0 - parameters.fraction_healed(committed.kappa)) * committed.damage;
           committed.damage = committed.residual_damage;
           committed.kappa = parameters.healed.threshold_strain;
           committed.healed = 1.0;
@@ -185,7 +186,8 @@ namespace fe2dem::fem
       void evaluate_phase(const SymmetricTensor<2, dim> &strain, MaterialResponse<dim> &response)
       {
         const double E = parameters.youngs_modulus, d_h = committed.residual_damage;
-        const double share = parameters.healing_fraction * d_h; // the phase's stiffness share
+        const double share = // the phase's stiffness share
+            parameters.fraction_healed(committed.kappa_at_healing) * d_h;
         const SymmetricTensor<2, dim> phase_strain = strain - from_3d<dim>(committed.healed_strain);
         const SymmetricTensor<2, dim> phase_stress = stiffness * phase_strain;
         const auto eq =
@@ -384,6 +386,12 @@ namespace fe2dem::fem
                         "Damage that triggers healing (trigger damage level).");
       prm.declare_entry("Healing fraction", "1", Double(0.0, 1.0),
                         "eta: fraction of the damage removed by healing.");
+      prm.declare_entry("Healing decay strain", "0", non_negative,
+                        "k_eta > 0: a point healed at the strain history kappa_0 heals the "
+                        "fraction eta exp(-kappa_0 / k_eta) of its damage (strained farther, "
+                        "fewer broken contacts re-form: docs/component.md); 0: eta at every "
+                        "strain. scripts/calibrate_damage.py --fit-decay fits it from healing "
+                        "paths at several strains.");
       prm.declare_entry("Healing model", "residual damage",
                         Selection("residual damage|healed phase"),
                         "residual damage: the damage drops to (1 - eta) d and restarts with the "
@@ -435,6 +443,7 @@ namespace fe2dem::fem
       d.healing_time = prm.get_double("Healing time");
       d.healing_level = prm.get_double("Healing level");
       d.healing_fraction = prm.get_double("Healing fraction");
+      d.healing_decay_strain = prm.get_double("Healing decay strain");
       d.healing_model = prm.get("Healing model") == "healed phase" ? HealingModel::healed_phase
                                                                    : HealingModel::residual_damage;
       d.healing_region = prm.get("Healing region");

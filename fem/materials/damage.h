@@ -19,7 +19,10 @@
 // of cells of size h; using ks * l / h there makes the energy dissipated per unit crack area
 // (about sigma_p ks l) independent of the mesh, as if the band were l wide.
 //
-// Healing (e.g. re-sintering) is applied on commit, by one of two models:
+// Healing (e.g. re-sintering) is applied on commit, by one of two models, healing the fraction
+// eta of the damage, or eta exp(-kappa_0 / k_eta) for a point healed at the history kappa_0
+// (Healing decay strain k_eta: the RVEs heal less the farther they were strained,
+// docs/component.md):
 //  * residual damage (default): the current damage becomes a residual damage d_r = (1 - eta) d,
 //    the softening history restarts (kappa = k0_healed) and later damage follows w with the healed
 //    parameters (k0, kp, ks healed). Meant for (nearly) unloaded states: the healed material is
@@ -45,6 +48,8 @@
 // optionally only the points in a region (fem/healing_region.h).
 #include "../healing_region.h"
 #include "../material_point.h"
+
+#include <cmath>
 
 namespace fe2dem::fem
 {
@@ -96,6 +101,15 @@ namespace fe2dem::fem
     double healing_time = 0.0;
     double healing_level = 0.5;
     double healing_fraction = 1.0; ///< eta: 1 heals completely, 0 not at all
+    /// k_eta > 0: a point healed at the history kappa_0 heals the fraction eta exp(-kappa_0 /
+    /// k_eta) of its damage (the farther strained, the fewer broken contacts re-form); 0: eta.
+    double healing_decay_strain = 0.0;
+    double fraction_healed(const double kappa_0) const
+    {
+      return healing_decay_strain > 0.0
+                 ? healing_fraction * std::exp(-kappa_0 / healing_decay_strain)
+                 : healing_fraction;
+    }
     HealingModel healing_model = HealingModel::residual_damage;
     /// healed phase: what the old skeleton does after healing.
     HealedSkeleton healed_skeleton = HealedSkeleton::held;

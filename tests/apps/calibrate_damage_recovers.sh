@@ -3,7 +3,8 @@
 # the parameters of uniaxial-stress curves that the damage material itself produced (one 3D
 # element of fe2dem macro pulled past its peak into softening, and the same healed part-way by
 # either healing model, the healed phase also with a strengthened skeleton, healed once or, one
-# law through two curves, at two strains), within 0.5 %.
+# law through two curves, at two strains, with and without a healing decay strain), within
+# 0.5 %.
 set -euo pipefail
 fe2dem=$1 src=$2 work=$3
 rm -rf "$work"; mkdir -p "$work"; cd "$work"
@@ -66,12 +67,20 @@ sed -e 's/set Healing model = healed phase/&\
 # and the same healed later (t = 0.46, e = 1.84e-3, virgin damage 0.98): one law through both
 sed -e 's/set Healing time = 0.25/set Healing time = 0.45/' strengthened.prm > late.prm
 "$fe2dem" macro late.prm --output late > late.log
+# and both again with a healing decay strain of 2e-3 (eta exp(-kappa_0 / 2e-3): 0.41 and 0.28)
+for run in strengthened late; do
+  sed -e 's/set Healing fraction = 0.7/&\
+    set Healing decay strain = 2e-3/' $run.prm > ${run}_decay.prm
+  "$fe2dem" macro ${run}_decay.prm --output ${run}_decay > ${run}_decay.log
+done
 # the unit cube's face 1 (x = 1) and face 3 (y = 1) give the axial and lateral strains
 /usr/bin/python3 - <<'PY'
 import numpy as np
 for run, name in (("run", "curve_as_curves.csv"), ("healed", "healed_as_curves.csv"),
                   ("phase", "phase_as_curves.csv"),
-                  ("strengthened", "strengthened_as_curves.csv"), ("late", "late_as_curves.csv")):
+                  ("strengthened", "strengthened_as_curves.csv"), ("late", "late_as_curves.csv"),
+                  ("strengthened_decay", "strengthened_decay_as_curves.csv"),
+                  ("late_decay", "late_decay_as_curves.csv")):
     d = np.genfromtxt(f"{run}/curve.csv", delimiter=",", names=True)
     with open(name, "w") as f:
         f.write("control_strain,control_stress,eps_xx,eps_yy,eps_zz\n")
@@ -93,6 +102,10 @@ grep -q "set Healed skeleton = strengthened" fit_strengthened.prm
 /usr/bin/python3 "$src/scripts/calibrate_damage.py" curve_as_curves.csv --healed strengthened_as_curves.csv \
   --healing-strain 1.04e-3 --healed late_as_curves.csv --healing-strain 1.84e-3 \
   --healing-model phase --skeleton strengthened --prm fit_both.prm --plot fit_both.png
+/usr/bin/python3 "$src/scripts/calibrate_damage.py" curve_as_curves.csv \
+  --healed strengthened_decay_as_curves.csv --healing-strain 1.04e-3 \
+  --healed late_decay_as_curves.csv --healing-strain 1.84e-3 --fit-decay \
+  --healing-model phase --skeleton strengthened --prm fit_decay.prm --plot fit_decay.png
 /usr/bin/python3 - <<'PY'
 import re
 virgin = {"Young's modulus": 2e9, "Poisson's ratio": 0.2, "Threshold strain": 1e-4,
@@ -102,7 +115,9 @@ for prm, healed in (("fit.prm", {"Healed threshold strain": 1.5e-3, "Healed peak
                     ("fit_phase.prm", {"Healed threshold strain": 5e-4, "Healed peak strain": 1.5e-3}),
                     ("fit_strengthened.prm", {"Healed threshold strain": 5e-4,
                                               "Healed peak strain": 1.5e-3}),
-                    ("fit_both.prm", {"Healed threshold strain": 5e-4, "Healed peak strain": 1.5e-3})):
+                    ("fit_both.prm", {"Healed threshold strain": 5e-4, "Healed peak strain": 1.5e-3}),
+                    ("fit_decay.prm", {"Healed threshold strain": 5e-4, "Healed peak strain": 1.5e-3,
+                                       "Healing decay strain": 2e-3})):
     text = open(prm).read()
     get = lambda name: float(re.search(rf"set {name}\s*=\s*(\S+)", text).group(1))
     for name, value in {**virgin, **healed}.items():

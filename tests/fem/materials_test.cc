@@ -430,6 +430,41 @@ TEST(DamageMaterial, AStrengthenedSkeletonLosesStiffnessAsTheHealedLawSinceHeali
   EXPECT_GT(evaluate(*held, far).stress.norm(), 5 * evaluate(*point, far).stress.norm());
 }
 
+TEST(DamageMaterial, AHealingDecayStrainHealsPointsStrainedFartherLess)
+{
+  // Healed phase, eta = 0.7, k_eta = 1e-3: a point healed at the history kappa_0 keeps the
+  // damage d (1 - 0.7 exp(-kappa_0 / 1e-3)) (k_eta = 0: d (1 - 0.7)), and a small step right
+  // after healing sees the stiffness 1 - that damage; the residual-damage model likewise.
+  for (const auto model : {HealingModel::healed_phase, HealingModel::residual_damage})
+    for (const double decay : {0.0, 1e-3})
+      for (const double eps : {3e-4, 2e-3})
+      {
+        auto p = healed_phase_parameters();
+        p.healing_model = model;
+        p.healing_decay_strain = decay;
+        DamageMaterial<2> material(p);
+        const auto C = isotropic_stiffness<2>(p.youngs_modulus, p.poisson_ratio);
+        auto point = material.create_point({});
+        SymmetricTensor<2, 2> strain;
+        strain[0][0] = eps;
+        evaluate(*point, strain);
+        point->commit({1.0, 1.0});
+        const double d = point->internal_variables()[0], kappa_0 = point->internal_variables()[1];
+        ASSERT_TRUE(point->commit({2.0, 1.0}));
+        const double healed = 0.7 * (decay > 0 ? std::exp(-kappa_0 / decay) : 1.0);
+        SCOPED_TRACE("decay " + std::to_string(decay) + ", eps " + std::to_string(eps));
+        EXPECT_NEAR(point->internal_variables()[0], d * (1 - healed), 1e-14);
+        if (model == HealingModel::healed_phase)
+        {
+          SymmetricTensor<2, 2> small;
+          small[0][0] = 1e-6;
+          const auto step = evaluate(*point, small), at = evaluate(*point, {});
+          EXPECT_NEAR((step.stress - at.stress - (1 - d * (1 - healed)) * (C * small)).norm(), 0.0,
+                      1e-9 * at.stress.norm());
+        }
+      }
+}
+
 TEST(DamageMaterial, HealingByDamageLevelOnlyWherePassed)
 {
   auto p = damage_parameters(TangentKind::secant);
