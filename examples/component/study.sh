@@ -93,13 +93,15 @@ region=${region/;/; }
 
 # Level 1's law: calibrated to the samples' tension curve and the same curve healed at 0.9 %
 # (LEVEL continuum: the healed phase on a held skeleton, the healed curve to 1.2 %; LEVEL
-# strengthened: on a strengthened skeleton, through the healed curve followed to 3.6 %, past its
-# peak, and a second healed at 2 %: calibration_strengthened.prm).
+# strengthened: on a strengthened skeleton with a healing decay strain, through the healed
+# curve followed to 3.6 %, past its peak, and two more healed at 2 % and 4 %:
+# calibration_strengthened.prm).
 calibrate() {
   local level=$1 skeleton=$2 file=calibration.prm late=() curves=$out/calibration_$1
   if [ "$skeleton" = strengthened ]; then
     file=calibration_strengthened.prm
-    late=(--set "Path tension_healed_late/Steps per increment=$steps")
+    late=(--set "Path tension_healed_late/Steps per increment=$steps"
+          --set "Path tension_healed_far/Steps per increment=$steps")
   fi
   "$fe2dem" curves "$here/$file" --output "$curves" \
     --set "Sample/Particle counts=$particles" --set "Sample/Cache folder=$cache" \
@@ -107,7 +109,8 @@ calibrate() {
     --set "Path tension_healed/Steps per increment=$steps" ${late[@]+"${late[@]}"} \
     "${calibration_sets[@]}" > "$out/calibration_$level.log"
   [ "$skeleton" = strengthened ] &&
-    late=(--healed "$curves/curves_tension_healed_late.csv" --healing-strain 0.02)
+    late=(--healed "$curves/curves_tension_healed_late.csv" --healing-strain 0.02
+          --healed "$curves/curves_tension_healed_far.csv" --healing-strain 0.04 --fit-decay)
   /usr/bin/python3 scripts/calibrate_damage.py "$curves/curves_tension.csv" \
     --healed "$curves/curves_tension_healed.csv" --healing-strain 0.009 ${late[@]+"${late[@]}"} \
     --healing-model phase --skeleton "$skeleton" --prm "$out/damage_fit_$level.prm" \
