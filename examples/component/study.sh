@@ -5,8 +5,9 @@
 # notch at t_h) at three levels of description:
 #   continuum  FE with the damage law calibrated (scripts/calibrate_damage.py) to homogenised
 #              curves of the very RVE samples (fe2dem curves calibration.prm)
-#   strengthened  the same, with a strengthened skeleton fitted to the healed curve followed
-#              past its peak: healed points fail again (not in the default levels)
+#   strengthened  the same, with a strengthened skeleton and a healing decay strain fitted
+#              through three healing states (calibration_strengthened.prm): healed points
+#              fail again, and heal less the farther they were strained (not in the defaults)
 #   adaptive   FE^2 with frozen points (Material/RVE/Adaptivity)
 #   full       FE^2, a DEM RVE at every quadrature point
 # then tabulates peak, healed peak, recovered strength, wall time and DEM particle-steps
