@@ -16,8 +16,9 @@ The law's uniaxial curve, in the stress above the confinement s0 (the stress at 
   s - s0 = E e (1 - w(e)),  1 - w = 1 (e <= k0), exp(-(e - k0)/kp) (k0 < e <= kp),
                                   (kp/e) exp(-(kp - k0)/kp - (e - kp)/ks) (e > kp)
 E, k0, kp and ks are fitted by least squares; Poisson's ratio from the first increment's lateral
-strains. The law is symmetric in tension and compression: given a compression curve, the script
-says by how much its peak differs from the law's prediction.
+strains. With its default (energy) equivalent strain the law is symmetric in tension and
+compression: given a compression curve, the script says by how much its peak differs from that
+law's prediction (Mazars' equivalent strain, docs/fem.md, is stronger in compression).
 
 HEALED.csv: the same loading healed at the control strain EH (a healing path of fe2dem curves);
 given several times (--healed A --healing-strain EA --healed B --healing-strain EB ...), one
@@ -114,7 +115,6 @@ def healed_parameters(x):
 def fit_healed(strain, stress, E, d, eh, phase, skeleton="held", virgin=None):
     """eta, k0, kp, ks healed through the curve past the healing strain eh (s - s0), where the
     virgin damage is d (healed_model says the rest), and the model."""
-    parameters = healed_parameters
     model = healed_model(E, d, eh, phase, skeleton, virgin)
     peak = np.argmax(stress)
     kp0 = strain[peak] if peak > 0 else strain[-1]
@@ -133,11 +133,11 @@ def fit_healed(strain, stress, E, d, eh, phase, skeleton="held", virgin=None):
         guess = [np.log(eta0 / (1 - eta0)), np.log(k00),
                  np.log(max(kp_start - k00, 0.1 * strain_scale[0])), np.log(kp_start)]
         with np.errstate(over="ignore", invalid="ignore"):  # the search's far excursions
-            r = least_squares(lambda x: (model(strain, *parameters(x)) - stress) / scale, guess,
-                              method="lm", xtol=1e-14, ftol=1e-14, max_nfev=20000)
+            r = least_squares(lambda x: (model(strain, *healed_parameters(x)) - stress) / scale,
+                              guess, method="lm", xtol=1e-14, ftol=1e-14, max_nfev=20000)
         if best is None or r.cost < best.cost:
             best = r
-    return parameters(best.x), model
+    return healed_parameters(best.x), model
 
 
 def fit_healed_jointly(curves, E, phase, skeleton, virgin, start, decay=False):
@@ -154,9 +154,9 @@ def fit_healed_jointly(curves, E, phase, skeleton, virgin, start, decay=False):
                                for m, (e, s, _, eh) in zip(models, curves)])
 
     best = None
+    _, k0, kp, ks = start
     for eta0 in (min(start[0], 0.95), 0.2, 0.5):  # the first curve's eta, and two others
         for k_eta0 in ((0.5, 2.0, 8.0) if decay else (None,)):  # in units of the largest eh
-            eta, k0, kp, ks = start
             guess = [np.log(eta0 / (1 - eta0)), np.log(k0), np.log(kp - k0), np.log(ks)]
             if decay:
                 guess.append(np.log(k_eta0 * max(c[3] for c in curves)))
@@ -226,7 +226,7 @@ def main():
         ax.fill_between(strain, data["control_stress_min"] - s0, data["control_stress_max"] - s0,
                         alpha=0.2, label="samples' band")
     e = np.linspace(0, strain.max(), 400)
-    ax.plot(e, law(e, E, k0, kp, ks), "-", label="fitted damage law (the same in compression)")
+    ax.plot(e, law(e, E, k0, kp, ks), "-", label="fitted damage law")
     if args.compression:
         c = read(args.compression)
         ce, cs = c["control_strain"], c["control_stress"]
