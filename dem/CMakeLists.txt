@@ -4,6 +4,7 @@ add_library(fe2dem_dem
   contact_table.cc
   generate.cc
   initial_scene.cc
+  kernel_isa.cc
   material_regions.cc
   neighbour_list.cc
   observables.cc
@@ -41,6 +42,9 @@ target_include_directories(fe2dem_dem SYSTEM PUBLIC ${HDF5_C_INCLUDE_DIRS} ${HDF
 target_link_libraries(fe2dem_dem PUBLIC Eigen3::Eigen ${HDF5_C_LIBRARIES} MPI::MPI_C)
 target_compile_definitions(fe2dem_dem PUBLIC ${HDF5_C_DEFINITIONS})
 # OpenMP only where the pair loop is compiled: the deal.II units stay without -fopenmp
+# The force loops' square roots inline without the errno branch (results are unchanged).
+set(FE2DEM_KERNEL_OPTIONS -fno-math-errno --param=inline-unit-growth=1000)
 set_source_files_properties(pair_kernels.cc pair_kernels_species.cc PROPERTIES
-                            COMPILE_OPTIONS "${OpenMP_CXX_FLAGS}")
+                            COMPILE_OPTIONS "${OpenMP_CXX_FLAGS};${FE2DEM_KERNEL_OPTIONS}")
+set_source_files_properties(wall_kernels.cc PROPERTIES COMPILE_OPTIONS "${FE2DEM_KERNEL_OPTIONS}")
 target_link_libraries(fe2dem_dem PUBLIC ${OpenMP_CXX_LIBRARIES})

@@ -6,6 +6,7 @@
 #include "contact_history.h"
 #include "contact_parameters.h"
 #include "contact_tally.h"
+#include "kernel_law.h"
 #include "normal_luding.h"
 #include "slider.h"
 
@@ -29,7 +30,8 @@ namespace fe2dem::dem
   {
     Vec3 n;              ///< unit normal, from j towards i
     double delta;        ///< overlap > 0
-    double R;            ///< reduced radius a_i a_j/(a_i + a_j), a_i for a wall
+    double inv_R;        ///< curvature 1/a_i + 1/a_j (1/a_i for a wall); plastic
+    double R;            ///< reduced radius a_i a_j/(a_i + a_j), a_i for a wall; torsion
     double arm_i, arm_j; ///< centre-to-contact-point distances (arm_j = 0 for a wall); sliding
     double R_roll;       ///< reduced radius of the arms; rolling
     Vec3 dv;             ///< v_i - v_j (v_j: the wall's velocity)
@@ -61,13 +63,41 @@ namespace fe2dem::dem
     static constexpr bool friction = sliding || rolling || torsion;
 
     const ContactParameters &p;
+    const double inv_delta_max_star_per_curvature;
 
-    /// The history entries of contact c that this law uses (no run-time test of the effects).
-    static HistoryRef history(ContactHistory &h, std::size_t c)
+    explicit ContactLaw(const KernelLaw &law)
+        : p(law.p)
+        , inv_delta_max_star_per_curvature(law.inv_delta_max_star_per_curvature)
     {
-      return {plastic ? &h.delta_max[c] : nullptr, sliding ? &h.xi_t[c] : nullptr,
-              rolling ? &h.xi_r[c] : nullptr, torsion ? &h.xi_o[c] : nullptr,
-              local ? &h.kc[c] : nullptr};
+    }
+
+    /// 1/delta_max* of a contact of curvature inv_R.
+    double inv_delta_max_star(double inv_R) const
+    {
+      return inv_delta_max_star_per_curvature * inv_R;
+    }
+
+    /// The history arrays this law uses, taken once per loop: through the vectors every contact
+    /// would reload them (its stores, of bytes too, may alias the vectors' pointers).
+    struct HistoryArrays
+    {
+      std::uint8_t *touching;
+      double *delta_max;
+      Vec3 *xi_t, *xi_r;
+      double *xi_o, *kc;
+
+      /// The entries of contact c (no run-time test of the effects).
+      HistoryRef at(std::size_t c) const
+      {
+        return {plastic ? &delta_max[c] : nullptr, sliding ? &xi_t[c] : nullptr,
+                rolling ? &xi_r[c] : nullptr, torsion ? &xi_o[c] : nullptr,
+                local ? &kc[c] : nullptr};
+      }
+    };
+    static HistoryArrays history_arrays(ContactHistory &h)
+    {
+      return {h.touching.data(), h.delta_max.data(), h.xi_t.data(),
+              h.xi_r.data(),     h.xi_o.data(),      h.kc.data()};
     }
 
     /// The adhesion of this contact: its own with local adhesion, the law's otherwise.
@@ -89,18 +119,19 @@ namespace fe2dem::dem
       [[maybe_unused]] double f_prev = 0; // the hysteretic force at the step's start
       if constexpr (plastic)
       {
-        const double d_star = luding_delta_max_star(p.k1, p.k2_max, p.phi_f, g.R);
+        const double inv_d_star = inv_delta_max_star(g.inv_R);
         if constexpr (measure)
         {
           // the law at the start's overlap with the start's history reproduces that force
           double delta_max_before = *h.delta_max;
           if (!g.fresh)
-            f_prev = luding_force(p.k1, p.k2_max, kc(h), d_star, g.delta_prev, delta_max_before).f;
+            f_prev =
+                luding_force(p.k1, p.k2_max, kc(h), inv_d_star, g.delta_prev, delta_max_before).f;
         }
-        f_hys = luding_force(p.k1, p.k2_max, kc(h), d_star, g.delta, *h.delta_max).f;
+        f_hys = luding_force(p.k1, p.k2_max, kc(h), inv_d_star, g.delta, *h.delta_max).f;
         if constexpr (measure)
           tally.stored_normal +=
-              luding_stored_energy(p.k1, p.k2_max, d_star, g.delta, *h.delta_max);
+              luding_stored_energy(p.k1, p.k2_max, inv_d_star, g.delta, *h.delta_max);
       }
       else
       {
@@ -132,10 +163,15 @@ namespace fe2dem::dem
         bool slipped;
         if constexpr (sliding)
         {
-          const Vec3 v = g.dv + n.cross(g.arm_i * g.w_i + g.arm_j * g.w_j);
+          // the spins' sum evaluated first (Eigen does so anyway): a cross product of an
+          // expression was not inlined in the rolling kernels (a call per contact)
+          const Vec3 arm_spin = g.arm_i * g.w_i + g.arm_j * g.w_j;
+          const Vec3 v = g.dv + n.cross(arm_spin);
           const Vec3 vt = v + vn * n;
-          project_spring(*h.xi_t, n);
-          const Vec3 ft = slider_force(p.sliding, p.sliding.mu * f_ref, vt, dt, *h.xi_t, slipped);
+          Vec3 xi = *h.xi_t; // a local: stored once, not after each update
+          project_spring(xi, n);
+          const Vec3 ft = slider_force(p.sliding, p.sliding.mu * f_ref, vt, dt, xi, slipped);
+          *h.xi_t = xi;
           const Vec3 nxf = n.cross(ft);
           r.force_i += ft;
           r.torque_i -= g.arm_i * nxf;
@@ -146,9 +182,12 @@ namespace fe2dem::dem
         }
         if constexpr (rolling)
         {
-          const Vec3 vr = -g.R_roll * n.cross(g.w_i - g.w_j);
-          project_spring(*h.xi_r, n);
-          const Vec3 fr = slider_force(p.rolling, p.rolling.mu * f_ref, vr, dt, *h.xi_r, slipped);
+          const Vec3 relative_spin = g.w_i - g.w_j;
+          const Vec3 vr = -g.R_roll * n.cross(relative_spin);
+          Vec3 xi = *h.xi_r;
+          project_spring(xi, n);
+          const Vec3 fr = slider_force(p.rolling, p.rolling.mu * f_ref, vr, dt, xi, slipped);
+          *h.xi_r = xi;
           const Vec3 q = g.R_roll * n.cross(fr);
           r.torque_i += q;
           r.torque_j -= q;
@@ -171,9 +210,9 @@ namespace fe2dem::dem
     }
 
     /// A contact that opened during the step (overlap delta_prev > 0 and normal n_prev at its
-    /// start, centres displaced by `step`, approach speed vn): the force it had at the start did
-    /// half its work on the particles (trapezoidal rule).
-    void tally_opening(double delta_prev, double n_prev_dot_step, double vn, double R,
+    /// start, centres displaced by `step`, approach speed vn, curvature inv_R): the force it had
+    /// at the start did half its work on the particles (trapezoidal rule).
+    void tally_opening(double delta_prev, double n_prev_dot_step, double vn, double inv_R,
                        const HistoryRef &h, double dt, ContactTally &tally) const
     {
       if (!(delta_prev > 0))
@@ -183,9 +222,7 @@ namespace fe2dem::dem
       {
         double delta_max = *h.delta_max;
         f_prev =
-            luding_force(p.k1, p.k2_max, kc(h), luding_delta_max_star(p.k1, p.k2_max, p.phi_f, R),
-                         delta_prev, delta_max)
-                .f;
+            luding_force(p.k1, p.k2_max, kc(h), inv_delta_max_star(inv_R), delta_prev, delta_max).f;
       }
       else
         f_prev = p.k2_max * delta_prev;

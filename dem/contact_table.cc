@@ -61,17 +61,19 @@ namespace fe2dem::dem
             "ones, give it k1 close to k2)");
   }
 
-  std::vector<ContactParameters> kernel_laws(const std::vector<ContactParameters> &laws,
-                                             const Effects &e)
+  std::vector<KernelLaw> kernel_laws(const std::vector<ContactParameters> &laws, const Effects &e)
   {
-    std::vector<ContactParameters> out = laws;
-    if (one_law(laws))
-      out.resize(1);
-    for (ContactParameters &p : out)
+    std::vector<KernelLaw> out;
+    for (ContactParameters p : laws)
+    {
       for (auto [compiled, s] : {std::pair{e.sliding, &p.sliding}, std::pair{e.rolling, &p.rolling},
                                  std::pair{e.torsion, &p.torsion}})
         if (compiled && !(s->k > 0))
           *s = SliderParameters{1, 0, 0};
+      out.emplace_back(p);
+      if (one_law(laws))
+        break;
+    }
     return out;
   }
 

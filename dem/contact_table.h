@@ -3,6 +3,7 @@
 // atom types, MercuryDPM's mixed species): a symmetric table indexed by Particles::material, so
 // that a matrix, a healing agent and their interface each contact by their own law.
 #include "contact_parameters.h"
+#include "kernel_law.h"
 
 #include <cstddef>
 #include <cstdint>
@@ -74,6 +75,6 @@ namespace fe2dem::dem
   /// torsion mode compiled in that a law has without a spring (k = 0, so inactive) is given a
   /// unit spring and no friction or viscosity, so that it gives zero force (slider_force divides
   /// by k). Laws with a spring keep their parameters (mu = 0 gives zero force already).
-  std::vector<ContactParameters> kernel_laws(const std::vector<ContactParameters> &laws,
-                                             const Effects &compiled);
+  std::vector<KernelLaw> kernel_laws(const std::vector<ContactParameters> &laws,
+                                     const Effects &compiled);
 } // namespace fe2dem::dem

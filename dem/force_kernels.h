@@ -4,6 +4,7 @@
 #include "contact_law.h"
 #include "contact_parameters.h"
 #include "contact_tally.h"
+#include "kernel_law.h"
 #include "neighbour_list.h"
 #include "pair_threads.h"
 #include "particles.h"
@@ -26,8 +27,9 @@ namespace fe2dem::dem
   /// a particle of material a against one of material b (pairs), laws[a] (walls).
   struct KernelLaws
   {
-    const ContactParameters *laws;
+    const KernelLaw *laws;
     std::size_t materials;
+    bool avx2; ///< run the loops' AVX2 encoding (kernel_isa.h)
   };
 
   /// Adds the contact forces and torques of all touching listed pairs to particles.force/torque,

@@ -370,10 +370,10 @@ namespace fe2dem::dem
                          [&F](const Vec3 &r) -> Vec3 { return F * r; });
   }
 
-  double NeighbourList::max_cell_stretch(const Particles &particles, const PeriodicCell &cell) const
+  double NeighbourList::max_cell_stretch(const PeriodicCell &cell, double max_radius) const
   {
     const Mat3 F = cell.H * reference_cell.inverse();
-    return (F - Mat3::Identity()).norm() * (2 * particles.max_radius() + skin_);
+    return (F - Mat3::Identity()).norm() * (2 * max_radius + skin_);
   }
 
   double NeighbourList::max_wall_displacement(const std::vector<Wall> &wall_list) const

@@ -48,8 +48,9 @@ namespace fe2dem::dem
     /// any position is not finite.
     double max_displacement(const Particles &particles, const PeriodicCell &cell) const;
     /// Bound on how much the cell's deformation since the last build changed the distance of a
-    /// listed pair: |F - I| (spectral norm bound) times the longest listed distance.
-    double max_cell_stretch(const Particles &particles, const PeriodicCell &cell) const;
+    /// listed pair: |F - I| (spectral norm bound) times the longest listed distance (for
+    /// particles of largest radius max_radius).
+    double max_cell_stretch(const PeriodicCell &cell, double max_radius) const;
 
     /// True when the lists may miss a contact after displacements since the last build.
     bool rebuild_due(double max_particle_displacement, double max_wall_displacement,

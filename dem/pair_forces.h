@@ -4,10 +4,12 @@
 // because in one unit of all 512 variants GCC stops inlining the contact law into the loop
 // (+26 % instructions per step of bench-A, docs/performance.md).
 #include "force_kernels.h"
+#include "kernel_isa.h"
 #include "pair_threads.h"
 
 #include <algorithm>
 #include <cmath>
+#include <utility>
 
 namespace fe2dem::dem::detail
 {
@@ -88,19 +90,39 @@ namespace fe2dem::dem::detail
             tally.moment += par.force[c] * par.branch[c].transpose();
     }
 
-    /// Pairs begin .. end; Buffered: each contact into its slot of `par`, else added to the
-    /// particles at once.
-    // Its own function, not grown into the threads' region (there GCC stopped inlining the
+    /// Pairs begin .. end, in the encoding laws.avx2 asks for (kernel_isa.h); Buffered: each
+    /// contact into its slot of `par`, else added to the particles at once.
+    template <bool Buffered, class... Args>
+    static void pairs(const KernelLaws &laws, Args &&...args)
+    {
+      if (laws.avx2)
+        pairs_avx2<Buffered>(laws, std::forward<Args>(args)...);
+      else
+        pairs_baseline<Buffered>(laws, std::forward<Args>(args)...);
+    }
+
+    // Each its own function, not grown into the threads' region (there GCC stopped inlining the
     // contact law: +30 % instructions).
+    template <bool Buffered, class... Args>
+    __attribute__((noinline)) static void pairs_baseline(Args &&...args)
+    {
+      pairs_body<Buffered>(std::forward<Args>(args)...);
+    }
+    template <bool Buffered, class... Args>
+    __attribute__((noinline)) FE2DEM_AVX2_TARGET static void pairs_avx2(Args &&...args)
+    {
+      pairs_body<Buffered>(std::forward<Args>(args)...);
+    }
+
     template <bool Buffered>
-    __attribute__((noinline)) static void
-    pairs(const KernelLaws &laws, PairList &list, Particles &P,
-          [[maybe_unused]] const PeriodicCell &cell, double dt, ContactTally &tally,
-          std::uint64_t &broken, std::size_t begin, std::size_t end,
-          [[maybe_unused]] PairThreads *par)
+    FE2DEM_ALWAYS_INLINE static void
+    pairs_body(const KernelLaws &laws, PairList &list, Particles &P,
+               [[maybe_unused]] const PeriodicCell &cell, double dt, ContactTally &tally,
+               std::uint64_t &broken, std::size_t begin, std::size_t end,
+               [[maybe_unused]] PairThreads *par)
     {
       // locals, so that the force stores cannot alias them (the loop would reload them)
-      const ContactParameters *const table = laws.laws;
+      const KernelLaw *const table = laws.laws;
       [[maybe_unused]] const std::size_t materials = laws.materials;
       [[maybe_unused]] const std::uint8_t *const material = P.material.data();
       const auto law_of = [&]([[maybe_unused]] std::uint32_t i, [[maybe_unused]] std::uint32_t j)
@@ -111,20 +133,24 @@ namespace fe2dem::dem::detail
           return Law{table[0]};
       };
       ContactHistory &history = list.history;
+      const typename Law::HistoryArrays h = Law::history_arrays(history);
+      const std::uint32_t *const list_i = list.i.data(), *const list_j = list.j.data();
+      [[maybe_unused]] const Image *const image = list.image.data();
       const Vec3 *x = P.position.data();
       const Vec3 *v = P.velocity.data();
       const Vec3 *w = P.spin.data();
       const double *a = P.radius.data();
+      [[maybe_unused]] const double *inv_a = P.inv_radius.data();
       [[maybe_unused]] Vec3 *f = P.force.data();
       [[maybe_unused]] Vec3 *t = P.torque.data();
       for (std::size_t c = begin; c < end; ++c)
       {
-        const std::uint32_t i = list.i[c], j = list.j[c];
+        const std::uint32_t i = list_i[c], j = list_j[c];
         const Law law = law_of(i, j);
         Vec3 d = x[i] - x[j];
         if constexpr (periodic)
         {
-          const Image &s = list.image[c];
+          const Image &s = image[c];
           if (s[0] | s[1] | s[2]) // most pairs lie inside the cell
             d += cell.shift(s);
         }
@@ -132,7 +158,7 @@ namespace fe2dem::dem::detail
         const double r_sq = d.squaredNorm();
         if (r_sq >= touch * touch)
         {
-          if (history.touching[c])
+          if (h.touching[c])
           {
             if constexpr (Law::measure)
             {
@@ -140,8 +166,8 @@ namespace fe2dem::dem::detail
               const Vec3 d_prev = d - step;
               const double r_prev = d_prev.norm();
               const double vn = -step.dot(d) / (dt * std::sqrt(r_sq));
-              law.tally_opening(touch - r_prev, d_prev.dot(step) / r_prev, vn, a[i] * a[j] / touch,
-                                Law::history(history, c), dt, tally);
+              law.tally_opening(touch - r_prev, d_prev.dot(step) / r_prev, vn, inv_a[i] + inv_a[j],
+                                h.at(c), dt, tally);
             }
             history.clear(c);
             ++broken;
@@ -149,12 +175,14 @@ namespace fe2dem::dem::detail
           continue;
         }
         ContactGeometry g;
-        g.fresh = !history.touching[c];
-        history.touching[c] = 1;
+        g.fresh = !h.touching[c];
+        h.touching[c] = 1;
         const double r = std::sqrt(r_sq);
-        g.n = d / r;
+        g.n = d * (1 / r); // one division, not three
         g.delta = touch - r;
-        if constexpr (Law::plastic || Law::torsion)
+        if constexpr (Law::plastic)
+          g.inv_R = inv_a[i] + inv_a[j];
+        if constexpr (Law::torsion)
           g.R = a[i] * a[j] / touch;
         if constexpr (Law::sliding || Law::rolling)
         {
@@ -177,7 +205,7 @@ namespace fe2dem::dem::detail
           g.w_i = w[i];
           g.w_j = w[j];
         }
-        const ContactResponse r_ij = law.evaluate(g, Law::history(history, c), dt, tally);
+        const ContactResponse r_ij = law.evaluate(g, h.at(c), dt, tally);
         if constexpr (Buffered)
         {
           par->force[c] = r_ij.force_i;

@@ -15,6 +15,7 @@ namespace fe2dem::dem
     force.push_back(Vec3::Zero());
     torque.push_back(Vec3::Zero());
     radius.push_back(a);
+    inv_radius.push_back(1 / a);
     mass.push_back(0);
     inv_mass.push_back(0);
     inv_inertia.push_back(0);

@@ -12,6 +12,7 @@ namespace fe2dem::dem
   {
     std::vector<Vec3> position, velocity, spin, force, torque;
     std::vector<double> radius, mass, inv_mass, inv_inertia;
+    std::vector<double> inv_radius;     ///< 1/radius: the force loop's curvatures without dividing
     std::vector<std::uint8_t> material; ///< index into the scene's materials (their densities)
 
     std::size_t size() const { return position.size(); }

@@ -29,8 +29,8 @@ namespace fe2dem::dem
   /// (Updating xi before the force matters: a force from the spring of the previous step lags
   /// the motion and pumps energy into a stuck contact.)
   template <class T>
-  inline T slider_force(const SliderParameters &p, double f_coulomb, const T &v, double dt, T &xi,
-                        bool &slipped)
+  FE2DEM_ALWAYS_INLINE T slider_force(const SliderParameters &p, double f_coulomb, const T &v,
+                                      double dt, T &xi, bool &slipped)
   {
     xi += v * dt;
     const T f0 = -p.k * xi - p.gamma * v;

@@ -1,5 +1,6 @@
 #include "system.h"
 
+#include "kernel_isa.h"
 #include "observables.h"
 
 #include <algorithm>
@@ -99,7 +100,7 @@ namespace fe2dem::dem
     pair_threads_.threads = settings_.threads;
     contact_time_ = shortest_contact_time(particles_, pair_laws_, walls_);
     dt_warning_ = check_time_step(settings_.time_step, contact_time_);
-    mean_radius_ = particles_.mean_radius();
+    cache_radius_data();
     if (settings_.skin <= 0)
       settings_.skin = 0.1 * particles_.min_radius();
 
@@ -117,6 +118,17 @@ namespace fe2dem::dem
     if (settings_.track_energy)
       start_energy_tracking(*this, ledger_);
     last_good_ = state();
+  }
+
+  void System::cache_radius_data()
+  {
+    Particles &P = particles_;
+    P.inv_radius.resize(P.size());
+    for (std::size_t i = 0; i < P.size(); ++i)
+      P.inv_radius[i] = 1 / P.radius[i];
+    mean_radius_ = particles_.mean_radius();
+    min_radius_ = particles_.min_radius();
+    max_radius_ = particles_.max_radius();
   }
 
   double System::volume() const
@@ -138,6 +150,7 @@ namespace fe2dem::dem
   void System::select_kernels()
   {
     update_new_pair_kc();
+    avx2_kernels_ = avx2_kernels();
     const Effects pair_effects = neighbours_.pairs.history.effects;
     pair_kernel_laws_ = kernel_laws(pair_laws_.laws(), pair_effects);
     const bool species = pair_kernel_laws_.size() > 1;
@@ -328,14 +341,14 @@ namespace fe2dem::dem
       std::fill(contacts_of_.begin(), contacts_of_.end(), 0);
       tally_.reset();
     }
-    const KernelLaws laws{pair_kernel_laws_.data(), pair_laws_.materials()};
+    const KernelLaws laws{pair_kernel_laws_.data(), pair_laws_.materials(), avx2_kernels_};
     (measure ? pair_kernel_measure_
              : pair_kernel_)(laws, neighbours_.pairs, P, cell_, dt, tally_, broken_,
                              settings_.threads > 1 ? &pair_threads_ : nullptr);
     for (std::size_t w = 0; w < walls_.size(); ++w)
       (measure ? wall_kernels_measure_
-               : wall_kernels_)[w](KernelLaws{wall_kernel_laws_[w].data(), 1}, neighbours_.walls[w],
-                                   walls_[w], P, dt, tally_, broken_);
+               : wall_kernels_)[w](KernelLaws{wall_kernel_laws_[w].data(), 1, avx2_kernels_},
+                                   neighbours_.walls[w], walls_[w], P, dt, tally_, broken_);
   }
 
   void System::step(bool measure)
@@ -368,10 +381,11 @@ namespace fe2dem::dem
 
     const double moved =
         periodic_ ? neighbours_.max_displacement(P, cell_) : neighbours_.max_displacement(P);
-    if (!std::isfinite(moved) || std::sqrt(max_speed_sq) * dt > 0.05 * P.min_radius())
+    if (!std::isfinite(moved) || std::sqrt(max_speed_sq) * dt > 0.05 * min_radius_)
       check_divergence(moved);
-    if (periodic_ ? neighbours_.rebuild_due(moved, 0, neighbours_.max_cell_stretch(P, cell_))
-                  : neighbours_.rebuild_due(moved, neighbours_.max_wall_displacement(walls_)))
+    if (periodic_
+            ? neighbours_.rebuild_due(moved, 0, neighbours_.max_cell_stretch(cell_, max_radius_))
+            : neighbours_.rebuild_due(moved, neighbours_.max_wall_displacement(walls_)))
       build_lists();
 
     std::vector<double> &wall_force_before = wall_force_before_;
@@ -558,6 +572,7 @@ namespace fe2dem::dem
           "than the scene; continue it with the scene that made it");
 
     particles_ = saved.particles;
+    cache_radius_data();
     for (std::size_t w = 0; w < walls_.size(); ++w)
     {
       walls_[w].position = saved.wall_position[w];

@@ -172,14 +172,20 @@ namespace fe2dem::dem
     Box box_;
     std::vector<Wall> walls_;
     ContactTable pair_laws_;
-    std::vector<ContactParameters> pair_kernel_laws_; ///< as the pair kernels read them
-    std::vector<std::vector<ContactParameters>> wall_kernel_laws_; ///< per wall
+    std::vector<KernelLaw> pair_kernel_laws_;              ///< as the pair kernels read them
+    bool avx2_kernels_ = false;                            ///< the kernels' encoding (kernel_isa.h)
+    std::vector<std::vector<KernelLaw>> wall_kernel_laws_; ///< per wall
     SimulationSettings settings_;
     bool periodic_ = false;
     PeriodicCell cell_;
     ContactTime contact_time_;
     std::string dt_warning_;
     double mean_radius_ = 0;
+    /// of the particles, read at every step (the divergence check, the cell's rebuild bound)
+    double min_radius_ = 0, max_radius_ = 0;
+    /// The particles' inverse radii (the force loop's curvatures) and the radii's mean, min and
+    /// max, whenever the particles are set.
+    void cache_radius_data();
 
     NeighbourList neighbours_;
     PairKernel pair_kernel_ = nullptr, pair_kernel_measure_ = nullptr;

@@ -55,14 +55,13 @@ namespace fe2dem::dem::protocols
         bool tensile = false;
         if (h.touching[c] && p.plastic())
         {
-          const double R = P.radius[i] * P.radius[j] / (P.radius[i] + P.radius[j]);
+          const double inv_d_star =
+              luding_inverse_delta_max_star_per_curvature(p.k1, p.k2_max, p.phi_f) *
+              (P.inv_radius[i] + P.inv_radius[j]);
           const double delta = P.radius[i] + P.radius[j] - d.norm();
           double delta_max = h.delta_max[c];
           const double kc = h.kc.empty() ? p.kc : h.kc[c];
-          tensile =
-              luding_force(p.k1, p.k2_max, kc, luding_delta_max_star(p.k1, p.k2_max, p.phi_f, R),
-                           delta, delta_max)
-                  .f < 0;
+          tensile = luding_force(p.k1, p.k2_max, kc, inv_d_star, delta, delta_max).f < 0;
         }
         selected[c] = tensile || (!h.broken.empty() && h.broken[c]);
         break;

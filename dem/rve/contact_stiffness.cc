@@ -17,12 +17,14 @@ namespace fe2dem::dem::rve
     k.normal = p.k2_max;
     if (h.effects.plastic)
     {
-      const double a_i = P.radius[pairs.i[c]], a_j = P.radius[pairs.j[c]];
-      const double d_star = luding_delta_max_star(p.k1, p.k2_max, p.phi_f, a_i * a_j / (a_i + a_j));
+      // 1/delta_max* as the force loop computes it (kernel_law.h)
+      const double inv_d_star =
+          luding_inverse_delta_max_star_per_curvature(p.k1, p.k2_max, p.phi_f) *
+          (P.inv_radius[pairs.i[c]] + P.inv_radius[pairs.j[c]]);
       double delta_max = h.delta_max[c]; // a copy: the law may re-set it
-      const bool virgin = overlap >= delta_max && delta_max < d_star;
-      f_normal = luding_force(p.k1, p.k2_max, p.kc, d_star, overlap, delta_max).f;
-      k.normal = virgin ? p.k1 : luding_line(p.k1, p.k2_max, delta_max, d_star).k2;
+      const bool virgin = overlap >= delta_max && delta_max * inv_d_star < 1;
+      f_normal = luding_force(p.k1, p.k2_max, p.kc, inv_d_star, overlap, delta_max).f;
+      k.normal = virgin ? p.k1 : luding_line(p.k1, p.k2_max, delta_max, inv_d_star).k2;
     }
     if (h.effects.sliding)
     {

@@ -4,6 +4,7 @@ add_executable(dem_tests
   friction_test.cc
   integrator_test.cc
   io_test.cc
+  kernel_isa_test.cc
   local_healing_test.cc
   packing_test.cc
   periodic_test.cc

@@ -42,7 +42,8 @@ TEST(Slider, RigidRotationOfAStuckPairCreatesNoForce)
 {
   ContactParameters p = linear_law(1e3);
   p.sliding = {200, 0.1, 0.5};
-  const ContactLaw<kSliding> law{p};
+  const KernelLaw kernel_law{p};
+  const ContactLaw<kSliding> law{kernel_law};
   // a stuck pair with a loaded spring, rotating rigidly about z at Omega
   const Vec3 omega(0, 0, 30.0);
   const double a = kRadius, delta = 1e-6;
@@ -79,7 +80,8 @@ namespace
   template <unsigned Bits>
   double saturated_torque(const ContactParameters &p, const Vec3 &relative_spin, double &f_n)
   {
-    const ContactLaw<Bits> law{p};
+    const KernelLaw kernel_law{p};
+    const ContactLaw<Bits> law{kernel_law};
     ContactGeometry g;
     g.n = Vec3::UnitX();
     g.delta = 1e-6;
