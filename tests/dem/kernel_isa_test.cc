@@ -34,14 +34,7 @@ namespace
 
   void expect_same_run(const System &a, const System &b)
   {
-    EXPECT_EQ(a.stress(), b.stress());
-    EXPECT_EQ(a.broken_contacts(), b.broken_contacts());
-    for (std::size_t p = 0; p < a.particles().size(); ++p)
-    {
-      ASSERT_EQ(a.particles().position[p], b.particles().position[p]) << p;
-      ASSERT_EQ(a.particles().velocity[p], b.particles().velocity[p]) << p;
-      ASSERT_EQ(a.particles().spin[p], b.particles().spin[p]) << p;
-    }
+    expect_same_trajectory(a, b);
     const EnergyLedger &la = a.ledger(), &lb = b.ledger();
     EXPECT_EQ(la.viscous, lb.viscous);
     EXPECT_EQ(la.normal_work, lb.normal_work);

@@ -27,20 +27,6 @@ namespace
       v = Vec3(random.uniform() - 0.5, random.uniform() - 0.5, random.uniform() - 0.5);
     return System(std::move(P), sheared_servo_cell(n * s0), law, s);
   }
-
-  void expect_same_trajectory(const System &a, const System &b)
-  {
-    EXPECT_EQ(a.cell().H, b.cell().H);
-    EXPECT_EQ(a.stress(), b.stress());
-    EXPECT_EQ(a.broken_contacts(), b.broken_contacts());
-    EXPECT_EQ(a.contacts_per_particle(), b.contacts_per_particle());
-    for (std::size_t p = 0; p < a.particles().size(); ++p)
-    {
-      ASSERT_EQ(a.particles().position[p], b.particles().position[p]) << p;
-      ASSERT_EQ(a.particles().velocity[p], b.particles().velocity[p]) << p;
-      ASSERT_EQ(a.particles().spin[p], b.particles().spin[p]) << p;
-    }
-  }
 } // namespace
 
 TEST(PairThreads, AnyThreadCountGivesTheOneThreadTrajectoryBitForBit)

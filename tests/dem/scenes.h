@@ -2,6 +2,8 @@
 // Small scenes shared by the DEM tests.
 #include "dem/system.h"
 
+#include <gtest/gtest.h>
+
 #include <vector>
 
 namespace fe2dem::dem::test
@@ -165,6 +167,22 @@ namespace fe2dem::dem::test
         if (o.kinetic + o.rotational < 1e-6 * o.stored_normal && o.stored_normal > 0)
           break;
       }
+    }
+  }
+
+  /// Two runs that must agree bit for bit: cell, stress, broken contacts, coordination, and every
+  /// particle's position, velocity and spin.
+  inline void expect_same_trajectory(const System &a, const System &b)
+  {
+    EXPECT_EQ(a.cell().H, b.cell().H);
+    EXPECT_EQ(a.stress(), b.stress());
+    EXPECT_EQ(a.broken_contacts(), b.broken_contacts());
+    EXPECT_EQ(a.contacts_per_particle(), b.contacts_per_particle());
+    for (std::size_t p = 0; p < a.particles().size(); ++p)
+    {
+      ASSERT_EQ(a.particles().position[p], b.particles().position[p]) << p;
+      ASSERT_EQ(a.particles().velocity[p], b.particles().velocity[p]) << p;
+      ASSERT_EQ(a.particles().spin[p], b.particles().spin[p]) << p;
     }
   }
 } // namespace fe2dem::dem::test
