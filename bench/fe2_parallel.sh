@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Parallel efficiency of an FE^2 run (docs/fe2.md, "Cost"): the biaxial example at 4 x 8 cells
 # (128 RVEs of 200 spheres, 500 DEM steps per increment, 3 load steps) on 1 rank with 1 and 2
-# RVE threads and on 2 ranks with 1 thread each, interleaved twice, on this machine.
+# RVE threads and on 2 ranks with 1 thread each, interleaved twice, on this machine; the
+# contact-network tangent (the example's own perturbation tangent would add DEM runs per point).
 # Usage: bench/fe2_parallel.sh [OUT] (FE2DEM=path/to/fe2dem if not build/fe2dem)
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -12,6 +13,7 @@ if [ "$(id -u)" = 0 ]; then mpirun+=(--allow-run-as-root --oversubscribe); fi
 job=(examples/fe2/biaxial.prm --set "Mesh/Coarse cell size=0.0125"
      --set "Material/RVE/Sample/Particle counts=200" --set "Material/RVE/Sample/Seeds=1,2"
      --set "Material/RVE/Steps per increment=500" --set "Load stepping/End time=0.03"
+     --set "Material/RVE/Tangent=contact network" --set "Material/RVE/Secant update=false"
      --set "Material/RVE/Sample/Cache folder=$out/samples" --set "Output/VTU interval=0"
      --set "Material/RVE/Snapshots/Interval=0")
 "$fe2dem" macro "${job[@]}" --output "$out/warmup" --set "Load stepping/End time=0.01" > /dev/null
