@@ -5,6 +5,7 @@ add_library(fe2dem_dem
   generate.cc
   initial_scene.cc
   kernel_isa.cc
+  kicks.cc
   material_regions.cc
   neighbour_list.cc
   observables.cc

@@ -1,13 +1,13 @@
 #pragma once
-// The instruction encoding the force kernels run: x86-64's baseline (SSE2) or AVX2, chosen where
-// a System selects its kernels. The two perform the same IEEE operations in the same order: AVX2's
-// three-operand forms save the register copies that SSE2's two-operand ones need (a fifth of the
-// pair loop's instructions), and FMA stays off, so that no product and sum are fused into one
-// rounding. Results are the same bit for bit (tests/dem/kernel_isa_test.cc).
-// Only the loops are compiled twice (a target attribute, not a second unit built with -mavx2,
-// whose inline functions the linker could hand to the baseline code); flattened, because GCC
-// does not inline functions of the default target (Eigen's, the law's helpers) into one of
-// another target on its own (calls per contact: +10 % instructions).
+// The instruction encoding the force kernels (and the half kicks, kicks.h) run: x86-64's
+// baseline (SSE2) or AVX2, chosen where a System selects its kernels. The two perform the same
+// IEEE operations in the same order: AVX2's three-operand forms save the register copies that
+// SSE2's two-operand ones need (a fifth of the pair loop's instructions), and FMA stays off, so
+// that no product and sum are fused into one rounding. Results are the same bit for bit
+// (tests/dem/kernel_isa_test.cc). Only the loops are compiled twice (a target attribute, not a
+// second unit built with -mavx2, whose inline functions the linker could hand to the baseline
+// code); flattened, because GCC does not inline functions of the default target (Eigen's, the
+// law's helpers) into one of another target on its own (calls per contact: +10 % instructions).
 
 #if defined(__x86_64__) && defined(__GNUC__)
 #define FE2DEM_AVX2_TARGET __attribute__((target("avx2"), flatten))

@@ -1,6 +1,7 @@
 #include "system.h"
 
 #include "kernel_isa.h"
+#include "kicks.h"
 #include "observables.h"
 
 #include <algorithm>
@@ -364,15 +365,8 @@ namespace fe2dem::dem
                                      dt, mean_radius_, pair_laws_.stiffest_normal(),
                                      contact_time_.tc);
 
-    double max_speed_sq = 0;
-    for (std::size_t i = 0; i < n; ++i)
-    {
-      P.velocity[i] += half * P.inv_mass[i] * P.force[i];
-      P.spin[i] += half * P.inv_inertia[i] * P.torque[i];
-      if (!periodic_) // a periodic cell moves the particles with its deformation
-        P.position[i] += dt * P.velocity[i];
-      max_speed_sq = std::max(max_speed_sq, P.velocity[i].squaredNorm());
-    }
+    // a periodic cell moves the particles with its deformation
+    const double max_speed_sq = kick_and_drift(P, half, dt, !periodic_, avx2_kernels_);
     const Mat3 moment_before = tally_.moment;
     if (periodic_)
       deform_cell(dt);
@@ -393,12 +387,7 @@ namespace fe2dem::dem
     for (std::size_t w = 0; w < walls_.size(); ++w)
       wall_force_before[w] = walls_[w].normal_force;
     compute_forces(dt, measure);
-
-    for (std::size_t i = 0; i < n; ++i)
-    {
-      P.velocity[i] += half * P.inv_mass[i] * P.force[i];
-      P.spin[i] += half * P.inv_inertia[i] * P.torque[i];
-    }
+    kick(P, half, avx2_kernels_);
 
     if (settings_.track_energy)
     {

@@ -1,6 +1,7 @@
-// The force kernels' two encodings (kernel_isa.h): the AVX2 loops perform the baseline loops'
-// operations in the same order, so every scene runs the same trajectory, stress and energies bit
-// for bit in both (pairs and walls, one law and species, one thread and the threaded loop).
+// The force kernels' and half kicks' two encodings (kernel_isa.h): the AVX2 loops perform the
+// baseline loops' operations in the same order, so every scene runs the same trajectory, stress
+// and energies bit for bit in both (pairs and walls, one law and species, one thread and the
+// threaded loop).
 #include "scenes.h"
 
 #include "dem/kernel_isa.h"
