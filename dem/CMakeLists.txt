@@ -42,9 +42,14 @@ target_include_directories(fe2dem_dem PUBLIC ${PROJECT_SOURCE_DIR})
 target_include_directories(fe2dem_dem SYSTEM PUBLIC ${HDF5_C_INCLUDE_DIRS} ${HDF5_INCLUDE_DIRS})
 target_link_libraries(fe2dem_dem PUBLIC Eigen3::Eigen ${HDF5_C_LIBRARIES} MPI::MPI_C)
 target_compile_definitions(fe2dem_dem PUBLIC ${HDF5_C_DEFINITIONS})
-# OpenMP only where the pair loop is compiled: the deal.II units stay without -fopenmp
-# The force loops' square roots inline without the errno branch (results are unchanged).
-set(FE2DEM_KERNEL_OPTIONS -fno-math-errno --param=inline-unit-growth=1000)
+# The force loops' units: their square roots inline without the errno branch (results are
+# unchanged), and GCC may grow a unit of 256 loops by inlining as far as the loops need (its
+# default budget, 40 %, ran out and turned Eigen's small operations into calls:
+# docs/performance.md); OpenMP only there, so that the deal.II units stay without -fopenmp.
+set(FE2DEM_KERNEL_OPTIONS -fno-math-errno)
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+  list(APPEND FE2DEM_KERNEL_OPTIONS --param=inline-unit-growth=1000)
+endif()
 set_source_files_properties(pair_kernels.cc pair_kernels_species.cc PROPERTIES
                             COMPILE_OPTIONS "${OpenMP_CXX_FLAGS};${FE2DEM_KERNEL_OPTIONS}")
 set_source_files_properties(wall_kernels.cc PROPERTIES COMPILE_OPTIONS "${FE2DEM_KERNEL_OPTIONS}")
