@@ -23,6 +23,13 @@ namespace fe2dem::dem
     set_density(size() - 1, density);
   }
 
+  void Particles::derive_inverse_radii()
+  {
+    inv_radius.resize(radius.size());
+    for (std::size_t i = 0; i < radius.size(); ++i)
+      inv_radius[i] = 1 / radius[i];
+  }
+
   void Particles::set_density(std::size_t i, double density)
   {
     const double a = radius[i];

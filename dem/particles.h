@@ -21,6 +21,9 @@ namespace fe2dem::dem
     void add(const Vec3 &x, double a, double density, const Vec3 &v = Vec3::Zero(),
              const Vec3 &w = Vec3::Zero(), std::uint8_t material_id = 0);
 
+    /// inv_radius from radius (after the radii were set other than by add).
+    void derive_inverse_radii();
+
     /// Gives particle i the mass and inertia of a solid sphere of this density.
     void set_density(std::size_t i, double density);
 

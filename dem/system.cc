@@ -123,10 +123,7 @@ namespace fe2dem::dem
 
   void System::cache_radius_data()
   {
-    Particles &P = particles_;
-    P.inv_radius.resize(P.size());
-    for (std::size_t i = 0; i < P.size(); ++i)
-      P.inv_radius[i] = 1 / P.radius[i];
+    particles_.derive_inverse_radii();
     mean_radius_ = particles_.mean_radius();
     min_radius_ = particles_.min_radius();
     max_radius_ = particles_.max_radius();

@@ -300,9 +300,7 @@ namespace fe2dem::dem::io
       if (!(P.radius[i] > 0 && P.mass[i] > 0))
         throw std::runtime_error("state file '" + path + "': particle " + std::to_string(i) +
                                  " has a radius or mass <= 0 (a damaged file?)");
-    P.inv_radius.resize(n);
-    for (std::size_t i = 0; i < n; ++i)
-      P.inv_radius[i] = 1 / P.radius[i];
+    P.derive_inverse_radii();
     P.position =
         unflatten(f.read_finite_doubles("particles/position"), n, "particles/position", path);
     P.velocity =
