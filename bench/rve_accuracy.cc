@@ -7,9 +7,15 @@
 //   increments.csv  one strain (compression to 0.004) applied with increments of several sizes
 //                   and steps per increment: stress error against the finest, wall time
 //   size.csv        C1 and the stress at a compression of 0.004 for several particle counts and
-//   seeds: scatter
-//                   and cost
-// A benchmark-style report, not a test. Usage: rve_accuracy OUTDIR [--quick]
+//                   seeds: scatter and cost
+//   roughness.csv   how smooth the stress is as a function of the imposed strain increment:
+//                   from states along a compression path through the peak, one plane-strain
+//                   increment and the same scaled by 1 + eta; the stress change against eta
+//                   falls with eta where the response is smooth and stays at a floor where the
+//                   packing's rearrangements make it rough (the floor a Newton residual on
+//                   these RVEs cannot go below)
+// A benchmark-style report, not a test. Usage: rve_accuracy OUTDIR [--quick] [--only PART]
+// (PART: size, tangent, increments or roughness; the samples are cached in OUTDIR)
 #include "dem/generate.h"
 #include "dem/io/state_file.h"
 #include "dem/protocols/paper_material.h"
@@ -21,6 +27,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -223,21 +230,93 @@ namespace
                     n, seed, r.c1 / kSigma0, r.stress / kSigma0, s.preparation_seconds, r.seconds);
       }
   }
+  /// Fully strain-controlled, as an FE^2 iterate drives its RVE.
+  LoadSettings strain_controlled(std::uint64_t steps)
+  {
+    LoadSettings l;
+    l.steps = steps;
+    return l;
+  }
+
+  void roughness(const std::string &dir, bool quick)
+  {
+    std::ofstream out(dir + "/roughness.csv");
+    out << "particles,strain,stress_over_sigma0,eta,relative_stress_change\n";
+    const std::vector<std::size_t> counts =
+        quick ? std::vector<std::size_t>{216} : std::vector<std::size_t>{216, 512};
+    const std::vector<double> etas = {1e-12, 1e-9, 1e-6, 1e-4, 1e-2};
+    const double de = -1e-3; // the biaxial example's axial strain per step
+    const std::uint64_t steps = 500;
+    const int increments = quick ? 30 : 60, every = quick ? 10 : 5; // to 0.06: past the peak
+    Mat3 probe = Mat3::Zero(); // plane strain, dilating laterally as the block does
+    probe(0, 0) = de;
+    probe(1, 1) = -0.4 * de;
+    for (std::size_t n : counts)
+    {
+      const Sample s = prepared(n, 1, dir);
+      MaterialPoint point(s.scene, s.relaxed);
+      for (int k = 1; k <= increments; ++k)
+      {
+        const double sigma = point.apply(axial(de), uniaxial(steps))(0, 0);
+        point.commit();
+        if (k % every != 0)
+          continue;
+        const Mat3 base = point.apply(probe, strain_controlled(steps));
+        if (point.apply(probe, strain_controlled(steps)) != base)
+          throw std::runtime_error("roughness: the same increment gave two stresses");
+        std::printf("N %zu at %.3f (sigma %.3f sigma0): |d sigma| / |sigma| for eta", n, k * de,
+                    sigma / kSigma0);
+        for (double eta : etas)
+        {
+          const Mat3 perturbed = point.apply((1 + eta) * probe, strain_controlled(steps));
+          const double change = (perturbed - base).norm() / base.norm();
+          out << n << ',' << k * de << ',' << sigma / kSigma0 << ',' << eta << ',' << change
+              << '\n';
+          std::printf(" %.0e: %.2e", eta, change);
+        }
+        std::printf("\n");
+        point.rollback();
+      }
+    }
+  }
 } // namespace
 
 int main(int argc, char **argv)
 {
-  if (argc < 2)
+  bool quick = false, usage_error = false;
+  std::string dir, only;
+  for (int i = 1; i < argc; ++i)
   {
-    std::fprintf(stderr, "usage: rve_accuracy OUTDIR [--quick]\n");
+    const std::string a = argv[i];
+    if (a == "--quick")
+      quick = true;
+    else if (a == "--only" && i + 1 < argc)
+      only = argv[++i];
+    else if (dir.empty() && a[0] != '-')
+      dir = a;
+    else
+      usage_error = true;
+  }
+  if (usage_error || dir.empty() || !(only.empty() || only == "size" || only == "tangent" ||
+                       only == "increments" || only == "roughness"))
+  {
+    std::fprintf(stderr, "usage: rve_accuracy OUTDIR [--quick] [--only "
+                         "size|tangent|increments|roughness]\n");
     return 2;
   }
-  const std::string dir = argv[1];
-  const bool quick = argc > 2 && std::string(argv[2]) == "--quick";
   std::filesystem::create_directories(dir);
-  sizes(dir, quick); // first: it times the preparation of every sample, cached for the rest
-  const Sample s = prepared(216, 1, dir);
-  tangents(s, dir, quick);
-  increments(s, dir, quick);
+  auto wanted = [&](const char *part) { return only.empty() || only == part; };
+  if (wanted("size"))
+    sizes(dir, quick); // first: it times the preparation of every sample, cached for the rest
+  if (wanted("tangent") || wanted("increments"))
+  {
+    const Sample s = prepared(216, 1, dir);
+    if (wanted("tangent"))
+      tangents(s, dir, quick);
+    if (wanted("increments"))
+      increments(s, dir, quick);
+  }
+  if (wanted("roughness"))
+    roughness(dir, quick);
   return 0;
 }

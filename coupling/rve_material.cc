@@ -9,6 +9,7 @@
 #include <deal.II/base/timer.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstring>
 #include <filesystem>
@@ -114,7 +115,9 @@ namespace fe2dem::coupling
                                     std::to_string(p.max_strain_increment) + ")");
         try
         {
-          if (!tangent_valid)
+          if (p.tangent == RveTangent::consistent)
+            differentiate(increment); // first: the trial state is the last run's
+          else if (!tangent_valid)
             update_tangent(); // of the committed state, before apply() leaves it
           const Mat3 sigma = rve.apply(dG, p.load);
           if (!sigma.allFinite())
@@ -126,6 +129,8 @@ namespace fe2dem::coupling
           material.count(steps, rve.system().particles().size());
           response.stress = trial_stress = in_plane(sigma);
           rve_trial = true;
+          if (p.tangent == RveTangent::consistent)
+            finish_differences(response.stress);
           if (p.secant_update)
             update_secant(increment, response.stress);
           response.tangent = tangent;
@@ -159,6 +164,8 @@ namespace fe2dem::coupling
         record.dem_step = rve.system().step_count();
         record.variables = rve.internal_variables();
         tangent_valid = false;
+        if (material.get_parameters().tangent == RveTangent::consistent)
+          committed_tangent = tangent; // the converged iterate's derivative
         const AdaptivitySettings &adaptivity = material.get_parameters().adaptivity;
         if (adaptivity.enabled)
         {
@@ -348,9 +355,41 @@ namespace fe2dem::coupling
               from_voigt_tangent<dim>(rve.tangent(dem::rve::TangentMethod::perturbation, settings));
           break;
         }
+        case RveTangent::consistent: // of each iterate, by differentiate()
+          return;
         }
         tangent_valid = true;
         committed_tangent = tangent;
+      }
+
+      /// Tangent = consistent, before the increment's own run: the stresses of the increment with
+      /// consistent_strain added to each of its components, one run each from the committed state.
+      void differentiate(const dealii::SymmetricTensor<2, dim> &increment)
+      {
+        const double h = material.get_parameters().consistent_strain;
+        unsigned int c = 0;
+        for (unsigned int k = 0; k < dim; ++k)
+          for (unsigned int l = k; l < dim; ++l, ++c)
+          {
+            dealii::SymmetricTensor<2, dim> e = increment;
+            e[k][l] += h;
+            perturbed[c] = in_plane(rve.apply(to_cell(e), material.get_parameters().load));
+            material.count(rve.system().step_count() - record.dem_step,
+                           rve.system().particles().size());
+          }
+      }
+
+      /// ... and after it: dsigma_ij / deps_kl from the differences (an off-diagonal e[k][l] += h
+      /// moves eps_kl and eps_lk both, so C_ijkl = dsigma_ij / 2h there).
+      void finish_differences(const dealii::SymmetricTensor<2, dim> &stress)
+      {
+        const double h = material.get_parameters().consistent_strain;
+        unsigned int c = 0;
+        for (unsigned int k = 0; k < dim; ++k)
+          for (unsigned int l = k; l < dim; ++l, ++c)
+            for (unsigned int i = 0; i < dim; ++i)
+              for (unsigned int j = i; j < dim; ++j)
+                tangent[i][j][k][l] = (perturbed[c][i][j] - stress[i][j]) / (k == l ? h : 2 * h);
       }
 
       /// Broyden: tangent += (dsigma - tangent : deps) (x) deps / (deps : deps), the change from
@@ -412,6 +451,8 @@ namespace fe2dem::coupling
       double trial_stress_zz = 0;
       bool tangent_valid = false;
       dealii::SymmetricTensor<4, dim> tangent, committed_tangent;
+      /// Tangent = consistent: the stresses of the perturbed increments
+      std::array<dealii::SymmetricTensor<2, dim>, dim *(dim + 1) / 2> perturbed;
       // the secant update's last iterate (strain increment from the committed state, stress)
       dealii::SymmetricTensor<2, dim> last_increment, last_stress, committed_stress;
       int snapshot = -1;
@@ -561,6 +602,7 @@ namespace fe2dem::coupling
     switch (parameters.tangent)
     {
     case RveTangent::perturbation:
+    case RveTangent::consistent:
       return fem::TangentKind::consistent;
     case RveTangent::contact_network:
       return fem::TangentKind::secant;

@@ -26,6 +26,9 @@ namespace fe2dem::coupling
   {
     contact_network, ///< affine stiffness of the committed contacts (secant-type, cheap)
     perturbation,    ///< forward differences of short runs from the committed state
+    /// forward differences of the iterate's own increment: the derivative of the stress Newton
+    /// solves for (one more run of the whole increment per in-plane strain component)
+    consistent,
     elastic          ///< contact-network stiffness of the prepared sample, never updated
   };
 
@@ -46,6 +49,7 @@ namespace fe2dem::coupling
     double max_strain_increment = 0; ///< > 0: larger increments are refused (the step is cut)
     RveTangent tangent = RveTangent::contact_network;
     dem::rve::TangentSettings perturbation;
+    double consistent_strain = 1e-8; ///< Tangent = consistent: the forward differences' step
     /// Broyden's update of a point's tangent along each Newton iterate's strain change, so that
     /// it reproduces the RVE's measured stress change along it (unsymmetric).
     bool secant_update = false;

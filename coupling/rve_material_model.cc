@@ -33,15 +33,23 @@ namespace fe2dem::coupling
                         "> 0: an RVE refuses a larger |d eps|_max and the macro step is cut (a "
                         "budget on how far one increment may take a sample); 0: no limit.");
       prm.declare_entry("Tangent", "contact network",
-                        Selection("contact network|perturbation|elastic"),
-                        "Tangent returned to Newton, of the committed state: contact network "
+                        Selection("contact network|perturbation|consistent|elastic"),
+                        "Tangent returned to Newton. Of the committed state: contact network "
                         "(affine stiffness of the contacts, symmetric, cheap, 1.6-5x too stiff: "
                         "Newton converges linearly); perturbation (seven short strain-controlled "
                         "runs, four in 2D; unsymmetric: use Linear solver/Type = GMRES or "
-                        "direct); elastic "
+                        "direct). Of each iterate: consistent (forward differences of the "
+                        "iterate's own increment, the derivative of the stress Newton solves "
+                        "for: quadratic convergence where the packing responds smoothly; 3 more "
+                        "runs of the increment per iterate in 2D, 6 in 3D; unsymmetric). "
+                        "elastic "
                         "(the contact network of the prepared sample, never updated).");
       prm.declare_entry("Perturbation strain", "1e-5", Double(0), "Tangent = perturbation.");
       prm.declare_entry("Perturbation steps", "200", Integer(1), "Tangent = perturbation.");
+      prm.declare_entry("Consistent tangent strain", "1e-8", Double(0),
+                        "Tangent = consistent: the strain added to one component of the "
+                        "increment (the RVE stress is linear in it from 1e-15 to 1e-5: "
+                        "bench/rve_accuracy --only roughness).");
       prm.declare_entry("Secant update", "false", Bool(),
                         "Broyden's update of each point's tangent along every Newton iterate's "
                         "strain change (from the committed state for the first): the tangent then "
@@ -118,11 +126,20 @@ namespace fe2dem::coupling
       p.max_strain_increment = prm.get_double("Maximum strain increment");
       const std::string tangent = prm.get("Tangent");
       p.tangent = tangent == "perturbation" ? RveTangent::perturbation
+                  : tangent == "consistent" ? RveTangent::consistent
                   : tangent == "elastic"    ? RveTangent::elastic
                                             : RveTangent::contact_network;
       p.perturbation.strain = prm.get_double("Perturbation strain");
       p.perturbation.steps = prm.get_integer("Perturbation steps");
       p.secant_update = prm.get_bool("Secant update");
+      p.consistent_strain = prm.get_double("Consistent tangent strain");
+      if (p.tangent == RveTangent::consistent && p.secant_update)
+        throw std::runtime_error("Material/RVE: Secant update = true with Tangent = consistent: "
+                                 "the consistent tangent is the derivative itself, a secant "
+                                 "update would only spoil it (set Secant update = false)");
+      if (p.tangent == RveTangent::consistent && !(p.consistent_strain > 0))
+        throw std::runtime_error("Material/RVE/Consistent tangent strain must be > 0 with "
+                                 "Tangent = consistent (e.g. 1e-8)");
       p.threads = prm.get_integer("Threads");
       prm.enter_subsection("Healing");
       const std::string trigger = prm.get("Trigger");

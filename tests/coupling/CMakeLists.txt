@@ -1,5 +1,6 @@
 # Tests of the FE^2 coupling (coupling/): the RVE material against the standalone material point,
-# threads, ranks, restart, refusal, healing per point, the elastic range, bad input.
+# threads, ranks, restart, refusal, healing per point, the elastic range, the consistent tangent,
+# bad input.
 # the fem tests' main: MPI once, deal.II's own work on one thread
 add_executable(coupling_tests
   ${PROJECT_SOURCE_DIR}/tests/fem/main.cc
@@ -7,6 +8,7 @@ add_executable(coupling_tests
   rve_adaptivity_test.cc
   rve_material_test.cc
   rve_parallel_test.cc
+  rve_tangent_test.cc
   rve_bad_input_test.cc)
 target_link_libraries(coupling_tests fe2dem_dem fe2dem_fem fe2dem_coupling GTest::gtest)
 target_compile_definitions(coupling_tests PRIVATE FE2DEM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

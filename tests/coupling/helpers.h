@@ -2,6 +2,7 @@
 // Shared by the coupling tests: FE^2 jobs from .prm text with the paper's material
 // (examples/curves/material.prm) in small RVEs, prepared once per build of the test binary into
 // a cache folder that every test process shares.
+#include "coupling/rve_material.h"
 #include "fem/parameters.h"
 #include "fem/solid.h"
 
@@ -11,6 +12,7 @@
 
 #include <cstdint>
 #include <cstring>
+#include <memory>
 #include <filesystem>
 #include <fstream>
 #include <ostream>
@@ -70,6 +72,19 @@ namespace fe2dem::coupling::testing
     return fem::parameters_from_string(
         prm_text + material + "\nsubsection Output\n set Directory = " + scratch_directory(suffix) +
         "\n set VTU interval = 0\nend\n");
+  }
+
+  /// The RVE material of a job's Material section, made on this process alone.
+  template <int dim>
+  std::unique_ptr<RveMaterial<dim>> rve_material_of(const fem::Parameters &p)
+  {
+    const fem::MaterialContext context{MPI_COMM_SELF, p.output.directory};
+    std::unique_ptr<fem::Material<dim>> m;
+    if constexpr (dim == 2)
+      m = p.material.factory->create_2d(context);
+    else
+      m = p.material.factory->create_3d(context);
+    return std::unique_ptr<RveMaterial<dim>>(dynamic_cast<RveMaterial<dim> *>(m.release()));
   }
 
   /// A 2D bar of 2 x 1 cells pulled in x to strain 2e-4 in 4 steps, the lateral faces held at

@@ -74,7 +74,15 @@ TEST(RveBadInput, AnUnknownTangentIsRefused)
 {
   const std::string e = error_of(rve_material("  set Tangent = magic\n"));
   EXPECT_NE(e.find("magic"), std::string::npos) << e;
-  EXPECT_NE(e.find("contact network|perturbation|elastic"), std::string::npos) << e;
+  EXPECT_NE(e.find("contact network|perturbation|consistent|elastic"), std::string::npos) << e;
+}
+
+TEST(RveBadInput, ASecantUpdateOfTheConsistentTangentIsRefused)
+{
+  const std::string e =
+      error_of(rve_material("  set Tangent = consistent\n  set Secant update = true\n"));
+  EXPECT_NE(e.find("Secant update = true with Tangent = consistent"), std::string::npos) << e;
+  EXPECT_NE(e.find("set Secant update = false"), std::string::npos) << e;
 }
 
 TEST(RveBadInput, AnUnstableHealingAdhesionIsRefusedBeforeTheRun)

@@ -83,19 +83,6 @@ namespace
     const coupling::RveMaterial<dim> &inner;
   };
 
-  template <int dim>
-  std::unique_ptr<coupling::RveMaterial<dim>> rve_material_of(const fem::Parameters &p)
-  {
-    const fem::MaterialContext context{MPI_COMM_SELF, p.output.directory};
-    std::unique_ptr<fem::Material<dim>> m;
-    if constexpr (dim == 2)
-      m = p.material.factory->create_2d(context);
-    else
-      m = p.material.factory->create_3d(context);
-    return std::unique_ptr<coupling::RveMaterial<dim>>(
-        dynamic_cast<coupling::RveMaterial<dim> *>(m.release()));
-  }
-
   /// One cell with every node prescribed: uniaxial strain in x, 1e-4 per step.
   std::string one_element(unsigned int dimension)
   {

@@ -15,7 +15,43 @@ namespace
   {
     return two_seeds + "  set Threads = " + std::to_string(n) + "\n";
   }
+
+  /// A run stopped at t = 0.5 and continued from its checkpoint equals the run done at once.
+  void expect_restart_continues_bit_for_bit(const std::string &material)
+  {
+    const fem::Parameters whole_job = job(pulled_bar(), rve_material(material), ".whole");
+    fem::Solid<2> whole(whole_job, MPI_COMM_SELF, quiet());
+    ASSERT_TRUE(whole.run().completed);
+    fem::Parameters first = job(pulled_bar(), rve_material(material), ".first");
+    first.stepping.end_time = 0.5;
+    {
+      fem::Solid<2> solid(first, MPI_COMM_SELF, quiet());
+      ASSERT_TRUE(solid.run().completed);
+    }
+    fem::Parameters second = job(pulled_bar(), rve_material(material), ".second");
+    second.output.restart_from = first.output.directory + "/checkpoint";
+    fem::Solid<2> continued(second, MPI_COMM_SELF, quiet());
+    EXPECT_EQ(continued.time(), 0.5);
+    ASSERT_TRUE(continued.run().completed);
+    EXPECT_EQ(stresses(continued), stresses(whole));
+    EXPECT_EQ(continued.boundary_results()[1].force, whole.boundary_results()[1].force);
+    EXPECT_EQ(bits(continued.point_internal_variables()), bits(whole.point_internal_variables()));
+    EXPECT_EQ(read_file(second.output.directory + "/curve.csv"),
+              read_file(whole_job.output.directory + "/curve.csv"));
+  }
 } // namespace
+
+TEST(RveParallel, RestartContinuesBitForBit)
+{
+  expect_restart_continues_bit_for_bit(two_seeds);
+}
+
+TEST(RveParallel, RestartWithTheConsistentTangentContinuesBitForBit)
+{
+  // its tangents are of each iterate, not of the committed state the checkpoint holds
+  expect_restart_continues_bit_for_bit(two_seeds + "  set Tangent = consistent\n");
+}
+
 
 TEST(RveParallel, TwoThreadsEqualOneThreadBitForBit)
 {
@@ -29,29 +65,6 @@ TEST(RveParallel, TwoThreadsEqualOneThreadBitForBit)
   const std::string dir = "/fe2dem_coupling_tests/RveParallel.TwoThreadsEqualOneThreadBitForBit";
   EXPECT_EQ(read_file(std::filesystem::temp_directory_path().string() + dir + ".1/curve.csv"),
             read_file(std::filesystem::temp_directory_path().string() + dir + ".2/curve.csv"));
-}
-
-TEST(RveParallel, RestartContinuesBitForBit)
-{
-  const fem::Parameters whole_job = job(pulled_bar(), rve_material(two_seeds), ".whole");
-  fem::Solid<2> whole(whole_job, MPI_COMM_SELF, quiet());
-  ASSERT_TRUE(whole.run().completed);
-  fem::Parameters first = job(pulled_bar(), rve_material(two_seeds), ".first");
-  first.stepping.end_time = 0.5;
-  {
-    fem::Solid<2> solid(first, MPI_COMM_SELF, quiet());
-    ASSERT_TRUE(solid.run().completed);
-  }
-  fem::Parameters second = job(pulled_bar(), rve_material(two_seeds), ".second");
-  second.output.restart_from = first.output.directory + "/checkpoint";
-  fem::Solid<2> continued(second, MPI_COMM_SELF, quiet());
-  EXPECT_EQ(continued.time(), 0.5);
-  ASSERT_TRUE(continued.run().completed);
-  EXPECT_EQ(stresses(continued), stresses(whole));
-  EXPECT_EQ(continued.boundary_results()[1].force, whole.boundary_results()[1].force);
-  EXPECT_EQ(bits(continued.point_internal_variables()), bits(whole.point_internal_variables()));
-  EXPECT_EQ(read_file(second.output.directory + "/curve.csv"),
-            read_file(whole_job.output.directory + "/curve.csv"));
 }
 
 TEST(Ranks, TwoRanksEqualOneRankBitForBit)
