@@ -115,7 +115,10 @@ namespace fe2dem::coupling
                                     std::to_string(p.max_strain_increment) + ")");
         try
         {
-          if (p.tangent == RveTangent::consistent)
+          const bool consistent =
+              p.tangent == RveTangent::consistent ||
+              (p.consistent_after > 0 && context.iteration > p.consistent_after);
+          if (consistent)
             differentiate(increment); // first: the trial state is the last run's
           else if (!tangent_valid)
             update_tangent(); // of the committed state, before apply() leaves it
@@ -129,9 +132,9 @@ namespace fe2dem::coupling
           material.count(steps, rve.system().particles().size());
           response.stress = trial_stress = in_plane(sigma);
           rve_trial = true;
-          if (p.tangent == RveTangent::consistent)
+          if (consistent)
             finish_differences(response.stress);
-          if (p.secant_update)
+          else if (p.secant_update)
             update_secant(increment, response.stress);
           response.tangent = tangent;
           trial_stress_zz = sigma(2, 2);
@@ -165,7 +168,7 @@ namespace fe2dem::coupling
         record.variables = rve.internal_variables();
         tangent_valid = false;
         if (material.get_parameters().tangent == RveTangent::consistent)
-          committed_tangent = tangent; // the converged iterate's derivative
+          committed_tangent = tangent; // the converged iterate's (update_tangent computes none)
         const AdaptivitySettings &adaptivity = material.get_parameters().adaptivity;
         if (adaptivity.enabled)
         {

@@ -50,6 +50,10 @@ namespace fe2dem::coupling
                         "Tangent = consistent: the strain added to one component of the "
                         "increment (the RVE stress is linear in it from 1e-15 to 1e-5: "
                         "bench/rve_accuracy --only roughness).");
+      prm.declare_entry("Consistent tangent after", "0", Integer(0),
+                        "> 0: after this many Newton iterations of a step the consistent tangent "
+                        "replaces Tangent (and its secant update) for the rest of the step, so "
+                        "that the steps that converge quickly keep the cheaper tangent; 0: never.");
       prm.declare_entry("Secant update", "false", Bool(),
                         "Broyden's update of each point's tangent along every Newton iterate's "
                         "strain change (from the committed state for the first): the tangent then "
@@ -133,11 +137,13 @@ namespace fe2dem::coupling
       p.perturbation.steps = prm.get_integer("Perturbation steps");
       p.secant_update = prm.get_bool("Secant update");
       p.consistent_strain = prm.get_double("Consistent tangent strain");
+      p.consistent_after = prm.get_integer("Consistent tangent after");
       if (p.tangent == RveTangent::consistent && p.secant_update)
         throw std::runtime_error("Material/RVE: Secant update = true with Tangent = consistent: "
                                  "the consistent tangent is the derivative itself, a secant "
                                  "update would only spoil it (set Secant update = false)");
-      if (p.tangent == RveTangent::consistent && !(p.consistent_strain > 0))
+      if ((p.tangent == RveTangent::consistent || p.consistent_after > 0) &&
+          !(p.consistent_strain > 0))
         throw std::runtime_error("Material/RVE/Consistent tangent strain must be > 0 with "
                                  "Tangent = consistent (e.g. 1e-8)");
       p.threads = prm.get_integer("Threads");

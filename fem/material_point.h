@@ -52,6 +52,9 @@ namespace fe2dem::fem
   {
     double time = 0.0;
     double time_step = 0.0;
+    /// The Newton iteration of the step this evaluation belongs to (1 for the predictor's
+    /// result); 0 outside the iterations (the committed state, commit).
+    unsigned int iteration = 0;
   };
 
   /// How good the tangent a material returns is; decides the expected Newton convergence rate.

@@ -466,7 +466,7 @@ namespace fe2dem::fem
   StepReport Solid<dim>::solve_step(const double t_new, const double dt)
   {
     Timer timer;
-    const EvaluationContext context{t_new, dt};
+    EvaluationContext context{t_new, dt};
     const auto &newton = prm.newton;
     StepReport report;
     report.step = step_number + 1;
@@ -500,6 +500,7 @@ namespace fe2dem::fem
     double residual_norm = 0;
     for (unsigned int k = 0; k < newton.max_iterations; ++k)
     {
+      context.iteration = k + 1;
       double load_change = 0;
       if (controlled)
       {

@@ -288,7 +288,7 @@ add_test(NAME cli.fe2.error.zero_steps_per_increment
                  --output ${FE2_OUT}/refused --set "Material/RVE/Steps per increment=0")
 add_test(NAME cli.fe2.error.unknown_tangent
          COMMAND ${CMAKE_COMMAND} -E env EXPECT_NO_OUTPUT=${FE2_OUT}/refused ${ERR}
-                 "magic.*contact network.perturbation.elastic" ${FE2DEM} macro ${FE2}/bar.prm
+                 "magic.*contact network.perturbation.consistent.elastic" ${FE2DEM} macro ${FE2}/bar.prm
                  --output ${FE2_OUT}/refused --set "Material/RVE/Tangent=magic")
 add_test(NAME cli.fe2.error.unstable_healing_adhesion
          COMMAND ${CMAKE_COMMAND} -E env EXPECT_NO_OUTPUT=${FE2_OUT}/refused ${ERR}

@@ -43,6 +43,16 @@ namespace
     }
   }
 
+  /// The 2 x 1 bar compressed to 1 % in four steps, converged to 1e-9 of the force (round-off).
+  std::string compressed_bar()
+  {
+    std::string bar = pulled_bar();
+    bar.replace(bar.find("1 4e-4"), 6, "1 -2e-2");
+    bar.replace(bar.find("Residual tolerance = 1e-3"), 25, "Residual tolerance = 1e-9");
+    bar.replace(bar.find("Increment tolerance = 1e-3"), 26, "Increment tolerance = 1e-9");
+    return bar;
+  }
+
   template <int dim>
   void expect_tangent_predicts_nearby_increment()
   {
@@ -101,13 +111,8 @@ TEST(ConsistentTangent, LeavesTheIncrementsStressAndCommittedStateAsWithoutIt)
 
 TEST(ConsistentTangent, NewtonConvergesInAFewIterationsIntoTheNonlinearRange)
 {
-  // the 2 x 1 bar compressed to 1 % in four steps, converged to 1e-9 of the force (round-off)
-  std::string bar = pulled_bar();
-  bar.replace(bar.find("1 4e-4"), 6, "1 -2e-2");
-  bar.replace(bar.find("Residual tolerance = 1e-3"), 25, "Residual tolerance = 1e-9");
-  bar.replace(bar.find("Increment tolerance = 1e-3"), 26, "Increment tolerance = 1e-9");
-  fem::Solid<2> solid(job(bar, rve_material("  set Tangent = consistent\n")), MPI_COMM_SELF,
-                      quiet());
+  fem::Solid<2> solid(job(compressed_bar(), rve_material("  set Tangent = consistent\n")),
+                      MPI_COMM_SELF, quiet());
   const fem::RunSummary summary = solid.run();
   ASSERT_TRUE(summary.completed) << summary.message;
   for (const auto &r : solid.step_reports())
@@ -119,4 +124,32 @@ TEST(ConsistentTangent, NewtonConvergesInAFewIterationsIntoTheNonlinearRange)
     ASSERT_GE(r.residuals.size(), 2u);
     EXPECT_GT(r.residuals[0] / r.residuals[1], 50) << "step " << r.step;
   }
+}
+
+TEST(ConsistentTangent, AfterItsIterationsAStepSwitchesToIt)
+{
+  const std::string perturbation = "  set Tangent = perturbation\n";
+  auto run = [&](const std::string &extra, const std::string &suffix)
+  {
+    fem::Solid<2> solid(job(compressed_bar(), rve_material(perturbation + extra), suffix),
+                        MPI_COMM_SELF, quiet());
+    EXPECT_TRUE(solid.run().completed);
+    return solid.step_reports();
+  };
+  const auto plain = run("", ".plain");
+  const auto never = run("  set Consistent tangent after = 100\n", ".never");
+  const auto switched = run("  set Consistent tangent after = 2\n", ".switched");
+  ASSERT_EQ(plain.size(), never.size());
+  ASSERT_EQ(plain.size(), switched.size());
+  std::size_t plain_total = 0, switched_total = 0;
+  for (std::size_t s = 0; s < plain.size(); ++s)
+  {
+    // until it switches, the step is the perturbation tangent's, bit for bit
+    EXPECT_EQ(never[s].residuals, plain[s].residuals) << "step " << plain[s].step;
+    // measured 5-6 iterations against the perturbation tangent's 5-12
+    EXPECT_LE(switched[s].residuals.size(), 6u) << "step " << plain[s].step;
+    plain_total += plain[s].residuals.size();
+    switched_total += switched[s].residuals.size();
+  }
+  EXPECT_LT(switched_total, 0.7 * plain_total) << "measured 21 against 34";
 }
