@@ -50,8 +50,8 @@ namespace fe2dem::coupling
     RveTangent tangent = RveTangent::contact_network;
     dem::rve::TangentSettings perturbation;
     double consistent_strain = 1e-8; ///< Tangent = consistent: the forward differences' step
-    /// > 0: from this Newton iteration of a step on, the consistent tangent replaces `tangent`
-    /// for the rest of the step (steps that converge fast keep the cheaper one); 0: never
+    /// > 0: after this many Newton iterations of a step, the consistent tangent replaces
+    /// `tangent` for the rest of the step (steps that converge fast keep the cheaper one); 0: never
     unsigned int consistent_after = 0;
     /// Broyden's update of a point's tangent along each Newton iterate's strain change, so that
     /// it reproduces the RVE's measured stress change along it (unsymmetric).
