@@ -118,8 +118,9 @@ namespace fe2dem::coupling
           const bool consistent =
               p.tangent == RveTangent::consistent ||
               (p.consistent_after > 0 && context.iteration > p.consistent_after);
+          Perturbed perturbed;
           if (consistent)
-            differentiate(increment); // first: the trial state is the last run's
+            perturbed = differentiate(increment); // first: the trial state is the last run's
           else if (!tangent_valid)
             update_tangent(); // of the committed state, before apply() leaves it
           const Mat3 sigma = rve.apply(dG, p.load);
@@ -133,7 +134,7 @@ namespace fe2dem::coupling
           response.stress = trial_stress = in_plane(sigma);
           rve_trial = true;
           if (consistent)
-            finish_differences(response.stress);
+            finish_differences(perturbed, response.stress);
           else if (p.secant_update)
             update_secant(increment, response.stress);
           response.tangent = tangent;
@@ -365,11 +366,15 @@ namespace fe2dem::coupling
         committed_tangent = tangent;
       }
 
+      /// The stresses of an increment with each of its components perturbed in turn.
+      using Perturbed = std::array<dealii::SymmetricTensor<2, dim>, dim *(dim + 1) / 2>;
+
       /// Tangent = consistent, before the increment's own run: the stresses of the increment with
       /// consistent_strain added to each of its components, one run each from the committed state.
-      void differentiate(const dealii::SymmetricTensor<2, dim> &increment)
+      Perturbed differentiate(const dealii::SymmetricTensor<2, dim> &increment)
       {
         const double h = material.get_parameters().consistent_strain;
+        Perturbed perturbed;
         unsigned int c = 0;
         for (unsigned int k = 0; k < dim; ++k)
           for (unsigned int l = k; l < dim; ++l, ++c)
@@ -380,11 +385,13 @@ namespace fe2dem::coupling
             material.count(rve.system().step_count() - record.dem_step,
                            rve.system().particles().size());
           }
+        return perturbed;
       }
 
       /// ... and after it: dsigma_ij / deps_kl from the differences (an off-diagonal e[k][l] += h
       /// moves eps_kl and eps_lk both, so C_ijkl = dsigma_ij / 2h there).
-      void finish_differences(const dealii::SymmetricTensor<2, dim> &stress)
+      void finish_differences(const Perturbed &perturbed,
+                              const dealii::SymmetricTensor<2, dim> &stress)
       {
         const double h = material.get_parameters().consistent_strain;
         unsigned int c = 0;
@@ -454,8 +461,6 @@ namespace fe2dem::coupling
       double trial_stress_zz = 0;
       bool tangent_valid = false;
       dealii::SymmetricTensor<4, dim> tangent, committed_tangent;
-      /// Tangent = consistent: the stresses of the perturbed increments
-      std::array<dealii::SymmetricTensor<2, dim>, dim *(dim + 1) / 2> perturbed;
       // the secant update's last iterate (strain increment from the committed state, stress)
       dealii::SymmetricTensor<2, dim> last_increment, last_stress, committed_stress;
       int snapshot = -1;
