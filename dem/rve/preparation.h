@@ -13,9 +13,12 @@
 
 namespace fe2dem::dem::rve
 {
-  /// Changes whenever the preparation's algorithm does (caches of prepared samples key on it).
+  /// Changes whenever a prepared sample does, by the preparation's algorithm or by the engine's
+  /// round-off (caches of prepared samples key on it; RvePreparation.
+  /// APreparedSampleChangesOnlyWithThePreparationVersion holds it to the sample it gives).
   /// 2: the relaxation also holds the cell's shears at zero stress.
-  inline constexpr int kPreparationVersion = 2;
+  /// 3: the division-free Luding law (47b32e9): its round-off grows into other packings.
+  inline constexpr int kPreparationVersion = 3;
 
   struct PreparationSettings
   {

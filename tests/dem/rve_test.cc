@@ -199,6 +199,37 @@ TEST(RvePreparation, FrictionlessUnloadingKeepsTheContactsAndRestoresTheLawsFric
   EXPECT_LT(C1, 0.40);
 }
 
+// Prepared samples are cached under a key of their inputs and kPreparationVersion, so a change of
+// the engine that moves a prepared sample by one bit (a law's round-off, the integrator, the
+// generator) must bump the version, or caches made by the older engine are reused as if this one
+// had made them. This test holds the version to the preparation's result: a 64-bit hash of the
+// relaxed sample's positions, velocities and cell, recorded at that version.
+TEST(RvePreparation, APreparedSampleChangesOnlyWithThePreparationVersion)
+{
+  constexpr int kRecordedVersion = 3;
+  constexpr std::uint64_t kRecordedHash = 0x53bc66c8cac9a67cull;
+  const SystemState &s = prepared_rve().relaxed;
+  std::uint64_t hash = 1469598103934665603ull; // FNV-1a
+  const auto add = [&hash](const double *values, std::size_t count)
+  {
+    const auto *bytes = reinterpret_cast<const unsigned char *>(values);
+    for (std::size_t k = 0; k < count * sizeof(double); ++k)
+      hash = (hash ^ bytes[k]) * 1099511628211ull;
+  };
+  for (std::size_t i = 0; i < s.particles.size(); ++i)
+  {
+    add(s.particles.position[i].data(), 3);
+    add(s.particles.velocity[i].data(), 3);
+  }
+  add(s.cell.data(), 9);
+  EXPECT_EQ(hash, kRecordedHash)
+      << "the prepared sample changed (hash 0x" << std::hex << hash << std::dec
+      << "): bump kPreparationVersion in dem/rve/preparation.h, so that caches of samples "
+         "prepared by the older engine are not reused, and record the new version and hash here";
+  EXPECT_EQ(kPreparationVersion, kRecordedVersion)
+      << "kPreparationVersion changed: record it and the hash of its sample here";
+}
+
 TEST(RvePreparation, SinteredAndRelaxedSamplesAreStaticAtTheirPressures)
 {
   const PreparedRve &p = prepared_rve();
