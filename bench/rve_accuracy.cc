@@ -9,8 +9,8 @@
 //   size.csv        C1 and the stress at a compression of 0.004 for several particle counts and
 //                   seeds: scatter and cost
 //   roughness.csv   how smooth the stress is as a function of the imposed strain increment:
-//                   from states along a compression path through the peak, one plane-strain
-//                   increment and the same scaled by 1 + eta; the stress change against eta
+//                   from states along a compression and a tension path through their peaks,
+//                   one plane-strain increment and the same scaled by 1 + eta; the change against eta
 //                   falls with eta where the response is smooth and stays at a floor where the
 //                   packing's rearrangements make it rough (the floor a Newton residual on
 //                   these RVEs cannot go below)
@@ -238,44 +238,59 @@ namespace
     return l;
   }
 
+  /// One path of the roughness study: uniaxial stress with this axial strain per increment
+  /// (tension positive), probed every so many increments.
+  struct RoughPath
+  {
+    const char *name;
+    double de;
+    int increments, every;
+  };
+
   void roughness(const std::string &dir, bool quick)
   {
     std::ofstream out(dir + "/roughness.csv");
-    out << "particles,strain,stress_over_sigma0,eta,relative_stress_change\n";
+    out << "path,particles,strain,stress_over_sigma0,eta,relative_stress_change\n";
     const std::vector<std::size_t> counts =
         quick ? std::vector<std::size_t>{216} : std::vector<std::size_t>{216, 512};
     const std::vector<double> etas = {1e-12, 1e-9, 1e-6, 1e-4, 1e-2};
-    const double de = -1e-3; // the biaxial example's axial strain per step
     const std::uint64_t steps = 500;
-    const int increments = quick ? 30 : 60, every = quick ? 10 : 5; // to 0.06: past the peak
-    Mat3 probe = Mat3::Zero(); // plane strain, dilating laterally as the block does
-    probe(0, 0) = de;
-    probe(1, 1) = -0.4 * de;
-    for (std::size_t n : counts)
+    // compression: the biaxial example's axial strain per step, to 0.06 (3 x the peak's strain);
+    // tension: the tangent study's, to 0.03 (the softening tail, where bonds break)
+    const std::vector<RoughPath> paths = {
+        {"compression", -1e-3, quick ? 30 : 60, quick ? 10 : 5},
+        {"tension", 2.5e-4, quick ? 60 : 120, quick ? 20 : 10}};
+    for (const RoughPath &path : paths)
     {
-      const Sample s = prepared(n, 1, dir);
-      MaterialPoint point(s.scene, s.relaxed);
-      for (int k = 1; k <= increments; ++k)
+      Mat3 probe = Mat3::Zero(); // plane strain, the lateral strain a block's Poisson effect gives
+      probe(0, 0) = path.de;
+      probe(1, 1) = -0.4 * path.de;
+      for (std::size_t n : counts)
       {
-        const double sigma = point.apply(axial(de), uniaxial(steps))(0, 0);
-        point.commit();
-        if (k % every != 0)
-          continue;
-        const Mat3 base = point.apply(probe, strain_controlled(steps));
-        if (point.apply(probe, strain_controlled(steps)) != base)
-          throw std::runtime_error("roughness: the same increment gave two stresses");
-        std::printf("N %zu at %.3f (sigma %.3f sigma0): |d sigma| / |sigma| for eta", n, k * de,
-                    sigma / kSigma0);
-        for (double eta : etas)
+        const Sample s = prepared(n, 1, dir);
+        MaterialPoint point(s.scene, s.relaxed);
+        for (int k = 1; k <= path.increments; ++k)
         {
-          const Mat3 perturbed = point.apply((1 + eta) * probe, strain_controlled(steps));
-          const double change = (perturbed - base).norm() / base.norm();
-          out << n << ',' << k * de << ',' << sigma / kSigma0 << ',' << eta << ',' << change
-              << '\n';
-          std::printf(" %.0e: %.2e", eta, change);
+          const double sigma = point.apply(axial(path.de), uniaxial(steps))(0, 0);
+          point.commit();
+          if (k % path.every != 0)
+            continue;
+          const Mat3 base = point.apply(probe, strain_controlled(steps));
+          if (point.apply(probe, strain_controlled(steps)) != base)
+            throw std::runtime_error("roughness: the same increment gave two stresses");
+          std::printf("%s, N %zu at %.4f (sigma %.3e sigma0): |d sigma| / |sigma| for eta",
+                      path.name, n, k * path.de, sigma / kSigma0);
+          for (double eta : etas)
+          {
+            const Mat3 perturbed = point.apply((1 + eta) * probe, strain_controlled(steps));
+            const double change = (perturbed - base).norm() / base.norm();
+            out << path.name << ',' << n << ',' << k * path.de << ',' << sigma / kSigma0 << ','
+                << eta << ',' << change << '\n';
+            std::printf(" %.0e: %.2e", eta, change);
+          }
+          std::printf("\n");
+          point.rollback();
         }
-        std::printf("\n");
-        point.rollback();
       }
     }
   }
