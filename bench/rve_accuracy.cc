@@ -13,7 +13,9 @@
 //                   one plane-strain increment and the same scaled by 1 + eta; the change against eta
 //                   falls with eta where the response is smooth and stays at a floor where the
 //                   packing's rearrangements make it rough (the floor a Newton residual on
-//                   these RVEs cannot go below)
+//                   these RVEs cannot go below); and the error of its linearisation (the
+//                   derivative from eta = 1e-6), which grows as eta^2 where the response is
+//                   smooth and as eta once contact events lie between the two increments
 // A benchmark-style report, not a test. Usage: rve_accuracy OUTDIR [--quick] [--only PART]
 // (PART: size, tangent, increments or roughness; the samples are cached in OUTDIR)
 #include "dem/generate.h"
@@ -250,10 +252,12 @@ namespace
   void roughness(const std::string &dir, bool quick)
   {
     std::ofstream out(dir + "/roughness.csv");
-    out << "path,particles,strain,stress_over_sigma0,eta,relative_stress_change\n";
+    out << "path,particles,strain,stress_over_sigma0,eta,relative_stress_change,"
+           "linearisation_error\n";
     const std::vector<std::size_t> counts =
         quick ? std::vector<std::size_t>{216} : std::vector<std::size_t>{216, 512};
-    const std::vector<double> etas = {1e-12, 1e-9, 1e-6, 1e-4, 1e-2};
+    // up to 0.3 of the increment: the distances between a Newton step's iterates
+    const std::vector<double> etas = {1e-12, 1e-9, 1e-6, 1e-4, 1e-2, 3e-2, 1e-1, 3e-1};
     const std::uint64_t steps = 500;
     // compression: the biaxial example's axial strain per step, to 0.06 (3 x the peak's strain);
     // tension: the tangent study's, to 0.03 (the softening tail, where bonds break)
@@ -278,15 +282,22 @@ namespace
           const Mat3 base = point.apply(probe, strain_controlled(steps));
           if (point.apply(probe, strain_controlled(steps)) != base)
             throw std::runtime_error("roughness: the same increment gave two stresses");
-          std::printf("%s, N %zu at %.4f (sigma %.3e sigma0): |d sigma| / |sigma| for eta",
-                      path.name, n, k * path.de, sigma / kSigma0);
+          std::vector<Mat3> perturbed;
           for (double eta : etas)
+            perturbed.push_back(point.apply((1 + eta) * probe, strain_controlled(steps)));
+          // the derivative along the probe, from eta = 1e-6 (etas[2]): far above round-off,
+          // far below any contact event seen
+          const Mat3 slope = (perturbed[2] - base) / etas[2];
+          std::printf("%s, N %zu at %.4f (sigma %.3e sigma0): eta, |d sigma| / |sigma|, "
+                      "linearisation error:",
+                      path.name, n, k * path.de, sigma / kSigma0);
+          for (std::size_t e = 0; e < etas.size(); ++e)
           {
-            const Mat3 perturbed = point.apply((1 + eta) * probe, strain_controlled(steps));
-            const double change = (perturbed - base).norm() / base.norm();
+            const double change = (perturbed[e] - base).norm() / base.norm();
+            const double nonlinear = (perturbed[e] - base - etas[e] * slope).norm() / base.norm();
             out << path.name << ',' << n << ',' << k * path.de << ',' << sigma / kSigma0 << ','
-                << eta << ',' << change << '\n';
-            std::printf(" %.0e: %.2e", eta, change);
+                << etas[e] << ',' << change << ',' << nonlinear << '\n';
+            std::printf(" %.0e: %.2e %.1e", etas[e], change, nonlinear);
           }
           std::printf("\n");
           point.rollback();
