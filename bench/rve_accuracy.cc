@@ -241,12 +241,13 @@ namespace
   }
 
   /// One path of the roughness study: uniaxial stress with this axial strain per increment
-  /// (tension positive), probed every so many increments.
+  /// (tension positive), probed every so many increments; healed (adhesion k^_2) after
+  /// heal_after increments (0: never).
   struct RoughPath
   {
     const char *name;
     double de;
-    int increments, every;
+    int increments, every, heal_after;
   };
 
   void roughness(const std::string &dir, bool quick)
@@ -260,10 +261,12 @@ namespace
     const std::vector<double> etas = {1e-12, 1e-9, 1e-6, 1e-4, 1e-2, 3e-2, 1e-1, 3e-1};
     const std::uint64_t steps = 500;
     // compression: the biaxial example's axial strain per step, to 0.06 (3 x the peak's strain);
-    // tension: the tangent study's, to 0.03 (the softening tail, where bonds break)
+    // tension: the tangent study's, to 0.03 (the softening tail, where bonds break); and the
+    // same healed at 0.009, as the component study's calibration heals it
     const std::vector<RoughPath> paths = {
-        {"compression", -1e-3, quick ? 30 : 60, quick ? 10 : 5},
-        {"tension", 2.5e-4, quick ? 60 : 120, quick ? 20 : 10}};
+        {"compression", -1e-3, quick ? 30 : 60, quick ? 10 : 5, 0},
+        {"tension", 2.5e-4, quick ? 60 : 120, quick ? 20 : 10, 0},
+        {"tension_healed", 2.5e-4, quick ? 60 : 120, quick ? 20 : 10, 36}};
     for (const RoughPath &path : paths)
     {
       Mat3 probe = Mat3::Zero(); // plane strain, the lateral strain a block's Poisson effect gives
@@ -277,6 +280,11 @@ namespace
         {
           const double sigma = point.apply(axial(path.de), uniaxial(steps))(0, 0);
           point.commit();
+          if (k == path.heal_after)
+          {
+            point.set_adhesion(paper::kStiffness);
+            point.commit();
+          }
           if (k % path.every != 0)
             continue;
           const Mat3 base = point.apply(probe, strain_controlled(steps));
