@@ -14,7 +14,7 @@
 # (scripts/component_study.py) and plots every curve in one PNG.
 # Usage: examples/component/study.sh [--quick] [--component bar|beam] [--ranks N]
 #          [--levels "continuum [strengthened] adaptive full"] [--strategies "none all damaged region"]
-#          [--calibration-set KEY=VALUE ...] [--resume]
+#          [--calibration-set KEY=VALUE ...] [--fe2-set KEY=VALUE ...] [--resume]
 #   --component: bar (default), the double-notched bar in tension of notched_bar.prm (t_h =
 #     0.32), or beam, the notched beam in three-point bending of notched_beam.prm (t_h = 0.7;
 #     its continuum law uses Mazars' tension-driven equivalent strain: the load patch
@@ -22,6 +22,7 @@
 #   --quick: a smaller component (bar 0.7 long; beam 0.9 x 0.3), RVEs of 64 spheres, 300 DEM
 #     steps per increment (minutes); the full study: RVEs of 200 spheres, 1000 steps.
 #   --calibration-set: a --set for the calibration's fe2dem curves (a perturbation).
+#   --fe2-set: a --set for the FE^2 levels' fe2dem macro runs (e.g. the RVE tangent).
 #   --strategies: only these healing strategies.
 #   --resume: keep the calibration and the runs an interrupted study finished.
 # Writes output/component[_beam][_quick]/ (FE2DEM=path/to/fe2dem if not build/fe2dem;
@@ -31,7 +32,7 @@ set -euo pipefail
 cd "$(dirname "$0")/../.."
 quick=false component=bar ranks=1 levels="continuum adaptive full"
 strategies="none all damaged region"
-calibration_sets=() resume=false
+calibration_sets=() fe2_sets=() resume=false
 while [ $# -gt 0 ]; do
   case "$1" in
     --quick) quick=true ;;
@@ -40,8 +41,9 @@ while [ $# -gt 0 ]; do
     --levels) levels=$2; shift ;;
     --strategies) strategies=$2; shift ;;
     --calibration-set) calibration_sets+=(--set "$2"); shift ;;
+    --fe2-set) fe2_sets+=(--set "$2"); shift ;;
     --resume) resume=true ;;
-    *) echo "usage: $0 [--quick] [--component bar|beam] [--ranks N] [--levels \"continuum adaptive full\"] [--strategies \"none all damaged region\"] [--calibration-set KEY=VALUE] [--resume]" >&2; exit 2 ;;
+    *) echo "usage: $0 [--quick] [--component bar|beam] [--ranks N] [--levels \"continuum adaptive full\"] [--strategies \"none all damaged region\"] [--calibration-set KEY=VALUE] [--fe2-set KEY=VALUE] [--resume]" >&2; exit 2 ;;
   esac
   shift
 done
@@ -160,7 +162,8 @@ one() {
                       --set "Material/Damage/Healing region=$region") ;;
       esac ;;
     adaptive|full) job="$fe2_prm"
-      args=("${rve[@]}" --set "Material/RVE/Adaptivity/Enabled=$([ "$level" = adaptive ] && echo true || echo false)")
+      args=("${rve[@]}" ${fe2_sets[@]+"${fe2_sets[@]}"}
+            --set "Material/RVE/Adaptivity/Enabled=$([ "$level" = adaptive ] && echo true || echo false)")
       case "$strategy" in
         none) args+=(--set "Material/RVE/Healing/Trigger=none") ;;
         all) args+=(--set "Material/RVE/Healing/Trigger=time"
