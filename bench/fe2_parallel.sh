@@ -24,7 +24,7 @@ run() { # name, command...: wall seconds and the RVE line
   "$@" > "$out/$name.log" 2>&1
   t1=$(date +%s.%N)
   printf "%-22s %8.2f s   %s\n" "$name" "$(awk -v a="$t0" -v b="$t1" 'BEGIN { print b - a }')" \
-    "$(grep -o 'RVEs: .*' "$out/$name.log" | sed 's/ in .* s of RVE/ .../')"
+    "$(grep -o 'RVEs: .* updates.*' "$out/$name.log" | sed 's/ in .* s of RVE/ .../')"
 }
 echo "load before: $(cut -d' ' -f1-3 /proc/loadavg)"
 for round in 1 2; do

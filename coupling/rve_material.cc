@@ -734,8 +734,6 @@ namespace fe2dem::coupling
   template <int dim>
   std::string RveMaterial<dim>::step_report() const
   {
-    if (!parameters.adaptivity.enabled)
-      return {};
     const RveStatistics s = statistics();
     double local[3] = {double(s.dem_commits - reported.dem_commits),
                        double(s.frozen_commits - reported.frozen_commits),
@@ -747,8 +745,10 @@ namespace fe2dem::coupling
     largest_frozen_error = -1;
     std::ostringstream out;
     out.precision(3);
-    out << "RVEs: " << sum[0] << " DEM, " << sum[1] << " frozen; " << sum[2]
-        << " particle-steps (this step and its cut tries)";
+    out << "RVEs: ";
+    if (parameters.adaptivity.enabled)
+      out << sum[0] << " DEM, " << sum[1] << " frozen; ";
+    out << sum[2] << " particle-steps (this step and its cut tries)";
     if (error >= 0)
       out << "; frozen predictions checked by DEM: largest stress error " << error;
     return out.str();

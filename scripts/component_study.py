@@ -42,12 +42,17 @@ def run(out, level, strategy, force_column):
         wall = float(f.read())
     with open(os.path.join(folder, "run.log")) as f:
         log = f.read()
-    steps = re.search(r"([0-9.e+]+) particle-steps in", log)
+    # every step's own DEM work (a run resumed from its checkpoint logs each piece's; logs of
+    # runs that report no steps: the total at their end)
+    per_step = re.findall(r"([0-9.e+]+) particle-steps \(this step", log)
+    total = re.search(r"([0-9.e+]+) particle-steps in", log)
+    particle_steps = (sum(float(x) for x in per_step) if per_step
+                      else float(total.group(1)) if total else 0.0)
     sign = -1.0 if force_column.startswith("-") else 1.0
     column = force_column.lstrip("-")
     force = sign * data[column]
     return {"time": data["time"], "u": sign * data["u" + column[1:]], "force": force - force[0],
-            "wall": wall, "particle_steps": float(steps.group(1)) if steps else 0.0,
+            "wall": wall, "particle_steps": particle_steps,
             "stopped": "stopped at" in log}
 
 

@@ -93,7 +93,7 @@ for r in $(seq "$ROUNDS"); do
     awk -F'[ ,]+' -v name="${run}_$r" -v fmt="$FMT" -v csv="$WORK/${run}_$r/curve.csv" \
         -v ck="$WORK/${run}_$r/checkpoint/mesh_variable.data" '
       NR == 1 {t0=$1} / step [0-9]+: t = / {s=$3+0; ts[s]=$1; last=s}
-      /converged in/ {it[last]=$4; tc[last]=$1} /RVEs: / {ds=$5}
+      /converged in/ {it[last]=$4; tc[last]=$1} /RVEs: .* updates/ {ds=$5}
       /fe2dem macro: [23]D/ {cells=$6}
       END {if (!last) {print name ": no steps (see its .log)"; exit}
         n=4*cells; for (s=1; s<last; s++) {w+=ts[s+1]-ts[s]; post+=ts[s+1]-tc[s]; itr+=it[s]}

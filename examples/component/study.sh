@@ -24,7 +24,8 @@
 #   --calibration-set: a --set for the calibration's fe2dem curves (a perturbation).
 #   --fe2-set: a --set for the FE^2 levels' fe2dem macro runs (e.g. the RVE tangent).
 #   --strategies: only these healing strategies.
-#   --resume: keep the calibration and the runs an interrupted study finished.
+#   --resume: keep the calibration and the runs an interrupted study finished, and continue a
+#     run it interrupted from that run's last checkpoint (every run checkpoints each step).
 # Writes output/component[_beam][_quick]/ (FE2DEM=path/to/fe2dem if not build/fe2dem;
 # COMPONENT_OUTPUT=DIR instead; COMPONENT_SAMPLES=DIR caches the samples elsewhere than
 # output/fe2/samples). Run from anywhere.
@@ -180,11 +181,29 @@ one() {
     return
   fi
   mkdir -p "$dir"
-  local start status=0
+  # Every run checkpoints each step, so that one killed before its end (the full study's runs
+  # take up to hours) continues from its last checkpoint under --resume: its log goes on in
+  # run.log, and its wall time adds each earlier piece up to that piece's last checkpoint.
+  local start status=0 prior=0 restart=()
+  if $resume && [ -f "$dir/started" ] && [ -d "$dir/checkpoint" ]; then
+    local saved
+    saved=$(find "$dir/checkpoint" -type f -printf '%T@\n' | sort -n | tail -1)
+    prior=$(/usr/bin/python3 -c "print($(cat "$dir/wall_prior" 2>/dev/null || echo 0) + max(0, ${saved:-0} - $(cat "$dir/started")))")
+    echo "$prior" > "$dir/wall_prior"
+    restart=(--set "Output/Restart from=$dir/checkpoint")
+    echo "study.sh: resumed from $dir/checkpoint at $(date -u +%FT%TZ)" >> "$dir/run.log"
+    echo "$level/$strategy: resumed from its checkpoint (${prior%.*} s before)"
+  else
+    rm -f "$dir/wall_prior"
+    : > "$dir/run.log"
+  fi
   start=$(date +%s.%N)
-  "${run[@]}" macro "$job" --output "$dir" "${geometry[@]}" "${args[@]}" > "$dir/run.log" 2>&1 ||
+  echo "$start" > "$dir/started"
+  "${run[@]}" macro "$job" --output "$dir" "${geometry[@]}" "${args[@]}" \
+    --set "Output/Checkpoint interval=1" ${restart[@]+"${restart[@]}"} >> "$dir/run.log" 2>&1 ||
     status=$?
-  /usr/bin/python3 -c "print($(date +%s.%N) - $start)" > "$dir/wall_seconds"
+  /usr/bin/python3 -c "print($prior + $(date +%s.%N) - $start)" > "$dir/wall_seconds"
+  rm -f "$dir/started" "$dir/wall_prior"
   # exit status 3: the run stopped early (kept its results; the table says how far it got)
   if [ "$status" != 0 ] && [ "$status" != 3 ]; then
     tail -5 "$dir/run.log" >&2

@@ -317,6 +317,11 @@ add_test(NAME cli.component.quick_continuum_regression_beam
          COMMAND ${HERE}/component_quick_regression.sh ${FE2DEM}
                  ${CMAKE_CURRENT_BINARY_DIR}/component_beam_quick beam)
 
+# A component-study run killed mid-step continues under --resume from its checkpoint, with the
+# uninterrupted curve and DEM work.
+add_test(NAME cli.component.killed_run_resumes
+         COMMAND ${HERE}/component_resume.sh ${FE2DEM} ${CMAKE_CURRENT_BINARY_DIR}/component_resume)
+
 # Every macro job of the examples reads, meshes and names existing boundaries (fe2dem macro
 # --check: no samples, no solve), full variants included, which the quick runs do not cover.
 foreach(job macro/notched_bar macro/notched_bar_past_peak macro/lame_cylinder fe2/bar
