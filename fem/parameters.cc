@@ -240,6 +240,11 @@ namespace fe2dem::fem
                       "tangents and softening).");
     prm.declare_entry("Maximum line search steps", "6", Integer(1, 50),
                       "Halvings of the step length before the last one is taken anyway.");
+    prm.declare_entry("Stagnation iterations", "0", Integer(0, 10000),
+                      "Give up on a step (the load step is cut) once its residual has not "
+                      "halved over this many iterations, instead of spending Maximum "
+                      "iterations on a residual that no longer falls (e.g. DEM RVEs whose "
+                      "response is rough at the iterates' distance); 0: off.");
     prm.leave_subsection();
   }
 
@@ -251,6 +256,7 @@ namespace fe2dem::fem
     increment_tolerance = prm.get_double("Increment tolerance");
     line_search = prm.get_bool("Line search");
     max_line_search = prm.get_integer("Maximum line search steps");
+    stagnation_iterations = prm.get_integer("Stagnation iterations");
     prm.leave_subsection();
   }
 

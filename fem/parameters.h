@@ -84,6 +84,9 @@ namespace fe2dem::fem
     double increment_tolerance = 1e-8;
     bool line_search = true;
     unsigned int max_line_search = 6;
+    /// Give up on a step (and cut it) once its residual has not halved over this many
+    /// iterations; 0: only max_iterations gives up.
+    unsigned int stagnation_iterations = 0;
 
     static void declare(ParameterHandler &prm);
     void parse(ParameterHandler &prm);

@@ -103,3 +103,48 @@ TEST(Newton, SecantAndElasticTangentsConvergeToTheSameState)
   // Approximate tangents cost more iterations (linear convergence).
   EXPECT_GT(total_iterations(secant.step_reports()), total_iterations(consistent.step_reports()));
 }
+
+// A residual that no longer falls (here: a tolerance below round-off, which no iterate can meet)
+// is given up after Stagnation iterations rather than after Maximum iterations; a step that
+// converges never triggers it and is the same bit for bit.
+TEST(Newton, AStepWhoseResidualStopsHalvingIsGivenUpEarly)
+{
+  const std::string unreachable =
+      "subsection Newton\n set Residual tolerance = 1e-30\n set Increment tolerance = 1e-30\nend\n"
+      "subsection Load stepping\n set Minimum step = 0.5\nend\n";
+  Solid<2> plain(fe2dem::fem::testing::job(plate_job("elastic") + unreachable, ".p"),
+                 MPI_COMM_WORLD, fe2dem::fem::testing::quiet());
+  const auto without = plain.run();
+  ASSERT_FALSE(without.completed);
+  EXPECT_NE(without.message.find("did not converge in 60 iterations"), std::string::npos)
+      << without.message;
+
+  Solid<2> watched(fe2dem::fem::testing::job(plate_job("elastic") + unreachable +
+                                                 "subsection Newton\n set Stagnation iterations = "
+                                                 "5\nend\n",
+                                             ".w"),
+                   MPI_COMM_WORLD, fe2dem::fem::testing::quiet());
+  const auto with = watched.run();
+  ASSERT_FALSE(with.completed);
+  const std::string tag = "up to iteration ";
+  const std::size_t at = with.message.find(tag);
+  ASSERT_NE(at, std::string::npos) << with.message;
+  EXPECT_NE(with.message.find("Newton stagnated"), std::string::npos) << with.message;
+  const int iteration = std::stoi(with.message.substr(at + tag.size()));
+  EXPECT_GE(iteration, 6);
+  EXPECT_LT(iteration, 60); // round-off rarely halves, never five times running
+
+  const std::string damage = with_tangent("consistent");
+  Solid<2> a(fe2dem::fem::testing::job(damage, ".a"), MPI_COMM_WORLD,
+             fe2dem::fem::testing::quiet());
+  Solid<2> b(fe2dem::fem::testing::job(damage + "subsection Newton\n set Stagnation iterations = "
+                                                "2\nend\n",
+                                       ".b"),
+             MPI_COMM_WORLD, fe2dem::fem::testing::quiet());
+  ASSERT_TRUE(a.run().completed);
+  ASSERT_TRUE(b.run().completed);
+  ASSERT_EQ(a.step_reports().size(), b.step_reports().size());
+  for (std::size_t s = 0; s < a.step_reports().size(); ++s)
+    EXPECT_EQ(a.step_reports()[s].residuals, b.step_reports()[s].residuals);
+  EXPECT_EQ(a.boundary_results()[1].force[0], b.boundary_results()[1].force[0]);
+}
