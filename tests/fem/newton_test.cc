@@ -132,7 +132,7 @@ TEST(Newton, AStepWhoseResidualStopsHalvingIsGivenUpEarly)
   EXPECT_NE(with.message.find("Newton stagnated"), std::string::npos) << with.message;
   const int iteration = std::stoi(with.message.substr(at + tag.size()));
   EXPECT_GE(iteration, 6);
-  EXPECT_LT(iteration, 60); // round-off rarely halves, never five times running
+  EXPECT_LT(iteration, 60); // round-off noise does not keep halving over every 5 iterations
 
   const std::string damage = with_tangent("consistent");
   Solid<2> a(fe2dem::fem::testing::job(damage, ".a"), MPI_COMM_WORLD,
