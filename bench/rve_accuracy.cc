@@ -10,8 +10,8 @@
 //                   seeds: scatter and cost
 //   roughness.csv   how smooth the stress is as a function of the imposed strain increment:
 //                   from states along a compression and a tension path through their peaks,
-//                   one plane-strain increment and the same scaled by 1 + eta; the change against eta
-//                   falls with eta where the response is smooth and stays at a floor where the
+//                   one plane-strain increment and the same scaled by 1 + eta; the change
+//                   against eta falls with eta where the response is smooth and stays at a floor where the
 //                   packing's rearrangements make it rough (the floor a Newton residual on
 //                   these RVEs cannot go below); and the error of its linearisation (the
 //                   derivative from eta = 1e-6), which grows as eta^2 where the response is

@@ -186,9 +186,10 @@ one() {
   # run.log, and its wall time adds each earlier piece up to that piece's last checkpoint.
   local start status=0 prior=0 restart=()
   if $resume && [ -f "$dir/started" ] && [ -d "$dir/checkpoint" ]; then
-    local saved
+    local saved before
     saved=$(find "$dir/checkpoint" -type f -printf '%T@\n' | sort -n | tail -1)
-    prior=$(/usr/bin/python3 -c "print($(cat "$dir/wall_prior" 2>/dev/null || echo 0) + max(0, ${saved:-0} - $(cat "$dir/started")))")
+    before=$(cat "$dir/wall_prior" 2>/dev/null || echo 0)
+    prior=$(/usr/bin/python3 -c "print($before + max(0, ${saved:-0} - $(cat "$dir/started")))")
     echo "$prior" > "$dir/wall_prior"
     restart=(--set "Output/Restart from=$dir/checkpoint")
     echo "study.sh: resumed from $dir/checkpoint at $(date -u +%FT%TZ)" >> "$dir/run.log"
