@@ -7,7 +7,8 @@ add_library(fe2dem_coupling OBJECT
   elastic_range.cc
   sample_set.cc
   rve_material.cc
-  rve_material_model.cc)
+  rve_material_model.cc
+  shared_points.cc)
 target_include_directories(fe2dem_coupling INTERFACE ${PROJECT_SOURCE_DIR})
 target_link_libraries(fe2dem_coupling fe2dem_dem fe2dem_fem)
 deal_ii_setup_target(fe2dem_coupling)

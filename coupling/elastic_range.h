@@ -34,6 +34,9 @@ namespace fe2dem::coupling
     /// A frozen point runs its DEM sample (the accumulated strain applied for real) at least
     /// every this many converged steps.
     unsigned int max_frozen_steps = 10;
+    /// Shared points: the points of one sample share one RVE while it answers them within
+    /// the tolerance (coupling/shared_points.h).
+    bool sharing = false;
   };
 
   template <int dim>

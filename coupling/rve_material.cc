@@ -13,6 +13,7 @@
 #include <cstring>
 #include <filesystem>
 #include <limits>
+#include <numeric>
 #include <ostream>
 #include <sstream>
 #include <stdexcept>
@@ -147,10 +148,12 @@ namespace fe2dem::coupling
         break;
       }
     throw_on_any_rank(error, context.comm);
+    if (p.adaptivity.enabled && p.adaptivity.sharing)
+      shared = std::make_unique<SharedPoints<dim>>(*this, context.comm);
   }
 
   template <int dim>
-  std::size_t RveMaterial<dim>::sample_of(const dealii::Point<dim> &x) const
+  std::uint64_t RveMaterial<dim>::position_key(const dealii::Point<dim> &x) const
   {
     // splitmix64 over the position rounded to 1e-9 of its magnitude scale: the same point
     // computed on another partition (bit-identical anyway) or after a restart maps alike.
@@ -165,7 +168,13 @@ namespace fe2dem::coupling
       h = (h ^ (h >> 27)) * 0x94d049bb133111ebull;
       h ^= h >> 31;
     }
-    return std::size_t(h % prototypes.size());
+    return h;
+  }
+
+  template <int dim>
+  std::size_t RveMaterial<dim>::sample_of(const dealii::Point<dim> &x) const
+  {
+    return std::size_t(position_key(x) % prototypes.size());
   }
 
   template <int dim>
@@ -173,7 +182,10 @@ namespace fe2dem::coupling
   RveMaterial<dim>::create_point(const fem::PointSite<dim> &site) const
   {
     const std::size_t s = sample_of(site.location);
-    return std::make_unique<RvePoint<dim>>(*this, s, site.location);
+    auto point = std::make_unique<RvePoint<dim>>(*this, s, site.location);
+    if (shared) // every point starts in its sample's cluster: their states are equal
+      point->join(shared->cluster_of(s, region.contains(site.location)));
+    return point;
   }
 
   template <int dim>
@@ -257,16 +269,29 @@ namespace fe2dem::coupling
     dealii::MultithreadInfo::set_thread_limit(threads);
     std::vector<std::string> reasons(batch.size());
     std::vector<char> accepted(batch.size(), 1);
-    // One task per point (grain 1): RVEs are long and of unequal cost.
+    // the entries that run their own RVE, then the clusters' replicas (shared points)
+    std::vector<std::size_t> own(batch.size()), replicas;
+    std::iota(own.begin(), own.end(), std::size_t(0));
+    if (shared)
+      replicas = shared->assign(batch, own);
+    // One task per RVE (grain 1): RVEs are long and of unequal cost.
     dealii::parallel::apply_to_subranges(
-        std::size_t(0), batch.size(),
+        std::size_t(0), own.size() + replicas.size(),
         [&](const std::size_t begin, const std::size_t end)
         {
-          for (std::size_t i = begin; i < end; ++i)
-            accepted[i] = batch[i].point->evaluate(context, batch[i].strain_increment,
-                                                   *batch[i].response, reasons[i]);
+          for (std::size_t k = begin; k < end; ++k)
+            if (k < own.size())
+            {
+              const std::size_t i = own[k];
+              accepted[i] = batch[i].point->evaluate(context, batch[i].strain_increment,
+                                                     *batch[i].response, reasons[i]);
+            }
+            else
+              shared->run(replicas[k - own.size()], context);
         },
         1);
+    if (shared)
+      shared->answer(batch, accepted, reasons);
     dealii::MultithreadInfo::set_thread_limit(solver_threads);
     const double seconds = timer.wall_time();
     evaluation_seconds += seconds;
@@ -299,30 +324,40 @@ namespace fe2dem::coupling
   template <int dim>
   RveStatistics RveMaterial<dim>::statistics() const
   {
-    return {updates.load(),     dem_steps.load(),      particle_steps.load(), evaluation_seconds,
-            dem_commits.load(), frozen_commits.load(), largest_frozen_error};
+    return {updates.load(),       dem_steps.load(),      particle_steps.load(),
+            evaluation_seconds,   dem_commits.load(),    frozen_commits.load(),
+            shared_commits.load(), largest_frozen_error};
   }
 
   template <int dim>
   std::string RveMaterial<dim>::step_report() const
   {
     const RveStatistics s = statistics();
-    double local[3] = {double(s.dem_commits - reported.dem_commits),
+    double local[4] = {double(s.dem_commits - reported.dem_commits),
                        double(s.frozen_commits - reported.frozen_commits),
-                       double(s.particle_steps - reported.particle_steps)},
-           sum[3], error = 0;
-    MPI_Allreduce(local, sum, 3, MPI_DOUBLE, MPI_SUM, context.comm);
+                       double(s.particle_steps - reported.particle_steps),
+                       double(s.shared_commits - reported.shared_commits)},
+           sum[4], error = 0, shared_error = shared ? shared->take_largest_error() : -1;
+    MPI_Allreduce(local, sum, 4, MPI_DOUBLE, MPI_SUM, context.comm);
     MPI_Allreduce(&s.largest_frozen_error, &error, 1, MPI_DOUBLE, MPI_MAX, context.comm);
+    const unsigned int replicas = shared ? shared->replicas() : 0;
     reported = s;
     largest_frozen_error = -1;
     std::ostringstream out;
     out.precision(3);
     out << "RVEs: ";
     if (parameters.adaptivity.enabled)
-      out << sum[0] << " DEM, " << sum[1] << " frozen; ";
+      out << sum[0] << " DEM, " << sum[1] << " frozen"
+          << (shared ? ", " + std::to_string(std::uint64_t(sum[3])) + " shared by " +
+                           std::to_string(replicas) + " RVEs"
+                     : std::string())
+          << "; ";
     out << sum[2] << " particle-steps (this step and its cut tries)";
     if (error >= 0)
       out << "; frozen predictions checked by DEM: largest stress error " << error;
+    // the check after the step before this one's (shared points)
+    if (shared_error >= 0)
+      out << "; shared answers checked by DEM: largest stress error " << shared_error;
     return out.str();
   }
 
@@ -336,10 +371,11 @@ namespace fe2dem::coupling
   std::string RveMaterial<dim>::summary() const
   {
     const RveStatistics s = statistics();
-    double local[6] = {double(s.updates),    double(s.dem_steps),   double(s.particle_steps),
-                       s.evaluation_seconds, double(s.dem_commits), double(s.frozen_commits)},
-           sum[6], slowest = 0;
-    MPI_Allreduce(local, sum, 6, MPI_DOUBLE, MPI_SUM, context.comm);
+    double local[7] = {double(s.updates),    double(s.dem_steps),   double(s.particle_steps),
+                       s.evaluation_seconds, double(s.dem_commits), double(s.frozen_commits),
+                       double(s.shared_commits)},
+           sum[7], slowest = 0;
+    MPI_Allreduce(local, sum, 7, MPI_DOUBLE, MPI_SUM, context.comm);
     MPI_Allreduce(&s.evaluation_seconds, &slowest, 1, MPI_DOUBLE, MPI_MAX, context.comm);
     std::ostringstream out;
     out.precision(3);
@@ -348,7 +384,8 @@ namespace fe2dem::coupling
         << " s of RVE evaluation (slowest rank): " << (slowest > 0 ? sum[2] / slowest : 0)
         << " particle-steps/s";
     if (parameters.adaptivity.enabled)
-      out << "; point-steps by DEM " << sum[4] << ", frozen " << sum[5];
+      out << "; point-steps by DEM " << sum[4] << ", frozen " << sum[5]
+          << (shared ? ", shared " + std::to_string(std::uint64_t(sum[6])) : std::string());
     int ranks = 1;
     MPI_Comm_size(context.comm, &ranks);
     if (ranks > 1)

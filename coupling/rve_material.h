@@ -11,6 +11,7 @@
 #include "fem/materials/registry.h"
 #include "rve_healing.h"
 #include "sample_set.h"
+#include "shared_points.h"
 
 #include "dem/rve/material_point.h"
 
@@ -69,8 +70,8 @@ namespace fe2dem::coupling
   {
     std::uint64_t updates = 0, dem_steps = 0, particle_steps = 0;
     double evaluation_seconds = 0; ///< wall time inside evaluate(), all points of a batch
-    /// converged steps committed by DEM and frozen points (adaptivity)
-    std::uint64_t dem_commits = 0, frozen_commits = 0;
+    /// converged steps committed by DEM, frozen and shared points (adaptivity)
+    std::uint64_t dem_commits = 0, frozen_commits = 0, shared_commits = 0;
     /// the largest relative stress error of a frozen point's prediction, observed when it ran
     /// DEM again (the a-posteriori check), since the last step_report(); < 0: none
     double largest_frozen_error = -1;
@@ -99,6 +100,8 @@ namespace fe2dem::coupling
     /// Which sample the point at @p location gets: a hash of its position, so that the same
     /// point gets the same sample on any partition, and neighbouring points independent ones.
     std::size_t sample_of(const dealii::Point<dim> &location) const;
+    /// A hash of the position: the same on any partition and after a restart.
+    std::uint64_t position_key(const dealii::Point<dim> &location) const;
     RveStatistics statistics() const;
 
     // used by the points
@@ -117,6 +120,9 @@ namespace fe2dem::coupling
     /// A converged step of one point: by DEM or frozen; @p frozen_error: the relative error of
     /// its frozen prediction seen by this DEM step (< 0: it was not frozen before).
     void count_commit(bool frozen, double frozen_error) const;
+    void count_shared_commit() const { ++shared_commits; }
+    /// The clusters of shared points (Adaptivity/Sharing).
+    SharedPoints<dim> &shared_points() const { return *shared; }
     std::string snapshot_folder(unsigned int index) const;
 
   private:
@@ -133,7 +139,8 @@ namespace fe2dem::coupling
     mutable std::atomic<std::uint64_t> updates{0}, dem_steps{0}, particle_steps{0};
     mutable double evaluation_seconds = 0;
     mutable double idle_seconds = 0; ///< waiting in evaluate() for the slowest rank's batch
-    mutable std::atomic<std::uint64_t> dem_commits{0}, frozen_commits{0};
+    mutable std::atomic<std::uint64_t> dem_commits{0}, frozen_commits{0}, shared_commits{0};
+    std::unique_ptr<SharedPoints<dim>> shared; ///< with Adaptivity/Sharing
     mutable double largest_frozen_error = -1; ///< < 0: none; commits run one after another
     /// the totals at the last step_report(), whose differences it reports
     mutable RveStatistics reported;

@@ -89,6 +89,13 @@ namespace fe2dem::coupling
       prm.declare_entry("Maximum frozen steps", "10", Integer(1),
                         "A frozen point runs DEM (the strain it accumulated applied for real, "
                         "and its prediction checked) at least every this many converged steps.");
+      prm.declare_entry("Sharing", "false", Bool(),
+                        "Shared points (with Enabled): the points of one sample share one RVE, "
+                        "run at the midrange of their strains, and answer its response "
+                        "corrected to first order while their strains stay within a reach that "
+                        "a DEM check of the farthest one after every step keeps within "
+                        "Tolerance; a point beyond it leaves with a copy of the shared state "
+                        "and runs its own RVE (docs/fe2.md, \"Shared points\").");
       prm.leave_subsection();
       prm.enter_subsection("Snapshots");
       prm.declare_entry("Points", "", Anything(),
@@ -162,6 +169,10 @@ namespace fe2dem::coupling
       p.adaptivity.enabled = prm.get_bool("Enabled");
       p.adaptivity.tolerance = prm.get_double("Tolerance");
       p.adaptivity.max_frozen_steps = prm.get_integer("Maximum frozen steps");
+      p.adaptivity.sharing = prm.get_bool("Sharing");
+      if (p.adaptivity.sharing && !p.adaptivity.enabled)
+        throw std::runtime_error("Material/RVE/Adaptivity/Sharing = true needs "
+                                 "Material/RVE/Adaptivity/Enabled = true");
       prm.leave_subsection();
       prm.enter_subsection("Snapshots");
       p.snapshots.positions = parse_positions(prm.get("Points"));

@@ -4,13 +4,16 @@
 // elastic range; a shared point's cluster, coupling/shared_points.h). Used by rve_material.cc
 // and shared_points.cc only.
 #include "rve_material.h"
+#include "shared_points.h"
 
 #include "dem/io/vtu_writer.h"
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <filesystem>
 #include <istream>
+#include <cstring>
 #include <memory>
 #include <ostream>
 #include <sstream>
@@ -81,8 +84,9 @@ namespace fe2dem::coupling::detail
         response.tangent = range.model_stiffness();
         return true;
       }
-      // the strain of the frozen steps is converged history: the RVE runs it first, once
-      if (frozen_steps > 0 && !catch_up(reason))
+      // the strain of the frozen steps (or a departed shared point's difference from its
+      // cluster's) is converged history: the RVE runs it first, once
+      if (behind_increments > 0 && !catch_up(reason))
         return false;
       const dealii::SymmetricTensor<2, dim> &increment = strain_increment;
       const Mat3 dG = to_cell(increment);
@@ -96,7 +100,7 @@ namespace fe2dem::coupling::detail
       try
       {
         const bool consistent =
-            p.tangent == RveTangent::consistent ||
+            p.tangent == RveTangent::consistent || is_replica ||
             (p.consistent_after > 0 && context.iteration > p.consistent_after);
         Perturbed perturbed;
         if (consistent)
@@ -132,11 +136,23 @@ namespace fe2dem::coupling::detail
     {
       ++record.commits;
       strain = trial_strain;
+      if (cluster >= 0) // answered from the cluster's replica: its committed state becomes ours
+      {
+        const bool healed = material.shared_points().commit(std::size_t(cluster), context);
+        adopt(material.shared_points().replica(std::size_t(cluster)));
+        shared = material.shared_points().record(std::size_t(cluster));
+        answered_stress = trial_stress;
+        following = false;
+        material.count_shared_commit();
+        write_snapshot(context.time);
+        return healed;
+      }
       if (frozen_trial)
       {
         if (rve_trial) // a DEM iterate earlier in this step
           rollback_rve();
         ++frozen_steps;
+        ++behind_increments;
         material.count_commit(true, -1);
         write_snapshot(context.time);
         return false;
@@ -148,17 +164,18 @@ namespace fe2dem::coupling::detail
       record.dem_step = rve.system().step_count();
       record.variables = rve.internal_variables();
       tangent_valid = false;
-      if (material.get_parameters().tangent == RveTangent::consistent)
+      if (material.get_parameters().tangent == RveTangent::consistent || is_replica)
         committed_tangent = tangent; // the converged iterate's (update_tangent computes none)
       const AdaptivitySettings &adaptivity = material.get_parameters().adaptivity;
       if (adaptivity.enabled)
       {
         range.observe(strain, trial_stress, tangent, adaptivity.tolerance);
-        material.count_commit(false, catch_up_error);
+        if (!is_replica)
+          material.count_commit(false, catch_up_error);
         catch_up_error = -1;
       }
       rve_strain = strain;
-      frozen_steps = 0;
+      frozen_steps = behind_increments = 0;
       rve_trial = false;
       const RveHealing &h = material.get_parameters().healing;
       bool healed_now = false;
@@ -176,7 +193,13 @@ namespace fe2dem::coupling::detail
       return healed_now;
     }
 
-    void rollback() override { rollback_rve(); }
+    void rollback() override
+    {
+      if (following)
+        material.shared_points().rollback(std::size_t(cluster));
+      following = false;
+      rollback_rve();
+    }
 
     std::vector<double> internal_variables() const override
     {
@@ -187,7 +210,7 @@ namespace fe2dem::coupling::detail
       v.push_back(double(sample));
       if (material.get_parameters().adaptivity.enabled)
       {
-        v.push_back(frozen_steps == 0 ? 1.0 : 0.0);
+        v.push_back(cluster >= 0 ? 2.0 : frozen_steps == 0 ? 1.0 : 0.0);
         v.push_back(double(frozen_steps));
       }
       return v;
@@ -205,6 +228,14 @@ namespace fe2dem::coupling::detail
       out.write(reinterpret_cast<const char *>(&rve_strain), sizeof rve_strain);
       out.write(reinterpret_cast<const char *>(&frozen_steps), sizeof frozen_steps);
       range.save(out);
+      if (cluster >= 0) // a tagged block, so that the records of other points stay as they were
+      {
+        out.write(kSharedTag, sizeof kSharedTag);
+        out.write(reinterpret_cast<const char *>(&cluster), sizeof cluster);
+        out.write(reinterpret_cast<const char *>(&answered_stress), sizeof answered_stress);
+        out.write(reinterpret_cast<const char *>(&shared), sizeof shared);
+        out.write(reinterpret_cast<const char *>(&committed_tangent), sizeof committed_tangent);
+      }
     }
 
     void load(std::istream &in) override
@@ -223,6 +254,29 @@ namespace fe2dem::coupling::detail
       if (!in || s >= material.samples().size())
         throw std::runtime_error("checkpoint: a damaged RVE record");
       range.load(in);
+      const auto at = in.tellg();
+      char tag[sizeof kSharedTag] = {};
+      if (in.read(tag, sizeof tag) && std::memcmp(tag, kSharedTag, sizeof tag) == 0)
+      {
+        in.read(reinterpret_cast<char *>(&cluster), sizeof cluster);
+        in.read(reinterpret_cast<char *>(&answered_stress), sizeof answered_stress);
+        in.read(reinterpret_cast<char *>(&shared), sizeof shared);
+        in.read(reinterpret_cast<char *>(&committed_tangent), sizeof committed_tangent);
+        if (!in || cluster < 0 || !material.get_parameters().adaptivity.sharing)
+          throw std::runtime_error(
+              "checkpoint: a shared point's record" +
+              std::string(material.get_parameters().adaptivity.sharing
+                              ? " is damaged"
+                              : " (the run had Material/RVE/Adaptivity/Sharing = true: restart "
+                                "it so)"));
+      }
+      else
+      {
+        in.clear();
+        in.seekg(at);
+        cluster = -1;
+      }
+      behind_increments = frozen_steps;
       rve = dem::rve::MaterialPoint::from_bytes(bytes);
       sample = s;
       tangent_valid = false;
@@ -233,7 +287,126 @@ namespace fe2dem::coupling::detail
     const dealii::Point<dim> &position() const { return location; }
     void show_as_snapshot(unsigned int index) { snapshot = int(index); }
 
+    // --- shared points (shared_points.h) ---
+    int member_of() const { return cluster; }
+    const ClusterRecord &cluster_record() const { return shared; }
+    void join(std::size_t c) { cluster = int(c); }
+    const dealii::SymmetricTensor<2, dim> &committed_strain() const { return strain; }
+    /// A member's strain less its cluster's (whose committed state its RVE holds).
+    dealii::SymmetricTensor<2, dim> gap() const { return strain - rve_strain; }
+
+    /// This iterate's answer: the replica's response at the cluster's centre, corrected to
+    /// first order to this point's trial strain.
+    void follow(const fem::MaterialResponse<dim> &replica,
+                const dealii::SymmetricTensor<2, dim> &centre,
+                const dealii::SymmetricTensor<2, dim> &strain_increment,
+                fem::MaterialResponse<dim> &response)
+    {
+      following = true;
+      frozen_trial = false;
+      trial_strain = strain + strain_increment;
+      response.stress = trial_stress = replica.stress + replica.tangent * (trial_strain - centre);
+      response.tangent = replica.tangent;
+    }
+
+    /// Leaves its cluster for good; its next evaluate first runs its gap on its RVE (the
+    /// cluster's committed state), at the loading rate of increments of @p step (the cluster's
+    /// last strain step, largest component).
+    void leave_cluster(double step)
+    {
+      cluster = -1;
+      following = false;
+      behind_increments = increments_for(gap(), step);
+    }
+
+    /// The a-posteriori check of a member: two copies of its RVE (the cluster's committed
+    /// state) run, for the same DEM steps, its gap and no strain at all (as leave_cluster's
+    /// catch-up would: at the loading rate); the difference of their stresses is what the gap
+    /// does, and its departure from the first-order correction (the replica's tangent times the
+    /// gap) relative to the member's answer is the returned error. Beyond @p tolerance the
+    /// member leaves the cluster with the state that ran its gap. < 0: a run failed (it stays).
+    double check(double tolerance, double step)
+    {
+      const RveMaterialParameters &p = material.get_parameters();
+      dem::rve::LoadSettings load = p.load;
+      if (!(load.strain_rate > 0))
+        load.steps *= increments_for(gap(), step);
+      dem::rve::MaterialPoint probe = rve, still = rve;
+      Mat3 sigma, sigma_still;
+      try
+      {
+        sigma = probe.apply(to_cell(gap()), load);
+        sigma_still = still.apply(Mat3::Zero(), load);
+      }
+      catch (const std::exception &) // diverged
+      {
+        return -1;
+      }
+      for (const dem::rve::MaterialPoint *run : {&probe, &still})
+        material.count(run->system().step_count() - record.dem_step,
+                       run->system().particles().size());
+      if (!sigma.allFinite() || !sigma_still.allFinite())
+        return -1;
+      const dealii::SymmetricTensor<2, dim> exact = in_plane(sigma);
+      const dealii::SymmetricTensor<2, dim> miss =
+          exact - in_plane(sigma_still) - committed_tangent * gap();
+      const double scale = std::max(exact.norm(), answered_stress.norm());
+      const double error = scale > 0 ? miss.norm() / scale : 0;
+      if (error > tolerance)
+      {
+        probe.commit();
+        rve = std::move(probe);
+        cluster = -1;
+        rve_strain = strain;
+        record.dem_step = rve.system().step_count();
+        record.variables = rve.internal_variables();
+        record.stress_zz = sigma(2, 2);
+        committed_stress = last_stress = exact;
+        range.observe(strain, exact, tangent, p.adaptivity.tolerance);
+      }
+      return error;
+    }
+
+    /// Becomes the replica of the cluster whose member @p member is (every member's RVE holds
+    /// the cluster's committed state).
+    void become_replica_of(const RvePoint &member)
+    {
+      adopt(member);
+      strain = rve_strain;
+      is_replica = true;
+    }
+
   private:
+    /// The committed state of @p other (a cluster's replica, or a member of it) as this point's
+    /// RVE; the point's own macro strain stays (its RVE is behind it by the gap).
+    void adopt(const RvePoint &other)
+    {
+      const std::uint64_t commits = record.commits;
+      rve = other.rve;
+      record = other.record;
+      record.commits = commits;
+      rve_strain = other.rve_strain;
+      tangent = committed_tangent = other.committed_tangent;
+      tangent_valid = false;
+      committed_stress = last_stress = other.committed_stress;
+      last_increment = 0;
+      rve_trial = frozen_trial = false;
+      frozen_steps = behind_increments = 0;
+      range.close();
+    }
+
+    /// How many increments' DEM steps a catch-up of @p gap takes at the loading rate of
+    /// increments of @p step: at least one, at most one per converged step so far.
+    unsigned int increments_for(const dealii::SymmetricTensor<2, dim> &gap, double step) const
+    {
+      double largest = 0;
+      for (unsigned int i = 0; i < dim; ++i)
+        for (unsigned int j = i; j < dim; ++j)
+          largest = std::max(largest, std::abs(gap[i][j]));
+      const double n = step > 0 ? std::ceil(largest / step) : 1;
+      return unsigned(std::clamp(n, 1.0, double(std::max<std::uint64_t>(record.commits, 1))));
+    }
+
     /// plane strain: the third row and column stay zero
     static Mat3 to_cell(const dealii::SymmetricTensor<2, dim> &strain)
     {
@@ -252,7 +425,7 @@ namespace fe2dem::coupling::detail
       const RveMaterialParameters &p = material.get_parameters();
       dem::rve::LoadSettings load = p.load;
       if (!(load.strain_rate > 0))
-        load.steps *= frozen_steps;
+        load.steps *= behind_increments;
       try
       {
         const Mat3 sigma = rve.apply(to_cell(strain - rve_strain), load);
@@ -266,9 +439,11 @@ namespace fe2dem::coupling::detail
         rve.commit();
         record.dem_step = rve.system().step_count();
         const auto stress = in_plane(sigma);
-        catch_up_error = range.observe(strain, stress, tangent, p.adaptivity.tolerance);
+        const double error = range.observe(strain, stress, tangent, p.adaptivity.tolerance);
+        if (frozen_steps > 0) // a departed shared point's first state of its own predicts nothing
+          catch_up_error = error;
         rve_strain = strain;
-        frozen_steps = 0;
+        frozen_steps = behind_increments = 0;
         tangent_valid = false;
         committed_stress = last_stress = stress;
         last_increment = 0;
@@ -284,7 +459,7 @@ namespace fe2dem::coupling::detail
     bool may_freeze(const fem::EvaluationContext &context) const
     {
       const RveMaterialParameters &p = material.get_parameters();
-      if (!(p.adaptivity.tolerance > 0)) // no range is trusted: full FE²
+      if (!(p.adaptivity.tolerance > 0) || cluster >= 0 || is_replica) // (shared: their own mode)
         return false;
       // once a step's iterate ran DEM, its later iterates do too: a point switching back and
       // forth at its range's edge would make the response Newton iterates on jump each time
@@ -434,6 +609,15 @@ namespace fe2dem::coupling::detail
     // differ by the strain of the frozen steps since it last ran), the trial's
     dealii::SymmetricTensor<2, dim> strain, rve_strain, trial_strain;
     unsigned int frozen_steps = 0;                ///< converged steps since the RVE last ran
+    /// how many increments' DEM steps the RVE's catch-up to the macro strain stands for
+    unsigned int behind_increments = 0;
+    // shared points (shared_points.h): the cluster it follows (-1: its own RVE), whether this
+    // iterate answered from its replica, and its answer at the last commit (the check's)
+    int cluster = -1;
+    bool following = false, is_replica = false;
+    dealii::SymmetricTensor<2, dim> answered_stress;
+    ClusterRecord shared; ///< the cluster's, at the last commit
+    static constexpr char kSharedTag[8] = {'s', 'h', 'a', 'r', 'e', 'd', '0', '1'};
     bool frozen_trial = false, rve_trial = false; ///< rve_trial: a DEM iterate left a trial
     dealii::SymmetricTensor<2, dim> trial_stress;
     ElasticRange<dim> range;

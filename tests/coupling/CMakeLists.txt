@@ -8,6 +8,7 @@ add_executable(coupling_tests
   rve_adaptivity_test.cc
   rve_material_test.cc
   rve_parallel_test.cc
+  rve_sharing_test.cc
   rve_tangent_test.cc
   rve_bad_input_test.cc)
 target_link_libraries(coupling_tests fe2dem_dem fe2dem_fem fe2dem_coupling GTest::gtest)

@@ -106,6 +106,20 @@ namespace fe2dem::coupling::testing
     return s.str();
   }
 
+  /// One cell with every node prescribed: uniaxial strain in x, 1e-4 per step (4 steps); every
+  /// point's strain is the prescribed one to round-off.
+  inline std::string one_element(unsigned int dimension)
+  {
+    std::ostringstream s;
+    s << "set Dimension = " << dimension << "\nsubsection Mesh\n set Type = bar\n"
+      << " set Length = 1\n set Width = 1\n set Thickness = 1\n set Coarse cell size = 1\nend\n"
+      << "subsection Boundary conditions\n set Displacement = 0: xy" << (dimension == 3 ? "z" : "")
+      << ": 0; 1: x: 0 0, 1 4e-4; 1: y" << (dimension == 3 ? "z" : "") << ": 0\nend\n"
+      << "subsection Load stepping\n set Initial step = 0.25\n set Maximum step = 0.25\nend\n"
+      << "subsection Linear solver\n set Type = direct\nend\n";
+    return s.str();
+  }
+
   /// Every committed quadrature-point stress of this rank, in cell order.
   template <int dim>
   std::vector<double> stresses(const fem::Solid<dim> &solid)

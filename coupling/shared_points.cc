@@ -1,0 +1,301 @@
+#include "shared_points.h"
+
+#include "rve_point.h"
+
+#include <deal.II/base/parallel.h>
+
+#include <algorithm>
+#include <cmath>
+
+namespace fe2dem::coupling
+{
+  using detail::RvePoint;
+
+  namespace
+  {
+    template <int dim>
+    double largest_component(const dealii::SymmetricTensor<2, dim> &e)
+    {
+      double largest = 0;
+      for (unsigned int k = 0; k < e.n_independent_components; ++k)
+        largest = std::max(largest, std::abs(e.access_raw_entry(k)));
+      return largest;
+    }
+
+    template <int dim>
+    RvePoint<dim> &point_of(const fem::EvaluationRequest<dim> &r)
+    {
+      return static_cast<RvePoint<dim> &>(*r.point);
+    }
+  } // namespace
+
+  double reach_after_check(const double gap, const double error, const double tolerance)
+  {
+    if (!(error >= 0))
+      return 0;
+    constexpr double most = 4; // no evidence beyond a few times the checked gap
+    return error > 0 ? std::min(most * gap, gap * std::sqrt(tolerance / error)) : most * gap;
+  }
+
+  template <int dim>
+  struct SharedPoints<dim>::Cluster
+  {
+    std::unique_ptr<RvePoint<dim>> replica; ///< null: no member on this rank
+    ClusterRecord record;
+    dealii::SymmetricTensor<2, dim> centre; ///< this iterate's
+    fem::MaterialResponse<dim> response;    ///< the replica's at the centre
+    std::string reason;
+    bool accepted = true;
+    bool pending = false; ///< the replica holds a trial no commit or rollback took yet
+    bool healed = false;  ///< at its last commit
+  };
+
+  template <int dim>
+  SharedPoints<dim>::SharedPoints(const RveMaterial<dim> &material, MPI_Comm comm)
+      : material(material)
+      , comm(comm)
+  {
+  }
+
+  template <int dim>
+  SharedPoints<dim>::~SharedPoints() = default;
+
+  template <int dim>
+  void SharedPoints<dim>::build(const std::vector<fem::EvaluationRequest<dim>> &batch)
+  {
+    clusters.resize(2 * material.samples().size());
+    for (const auto &r : batch)
+      if (const RvePoint<dim> &p = point_of(r); p.member_of() >= 0)
+        if (Cluster &c = clusters[std::size_t(p.member_of())]; !c.replica)
+        {
+          // every member's RVE holds the cluster's committed state, a restart's too
+          c.replica = std::make_unique<RvePoint<dim>>(material, std::size_t(p.member_of()) / 2,
+                                                      p.position());
+          c.replica->become_replica_of(p);
+          c.record = p.cluster_record();
+        }
+    check_pending = true;
+  }
+
+  template <int dim>
+  double SharedPoints<dim>::excess(const RvePoint<dim> &p,
+                                   const dealii::SymmetricTensor<2, dim> &increment) const
+  {
+    const Cluster &c = clusters[std::size_t(p.member_of())];
+    if (std::isinf(c.record.reach)) // no check yet
+      return 0;
+    const double gap = largest_component<dim>(p.committed_strain() + increment - c.centre);
+    return gap > 0 ? gap / (c.record.reach * largest_component<dim>(c.centre)) : 0;
+  }
+
+  template <int dim>
+  std::vector<std::size_t>
+  SharedPoints<dim>::assign(const std::vector<fem::EvaluationRequest<dim>> &batch,
+                            std::vector<std::size_t> &own)
+  {
+    if (clusters.empty())
+      build(batch);
+    if (check_pending)
+      check(batch);
+    check_pending = false;
+    constexpr unsigned int m = dealii::SymmetricTensor<2, dim>::n_independent_components;
+    const std::size_t n = clusters.size();
+    // the centres of the members' trial strains
+    for (;;)
+    {
+      std::vector<double> low(n * m, std::numeric_limits<double>::infinity()),
+          high(n * m, -std::numeric_limits<double>::infinity());
+      for (const auto &r : batch)
+        if (const RvePoint<dim> &p = point_of(r); p.member_of() >= 0)
+        {
+          const auto trial = p.committed_strain() + r.strain_increment;
+          for (unsigned int k = 0; k < m; ++k)
+          {
+            double &lo = low[std::size_t(p.member_of()) * m + k];
+            double &hi = high[std::size_t(p.member_of()) * m + k];
+            lo = std::min(lo, trial.access_raw_entry(k));
+            hi = std::max(hi, trial.access_raw_entry(k));
+          }
+        }
+      MPI_Allreduce(MPI_IN_PLACE, low.data(), int(low.size()), MPI_DOUBLE, MPI_MIN, comm);
+      MPI_Allreduce(MPI_IN_PLACE, high.data(), int(high.size()), MPI_DOUBLE, MPI_MAX, comm);
+      for (std::size_t c = 0; c < n; ++c)
+        for (unsigned int k = 0; k < m; ++k)
+          clusters[c].centre.access_raw_entry(k) = 0.5 * (low[c * m + k] + high[c * m + k]);
+      // the member farthest beyond its cluster's reach leaves (the smallest position key among
+      // equals), one a round: the centre then moves towards the members that stay
+      double worst = 0;
+      for (const auto &r : batch)
+        if (const RvePoint<dim> &p = point_of(r); p.member_of() >= 0)
+          worst = std::max(worst, excess(p, r.strain_increment));
+      MPI_Allreduce(MPI_IN_PLACE, &worst, 1, MPI_DOUBLE, MPI_MAX, comm);
+      if (!(worst > 1))
+        break;
+      std::uint64_t key = std::numeric_limits<std::uint64_t>::max();
+      RvePoint<dim> *leaving = nullptr;
+      for (const auto &r : batch)
+        if (RvePoint<dim> &p = point_of(r); p.member_of() >= 0 &&
+                                            excess(p, r.strain_increment) == worst &&
+                                            material.position_key(p.position()) < key)
+        {
+          key = material.position_key(p.position());
+          leaving = &p;
+        }
+      std::uint64_t first = key;
+      MPI_Allreduce(MPI_IN_PLACE, &first, 1, MPI_UINT64_T, MPI_MIN, comm);
+      if (leaving && key == first)
+        leaving->leave_cluster(clusters[std::size_t(leaving->member_of())].record.step);
+    }
+    own.clear();
+    std::vector<char> followed(n, 0);
+    for (std::size_t i = 0; i < batch.size(); ++i)
+      if (const int c = point_of(batch[i]).member_of(); c >= 0)
+        followed[std::size_t(c)] = 1;
+      else
+        own.push_back(i);
+    std::vector<std::size_t> running;
+    for (std::size_t c = 0; c < n; ++c)
+      if (followed[c])
+        running.push_back(c);
+      else
+        clusters[c].replica.reset(); // no member left here
+    return running;
+  }
+
+  template <int dim>
+  void SharedPoints<dim>::check(const std::vector<fem::EvaluationRequest<dim>> &batch)
+  {
+    const std::size_t n = clusters.size();
+    // the member farthest from its cluster's centre (the smallest position key among equals)
+    std::vector<double> farthest(n, 0.0);
+    for (const auto &r : batch)
+      if (const RvePoint<dim> &p = point_of(r); p.member_of() >= 0)
+      {
+        double &f = farthest[std::size_t(p.member_of())];
+        f = std::max(f, largest_component<dim>(p.gap()));
+      }
+    MPI_Allreduce(MPI_IN_PLACE, farthest.data(), int(n), MPI_DOUBLE, MPI_MAX, comm);
+    std::vector<std::uint64_t> key(n, std::numeric_limits<std::uint64_t>::max());
+    std::vector<RvePoint<dim> *> checked(n, nullptr);
+    for (const auto &r : batch)
+      if (RvePoint<dim> &p = point_of(r); p.member_of() >= 0)
+      {
+        const std::size_t c = std::size_t(p.member_of());
+        const std::uint64_t k = material.position_key(p.position());
+        if (farthest[c] > 0 && largest_component<dim>(p.gap()) == farthest[c] && k < key[c])
+        {
+          key[c] = k;
+          checked[c] = &p;
+        }
+      }
+    std::vector<std::uint64_t> first(key);
+    MPI_Allreduce(MPI_IN_PLACE, first.data(), int(n), MPI_UINT64_T, MPI_MIN, comm);
+    std::vector<std::size_t> mine;
+    for (std::size_t c = 0; c < n; ++c)
+      if (checked[c] && key[c] == first[c])
+        mine.push_back(c);
+    std::vector<double> error(n, -2); // -2: checked on another rank (or not at all)
+    const double tolerance = material.get_parameters().adaptivity.tolerance;
+    dealii::parallel::apply_to_subranges(
+        std::size_t(0), mine.size(),
+        [&](const std::size_t begin, const std::size_t end)
+        {
+          for (std::size_t k = begin; k < end; ++k)
+            error[mine[k]] = checked[mine[k]]->check(tolerance, clusters[mine[k]].record.step);
+        },
+        1);
+    MPI_Allreduce(MPI_IN_PLACE, error.data(), int(n), MPI_DOUBLE, MPI_MAX, comm);
+    for (std::size_t c = 0; c < n; ++c)
+      if (farthest[c] > 0)
+      {
+        // relative to the cluster's strain: under proportional loading the gaps grow with it
+        const double scale = largest_component<dim>(clusters[c].replica
+                                                        ? clusters[c].replica->committed_strain()
+                                                        : dealii::SymmetricTensor<2, dim>());
+        clusters[c].record.reach =
+            reach_after_check(farthest[c], error[c], tolerance) / std::max(scale, 1e-300);
+        largest_error = std::max(largest_error, error[c]);
+      }
+  }
+
+  template <int dim>
+  void SharedPoints<dim>::run(const std::size_t c, const fem::EvaluationContext &context)
+  {
+    Cluster &k = clusters[c];
+    k.accepted =
+        k.replica->evaluate(context, k.centre - k.replica->committed_strain(), k.response, k.reason);
+    k.pending = true;
+  }
+
+  template <int dim>
+  void SharedPoints<dim>::answer(const std::vector<fem::EvaluationRequest<dim>> &batch,
+                                 std::vector<char> &accepted,
+                                 std::vector<std::string> &reasons) const
+  {
+    for (std::size_t i = 0; i < batch.size(); ++i)
+      if (RvePoint<dim> &p = point_of(batch[i]); p.member_of() >= 0)
+      {
+        const Cluster &c = clusters[std::size_t(p.member_of())];
+        p.follow(c.response, c.centre, batch[i].strain_increment, *batch[i].response);
+        accepted[i] = c.accepted;
+        reasons[i] = c.reason;
+      }
+  }
+
+  template <int dim>
+  bool SharedPoints<dim>::commit(const std::size_t c, const fem::EvaluationContext &context)
+  {
+    Cluster &k = clusters[c];
+    if (k.pending)
+    {
+      const dealii::SymmetricTensor<2, dim> before = k.replica->committed_strain();
+      k.healed = k.replica->commit(context);
+      k.record.step = largest_component<dim>(k.replica->committed_strain() - before);
+      k.pending = false;
+      check_pending = true;
+    }
+    return k.healed;
+  }
+
+  template <int dim>
+  void SharedPoints<dim>::rollback(const std::size_t c)
+  {
+    Cluster &k = clusters[c];
+    if (k.pending)
+      k.replica->rollback();
+    k.pending = false;
+  }
+
+  template <int dim>
+  const RvePoint<dim> &SharedPoints<dim>::replica(const std::size_t c) const
+  {
+    return *clusters[c].replica;
+  }
+
+  template <int dim>
+  const ClusterRecord &SharedPoints<dim>::record(const std::size_t c) const
+  {
+    return clusters[c].record;
+  }
+
+  template <int dim>
+  double SharedPoints<dim>::take_largest_error()
+  {
+    const double e = largest_error;
+    largest_error = -1;
+    return e;
+  }
+
+  template <int dim>
+  unsigned int SharedPoints<dim>::replicas() const
+  {
+    std::vector<int> here(clusters.size(), 0);
+    for (std::size_t c = 0; c < clusters.size(); ++c)
+      here[c] = clusters[c].replica ? 1 : 0;
+    MPI_Allreduce(MPI_IN_PLACE, here.data(), int(here.size()), MPI_INT, MPI_MAX, comm);
+    return unsigned(std::count(here.begin(), here.end(), 1));
+  }
+
+  template class SharedPoints<2>;
+  template class SharedPoints<3>;
+} // namespace fe2dem::coupling
