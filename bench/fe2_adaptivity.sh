@@ -9,6 +9,7 @@
 # Prints per run: the largest force error against full FE² (relative to its peak), the share of
 # point-steps answered by DEM, the particle-steps, Newton iterations and wall time; writes
 # OUT/adaptivity.csv for scripts/plot_adaptivity.py.
+# SHARING=1 adds shared points (Material/RVE/Adaptivity/Sharing) to the adaptive runs.
 # PARALLEL=1 runs instead the cyclic load, full and at the default tolerance, on 1 rank and on 2
 # ranks of 1 RVE thread each, interleaved twice: wall times and each rank's idle share.
 # Usage: bench/fe2_adaptivity.sh [OUT=output/fe2_adaptivity] (FE2DEM=path/to/fe2dem if not
@@ -18,6 +19,7 @@ cd "$(dirname "$0")/.."
 fe2dem=${FE2DEM:-build/fe2dem}
 out=${1:-output/fe2_adaptivity}
 tolerances=${TOLERANCES:-0.002 0.005 0.01 0.02 0.05}
+sharing=false; [ -n "${SHARING:-}" ] && sharing=true
 mkdir -p "$out"
 base=(examples/fe2/notched_bar.prm --set "Mesh/Length=0.7"
       --set "Material/RVE/Sample/Particle counts=64" --set "Material/RVE/Steps per increment=300"
@@ -32,7 +34,8 @@ run() { # load, tolerance (full: adaptivity off)
   local load=$1 tolerance=$2 name="$1_$2" t0 t1
   local a=()
   [ "$tolerance" != full ] && a=(--set "Material/RVE/Adaptivity/Enabled=true"
-                                 --set "Material/RVE/Adaptivity/Tolerance=$tolerance")
+                                 --set "Material/RVE/Adaptivity/Tolerance=$tolerance"
+                                 --set "Material/RVE/Adaptivity/Sharing=$sharing")
   t0=$(date +%s.%N)
   "$fe2dem" macro "${base[@]}" --set "Load stepping/End time=${end_time[$load]}" \
     --set "Boundary conditions/Displacement=0: y: 0; 1: x: ${programme[$load]}" \
@@ -50,8 +53,8 @@ peak = max(abs(f) for f in full)
 error = max(abs(a - b) for a, b in zip(force, full)) / peak if len(force) == len(full) else float("nan")
 log = open(f"{out}/{load}_{tolerance}.log").read()
 work = re.search(r"RVEs: \S+ updates, \S+ DEM steps each, (\S+) particle-steps", log)
-modes = re.search(r"point-steps by DEM (\S+), frozen (\S+)", log)
-share = float(modes.group(1)) / (float(modes.group(1)) + float(modes.group(2))) if modes else 1.0
+modes = re.search(r"point-steps by DEM ([^,\s]+), frozen ([^,\s]+)(?:, shared (\S+))?", log)
+share = (float(modes.group(1)) / sum(float(g) for g in modes.groups() if g) if modes else 1.0)
 steps = float(work.group(1)) if work else float("nan")
 print(f"{load:9s} tolerance {tolerance:>6s}: force error {100 * error:6.3f} % of the peak, "
       f"DEM point-steps {100 * share:5.1f} %, particle-steps {steps:9.3g}, newton {newton:4d}, "
