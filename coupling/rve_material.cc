@@ -273,7 +273,7 @@ namespace fe2dem::coupling
     std::vector<std::size_t> own(batch.size()), replicas;
     std::iota(own.begin(), own.end(), std::size_t(0));
     if (shared)
-      replicas = shared->assign(batch, own);
+      replicas = shared->assign(context, batch, own);
     // One task per RVE (grain 1): RVEs are long and of unequal cost.
     dealii::parallel::apply_to_subranges(
         std::size_t(0), own.size() + replicas.size(),

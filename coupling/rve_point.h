@@ -372,9 +372,21 @@ namespace fe2dem::coupling::detail
     void become_replica_of(const RvePoint &member)
     {
       adopt(member);
+      record.commits = member.record.commits; // (bounds a catch-up's rate: increments_for)
       strain = rve_strain;
       is_replica = true;
     }
+    /// ... of a cluster formed this step by members that left one cluster: it first runs, at
+    /// the loading rate, from their shared state to @p committed (their committed strains'
+    /// centre), as a member that leaves runs its gap.
+    void start_behind(const dealii::SymmetricTensor<2, dim> &committed, double step)
+    {
+      strain = committed;
+      behind_increments = strain == rve_strain ? 0 : increments_for(gap(), step);
+    }
+    /// Moves to the cluster @p c (formed this step by members that left the same one).
+    void move_to(std::size_t c) { cluster = int(c); }
+    std::size_t sample_index() const { return sample; }
 
   private:
     /// The committed state of @p other (a cluster's replica, or a member of it) as this point's

@@ -48,6 +48,10 @@ namespace fe2dem::coupling
     bool accepted = true;
     bool pending = false; ///< the replica holds a trial no commit or rollback took yet
     bool healed = false;  ///< at its last commit
+    /// formed in this try of the step by members that left one cluster (its replica is made
+    /// anew at every iterate until its first commit); its own leavers run their own RVEs
+    bool fresh = false;
+    int offspring = -1; ///< the cluster its leavers of this try join; -1: none yet
   };
 
   template <int dim>
@@ -63,18 +67,51 @@ namespace fe2dem::coupling
   template <int dim>
   void SharedPoints<dim>::build(const std::vector<fem::EvaluationRequest<dim>> &batch)
   {
-    clusters.resize(2 * material.samples().size());
+    int size = int(2 * material.samples().size());
+    for (const auto &r : batch)
+      size = std::max(size, point_of(r).member_of() + 1);
+    MPI_Allreduce(MPI_IN_PLACE, &size, 1, MPI_INT, MPI_MAX, comm);
+    clusters.resize(std::size_t(size));
     for (const auto &r : batch)
       if (const RvePoint<dim> &p = point_of(r); p.member_of() >= 0)
         if (Cluster &c = clusters[std::size_t(p.member_of())]; !c.replica)
         {
           // every member's RVE holds the cluster's committed state, a restart's too
-          c.replica = std::make_unique<RvePoint<dim>>(material, std::size_t(p.member_of()) / 2,
-                                                      p.position());
+          c.replica = std::make_unique<RvePoint<dim>>(material, p.sample_index(), p.position());
           c.replica->become_replica_of(p);
           c.record = p.cluster_record();
         }
-    check_pending = true;
+  }
+
+  template <int dim>
+  template <class StrainOf>
+  std::vector<dealii::SymmetricTensor<2, dim>>
+  SharedPoints<dim>::midranges(const std::vector<fem::EvaluationRequest<dim>> &batch,
+                               const StrainOf &strain_of) const
+  {
+    constexpr unsigned int m = dealii::SymmetricTensor<2, dim>::n_independent_components;
+    const std::size_t n = clusters.size();
+    std::vector<double> low(n * m, std::numeric_limits<double>::infinity()),
+        high(n * m, -std::numeric_limits<double>::infinity());
+    for (const auto &r : batch)
+      if (const RvePoint<dim> &p = point_of(r); p.member_of() >= 0)
+      {
+        const dealii::SymmetricTensor<2, dim> e = strain_of(p, r);
+        for (unsigned int k = 0; k < m; ++k)
+        {
+          double &lo = low[std::size_t(p.member_of()) * m + k];
+          double &hi = high[std::size_t(p.member_of()) * m + k];
+          lo = std::min(lo, e.access_raw_entry(k));
+          hi = std::max(hi, e.access_raw_entry(k));
+        }
+      }
+    MPI_Allreduce(MPI_IN_PLACE, low.data(), int(low.size()), MPI_DOUBLE, MPI_MIN, comm);
+    MPI_Allreduce(MPI_IN_PLACE, high.data(), int(high.size()), MPI_DOUBLE, MPI_MAX, comm);
+    std::vector<dealii::SymmetricTensor<2, dim>> centres(n);
+    for (std::size_t c = 0; c < n; ++c)
+      for (unsigned int k = 0; k < m; ++k)
+        centres[c].access_raw_entry(k) = 0.5 * (low[c * m + k] + high[c * m + k]);
+    return centres;
   }
 
   template <int dim>
@@ -90,38 +127,33 @@ namespace fe2dem::coupling
 
   template <int dim>
   std::vector<std::size_t>
-  SharedPoints<dim>::assign(const std::vector<fem::EvaluationRequest<dim>> &batch,
+  SharedPoints<dim>::assign(const fem::EvaluationContext &context,
+                            const std::vector<fem::EvaluationRequest<dim>> &batch,
                             std::vector<std::size_t> &own)
   {
     if (clusters.empty())
       build(batch);
-    if (check_pending)
+    // a new step, or a new try of one after a cut (the context is the same on every rank)
+    if (!(context.time == checked_time && context.time_step == checked_step))
+    {
+      for (Cluster &c : clusters)
+      {
+        c.fresh = false;
+        c.offspring = -1;
+      }
       check(batch);
-    check_pending = false;
-    constexpr unsigned int m = dealii::SymmetricTensor<2, dim>::n_independent_components;
-    const std::size_t n = clusters.size();
-    // the centres of the members' trial strains
+      checked_time = context.time;
+      checked_step = context.time_step;
+    }
     for (;;)
     {
-      std::vector<double> low(n * m, std::numeric_limits<double>::infinity()),
-          high(n * m, -std::numeric_limits<double>::infinity());
-      for (const auto &r : batch)
-        if (const RvePoint<dim> &p = point_of(r); p.member_of() >= 0)
-        {
-          const auto trial = p.committed_strain() + r.strain_increment;
-          for (unsigned int k = 0; k < m; ++k)
-          {
-            double &lo = low[std::size_t(p.member_of()) * m + k];
-            double &hi = high[std::size_t(p.member_of()) * m + k];
-            lo = std::min(lo, trial.access_raw_entry(k));
-            hi = std::max(hi, trial.access_raw_entry(k));
-          }
-        }
-      MPI_Allreduce(MPI_IN_PLACE, low.data(), int(low.size()), MPI_DOUBLE, MPI_MIN, comm);
-      MPI_Allreduce(MPI_IN_PLACE, high.data(), int(high.size()), MPI_DOUBLE, MPI_MAX, comm);
+      // the centres of the members' trial strains
+      const std::size_t n = clusters.size();
+      const std::vector<dealii::SymmetricTensor<2, dim>> centres =
+          midranges(batch, [](const RvePoint<dim> &p, const fem::EvaluationRequest<dim> &r)
+                    { return p.committed_strain() + r.strain_increment; });
       for (std::size_t c = 0; c < n; ++c)
-        for (unsigned int k = 0; k < m; ++k)
-          clusters[c].centre.access_raw_entry(k) = 0.5 * (low[c * m + k] + high[c * m + k]);
+        clusters[c].centre = centres[c];
       // the member farthest beyond its cluster's reach leaves (the smallest position key among
       // equals), one a round: the centre then moves towards the members that stay
       double worst = 0;
@@ -143,9 +175,57 @@ namespace fe2dem::coupling
         }
       std::uint64_t first = key;
       MPI_Allreduce(MPI_IN_PLACE, &first, 1, MPI_UINT64_T, MPI_MIN, comm);
-      if (leaving && key == first)
-        leaving->leave_cluster(clusters[std::size_t(leaving->member_of())].record.step);
+      const bool mine = leaving && key == first;
+      int from = mine ? leaving->member_of() : -1;
+      MPI_Allreduce(MPI_IN_PLACE, &from, 1, MPI_INT, MPI_MAX, comm);
+      // it joins the cluster of this try's leavers of its cluster (made now if it is the first),
+      // or, leaving a cluster made in this try, runs its own RVE
+      if (clusters[std::size_t(from)].fresh)
+      {
+        if (mine)
+          leaving->leave_cluster(clusters[std::size_t(from)].record.step);
+        continue;
+      }
+      if (clusters[std::size_t(from)].offspring < 0)
+      {
+        clusters.emplace_back();
+        clusters.back().record = clusters[std::size_t(from)].record;
+        clusters.back().fresh = true;
+        clusters[std::size_t(from)].offspring = int(clusters.size() - 1);
+      }
+      if (mine)
+        leaving->move_to(std::size_t(clusters[std::size_t(from)].offspring));
     }
+    // A cluster must serve at least as many members as its replica costs runs per iterate (its
+    // consistent tangent: one more per strain component); below that they run their own RVEs.
+    constexpr int runs = 1 + int(dealii::SymmetricTensor<2, dim>::n_independent_components);
+    std::vector<int> members(clusters.size(), 0);
+    for (const auto &r : batch)
+      if (const int c = point_of(r).member_of(); c >= 0)
+        ++members[std::size_t(c)];
+    MPI_Allreduce(MPI_IN_PLACE, members.data(), int(members.size()), MPI_INT, MPI_SUM, comm);
+    for (const auto &r : batch)
+      if (RvePoint<dim> &p = point_of(r);
+          p.member_of() >= 0 && members[std::size_t(p.member_of())] < runs)
+        p.leave_cluster(clusters[std::size_t(p.member_of())].record.step);
+    // the replicas of this try's new clusters, made at every iterate (their members change)
+    // from their members' shared state, each first running to the centre of their committed
+    // strains; from the ranks' common centres, so that every rank makes the same
+    const std::size_t n = clusters.size();
+    const std::vector<dealii::SymmetricTensor<2, dim>> committed = midranges(
+        batch, [](const RvePoint<dim> &p, const fem::EvaluationRequest<dim> &)
+        { return p.committed_strain(); });
+    for (std::size_t c = 0; c < n; ++c)
+      if (clusters[c].fresh)
+        clusters[c].replica.reset();
+    for (const auto &r : batch)
+      if (const RvePoint<dim> &p = point_of(r); p.member_of() >= 0)
+        if (Cluster &c = clusters[std::size_t(p.member_of())]; c.fresh && !c.replica)
+        {
+          c.replica = std::make_unique<RvePoint<dim>>(material, p.sample_index(), p.position());
+          c.replica->become_replica_of(p);
+          c.replica->start_behind(committed[std::size_t(p.member_of())], c.record.step);
+        }
     own.clear();
     std::vector<char> followed(n, 0);
     for (std::size_t i = 0; i < batch.size(); ++i)
@@ -205,15 +285,18 @@ namespace fe2dem::coupling
         },
         1);
     MPI_Allreduce(MPI_IN_PLACE, error.data(), int(n), MPI_DOUBLE, MPI_MAX, comm);
+    // relative to the cluster's strain (under proportional loading the gaps grow with it), from
+    // the ranks that hold it
+    std::vector<double> scale(n, 0.0);
+    for (std::size_t c = 0; c < n; ++c)
+      if (clusters[c].replica)
+        scale[c] = largest_component<dim>(clusters[c].replica->committed_strain());
+    MPI_Allreduce(MPI_IN_PLACE, scale.data(), int(n), MPI_DOUBLE, MPI_MAX, comm);
     for (std::size_t c = 0; c < n; ++c)
       if (farthest[c] > 0)
       {
-        // relative to the cluster's strain: under proportional loading the gaps grow with it
-        const double scale = largest_component<dim>(clusters[c].replica
-                                                        ? clusters[c].replica->committed_strain()
-                                                        : dealii::SymmetricTensor<2, dim>());
         clusters[c].record.reach =
-            reach_after_check(farthest[c], error[c], tolerance) / std::max(scale, 1e-300);
+            reach_after_check(farthest[c], error[c], tolerance) / std::max(scale[c], 1e-300);
         largest_error = std::max(largest_error, error[c]);
       }
   }
@@ -252,7 +335,6 @@ namespace fe2dem::coupling
       k.healed = k.replica->commit(context);
       k.record.step = largest_component<dim>(k.replica->committed_strain() - before);
       k.pending = false;
-      check_pending = true;
     }
     return k.healed;
   }

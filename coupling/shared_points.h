@@ -6,9 +6,12 @@
 // members; each member answers the replica's response corrected to first order by its tangent,
 // and takes the replica's committed state at every commit, so that it can leave with it.
 //
-// A member leaves (for good, running its gap from that state at the loading rate) when its
-// trial strain is farther from the centre than the cluster's reach, in any component: the
-// farthest one first, then the centre is taken again, until every member is within. The reach
+// A member leaves when its trial strain is farther from the centre than the cluster's reach, in
+// any component: the farthest one first, then the centre is taken again, until every member is
+// within. The members that leave one cluster in a step form a new one, whose replica first runs
+// from their shared state to the centre of their committed strains (at the loading rate); a
+// member that leaves a cluster formed in this step runs its own RVE from then on, first its gap
+// from the shared state (at the loading rate). Nobody rejoins. The reach
 // is measured, not assumed: after every converged step the member farthest from the centre is
 // run in DEM (its gap applied to a copy of the cluster's state, the a-posteriori check), and the
 // reach becomes the gap at which the observed error, extrapolated as the square of the gap (the
@@ -67,7 +70,8 @@ namespace fe2dem::coupling
     /// Before a batch's DEM (collective over the ranks): the pending check, the clusters'
     /// centres and which members follow or leave. Leaves in @p own the batch entries that run
     /// their own RVE; returns the clusters whose replica runs in this iterate.
-    std::vector<std::size_t> assign(const std::vector<fem::EvaluationRequest<dim>> &batch,
+    std::vector<std::size_t> assign(const fem::EvaluationContext &context,
+                                    const std::vector<fem::EvaluationRequest<dim>> &batch,
                                     std::vector<std::size_t> &own);
     /// Runs cluster @p c's replica at its centre (a task of the batch).
     void run(std::size_t c, const fem::EvaluationContext &context);
@@ -91,6 +95,11 @@ namespace fe2dem::coupling
     struct Cluster;
     void build(const std::vector<fem::EvaluationRequest<dim>> &batch);
     void check(const std::vector<fem::EvaluationRequest<dim>> &batch);
+    /// Per cluster, the midrange of its members' strain_of(point, request) over all ranks.
+    template <class StrainOf>
+    std::vector<dealii::SymmetricTensor<2, dim>>
+    midranges(const std::vector<fem::EvaluationRequest<dim>> &batch,
+              const StrainOf &strain_of) const;
     /// A member's trial distance from its cluster's centre over the reach (> 1: beyond it).
     double excess(const detail::RvePoint<dim> &p,
                   const dealii::SymmetricTensor<2, dim> &increment) const;
@@ -98,7 +107,8 @@ namespace fe2dem::coupling
     const RveMaterial<dim> &material;
     MPI_Comm comm;
     std::vector<Cluster> clusters; ///< empty until the first batch (or after a restart)
-    bool check_pending = true;     ///< a converged step (or the restart) not checked yet
+    /// the step (its target time and length) whose first iterate ran the check
+    double checked_time = std::numeric_limits<double>::quiet_NaN(), checked_step = 0;
     double largest_error = -1;
   };
 } // namespace fe2dem::coupling

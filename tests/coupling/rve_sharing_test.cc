@@ -1,14 +1,16 @@
 // Adaptive FE², shared points (Material/RVE/Adaptivity/Sharing): a homogeneous element is
-// answered by one RVE and equals the full run (with the replica's consistent tangent) bit for bit; a
-// member beyond the reach leaves with the shared state, runs its gap at the loading rate and
-// then its own increments, exactly as a standalone material point run that way; a restart and a
-// run on two ranks continue bit for bit, with members leaving on the way.
+// answered by one RVE and equals the full run (with the replica's consistent tangent) bit for bit;
+// a member the check finds beyond the tolerance runs its own RVE from the shared state (its gap
+// first, at the loading rate), exactly as a standalone material point run that way; a restart
+// from a checkpoint that holds a split cluster, and a run on two ranks, continue bit for bit.
 #include "coupling/rve_material.h"
 #include "coupling/shared_points.h"
 #include "helpers.h"
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <array>
 #include <cmath>
 #include <regex>
 
@@ -34,18 +36,29 @@ namespace
     return steps;
   }
 
-  /// The 2 x 1 bar pulled to 1e-3 in 4 steps, its points of two samples (so that their strains
-  /// differ and members leave), with @p extra lines of Material/RVE.
+  int most_rves(const std::vector<std::array<int, 3>> &steps)
+  {
+    int most = 0;
+    for (const auto &step : steps)
+      most = std::max(most, step[2]);
+    return most;
+  }
+
+  /// Its points of two samples (so that their strains differ and members leave), with @p extra
+  /// lines of Material/RVE.
   std::string two_sample_bar_material(const std::string &extra)
   {
     std::string m = rve_material(extra);
     m.replace(m.find("set Seeds = 1"), 13, "set Seeds = 1, 2");
     return m;
   }
+  /// A 4 x 1 bar of 8 x 2 cells (64 points: clusters large enough to split) pulled to 2e-3.
   std::string pulled_further()
   {
     std::string bar = pulled_bar();
-    bar.replace(bar.find("1: x: 0 0, 1 4e-4"), 17, "1: x: 0 0, 1 4e-3");
+    bar.replace(bar.find("1: x: 0 0, 1 4e-4"), 17, "1: x: 0 0, 1 8e-3");
+    bar.replace(bar.find("set Length = 2"), 14, "set Length = 4");
+    bar.replace(bar.find("set Coarse cell size = 1"), 24, "set Coarse cell size = 0.5");
     return bar;
   }
 } // namespace
@@ -86,43 +99,57 @@ TEST(Sharing, AHomogeneousElementIsAnsweredByOneRVEAndEqualsTheFullRunBitForBit)
 }
 
 
-TEST(Sharing, AMemberThatLeavesRunsItsGapFromTheSharedStateThenItsOwnIncrements)
+TEST(Sharing, ACheckedMemberBeyondTheToleranceRunsItsOwnRVEFromTheSharedState)
 {
-  // a tolerance no answer meets: the first check sends its member away, and the reach shrinks
-  // so that members whose strains differ leave too
+  // a tolerance no answer meets: the first check sends its member away, with the state that
+  // ran its gap
   const fem::Parameters p = job(pulled_bar(), rve_material(sharing("1e-12")));
   const auto material = rve_material_of<2>(p);
-  std::vector<std::unique_ptr<fem::MaterialPoint<2>>> points;
-  for (const double x : {0.2, 0.5, 0.8})
-    points.push_back(material->create_point({dealii::Point<2>(x, 0.5), 1.0}));
   using Strain = dealii::SymmetricTensor<2, 2>;
-  Strain e1;
-  e1[0][0] = 1e-4;
-  e1[1][1] = -2e-5;
-  Strain delta;
-  delta[0][0] = 2e-6; // the third point's strain differs by this
-  const std::vector<Strain> step1 = {e1, e1, e1 + delta}, step2 = {2 * e1, 2 * e1 + delta, 3 * e1};
+  // six points (a cluster must serve at least as many as its replica's 4 runs per iterate); the one the
+  // check picks among equally far members (the smallest position key) gets the odd strain
+  std::vector<dealii::Point<2>> at;
+  for (int k = 0; k < 6; ++k)
+    at.emplace_back(0.1 + 0.15 * k, 0.5);
+  std::sort(at.begin(), at.end(), [&](const auto &a, const auto &b)
+            { return material->position_key(a) < material->position_key(b); });
+  std::vector<std::unique_ptr<fem::MaterialPoint<2>>> points;
+  for (const auto &x : at)
+    points.push_back(material->create_point({x, 1.0}));
+  // binary fractions, so that the centre and the gaps are exact and every member equally far
+  Strain e1, delta;
+  e1[0][0] = std::ldexp(1.0, -13);
+  e1[1][1] = -std::ldexp(1.0, -15);
+  delta[0][0] = std::ldexp(1.0, -19);
+  std::vector<Strain> step1(points.size(), e1);
+  step1[0] += delta;
   std::vector<fem::MaterialResponse<2>> responses(points.size());
-  auto evaluate = [&](const std::vector<Strain> &increments)
+  auto evaluate = [&](const std::vector<Strain> &increments, const double time)
   {
     std::vector<fem::EvaluationRequest<2>> batch;
     for (std::size_t k = 0; k < points.size(); ++k)
       batch.push_back({points[k].get(), increments[k], &responses[k]});
-    ASSERT_TRUE(material->evaluate({}, batch).accepted);
+    const fem::EvaluationContext context{time, 1, 1};
+    ASSERT_TRUE(material->evaluate(context, batch).accepted);
     for (auto &point : points)
-      point->commit({});
+      point->commit(context);
   };
   auto mode = [&](std::size_t k) { return points[k]->internal_variables().end()[-2]; };
-  evaluate(step1);
-  for (std::size_t k = 0; k < points.size(); ++k)
-    EXPECT_EQ(mode(k), 2) << k; // shared: no check yet, every member follows
-  std::vector<Strain> increments(points.size());
-  for (std::size_t k = 0; k < points.size(); ++k)
-    increments[k] = step2[k] - step1[k];
-  evaluate(increments);
-  EXPECT_NE(material->step_report().find("shared answers checked by DEM"), std::string::npos);
-  // The cluster's state after step 1: its replica ran the midrange of the three strains.
-  const Strain centre = 0.5 * (e1 + (e1 + delta));
+  evaluate(step1, 1);
+  EXPECT_NE(material->step_report().find("0 DEM, 0 frozen, 6 shared by 1 RVEs"), std::string::npos);
+  // step 2: the same increment everywhere; the check before it sends the odd point away, and
+  // the five left have equal strains (no gap, whatever the reach)
+  evaluate(std::vector<Strain>(points.size(), e1), 2);
+  const std::string report = material->step_report();
+  EXPECT_NE(report.find("1 DEM, 0 frozen, 5 shared by 1 RVEs"), std::string::npos) << report;
+  EXPECT_NE(report.find("shared answers checked by DEM"), std::string::npos) << report;
+  EXPECT_EQ(mode(0), 1);
+  for (std::size_t k = 1; k < points.size(); ++k)
+    EXPECT_EQ(mode(k), 2) << k;
+  // The odd point as a standalone material point: the cluster's state after step 1 (its
+  // replica ran the midrange of the strains), its gap run in one increment's DEM steps (the gap
+  // is smaller than the cluster's last step), then its own increment.
+  const Strain centre = e1 + 0.5 * delta;
   const dem::rve::LoadSettings load = material->get_parameters().load;
   auto cell = [](const Strain &e)
   {
@@ -132,41 +159,32 @@ TEST(Sharing, AMemberThatLeavesRunsItsGapFromTheSharedStateThenItsOwnIncrements)
         dG(i, j) = e[i][j];
     return dG;
   };
-  int left = 0;
-  for (std::size_t k = 0; k < points.size(); ++k)
-  {
-    if (mode(k) != 1)
-      continue;
-    ++left;
-    // a point that left: the shared state, its gap run in one increment's DEM steps (the gap
-    // is smaller than the cluster's last step), then its own increment
-    dem::rve::MaterialPoint standalone = material->samples()[0];
-    standalone.apply(cell(centre), load);
-    standalone.commit();
-    standalone.apply(cell(step1[k] - centre), load);
-    standalone.commit();
-    const dem::Mat3 sigma = standalone.apply(cell(increments[k]), load);
-    for (unsigned int i = 0; i < 2; ++i)
-      for (unsigned int j = i; j < 2; ++j)
-        EXPECT_EQ(responses[k].stress[i][j], sigma(i, j)) << k << ": " << i << j;
-  }
-  EXPECT_GE(left, 2); // the checked member, and the one whose step 2 strain is far from the rest
+  dem::rve::MaterialPoint standalone = material->samples()[0];
+  standalone.apply(cell(centre), load);
+  standalone.commit();
+  standalone.apply(cell(step1[0] - centre), load);
+  standalone.commit();
+  const dem::Mat3 sigma = standalone.apply(cell(e1), load);
+  for (unsigned int i = 0; i < 2; ++i)
+    for (unsigned int j = i; j < 2; ++j)
+      EXPECT_EQ(responses[0].stress[i][j], sigma(i, j)) << i << j;
 }
 
 TEST(Sharing, ARestartContinuesBitForBitWithMembersLeavingOnTheWay)
 {
-  const std::string material = two_sample_bar_material(sharing("1e-4"));
+  const std::string material = two_sample_bar_material(sharing("3e-4"));
   const fem::Parameters whole_job = job(pulled_further(), material, ".whole");
   std::ostringstream log;
   fem::Solid<2> whole(whole_job, MPI_COMM_SELF, log);
   ASSERT_TRUE(whole.run().completed);
   const auto steps = shared_modes(log.str());
   ASSERT_EQ(steps.size(), 5u);
-  EXPECT_EQ(steps[0][1], 8); // all shared at first, by the two samples' RVEs
+  EXPECT_EQ(steps[0][1], 64); // all shared at first, by the two samples' RVEs
   EXPECT_EQ(steps[0][2], 2);
-  EXPECT_GT(steps.back()[0], 0); // and some left by the end
+  EXPECT_GT(steps.back()[0], 0); // by the end some run their own RVEs ...
+  EXPECT_GT(most_rves(steps), 2); // ... and a cluster split on the way
   fem::Parameters first = job(pulled_further(), material, ".first");
-  first.stepping.end_time = 0.5;
+  first.stepping.end_time = 0.75; // its checkpoint holds a split cluster (step 3)
   {
     fem::Solid<2> solid(first, MPI_COMM_SELF, quiet());
     ASSERT_TRUE(solid.run().completed);
@@ -186,10 +204,8 @@ TEST(Ranks, SharedPointsOnTwoRanksEqualOneRankBitForBit)
   const int rank = int(dealii::Utilities::MPI::this_mpi_process(MPI_COMM_WORLD));
   if (dealii::Utilities::MPI::n_mpi_processes(MPI_COMM_WORLD) < 2)
     GTEST_SKIP() << "run with mpirun -np 2 (ctest coupling.Ranks)";
-  std::string bar = pulled_further();
-  bar.replace(bar.find("set Length = 2"), 14, "set Length = 4"); // 4 cells: both ranks own some
-  bar.replace(bar.find("1 4e-3"), 6, "1 8e-3"); // the same strain
-  const std::string material = two_sample_bar_material(sharing("1e-4"));
+  const std::string bar = pulled_further();
+  const std::string material = two_sample_bar_material(sharing("3e-4"));
   const fem::Parameters world = job(bar, material, ".world");
   std::ostringstream log;
   fem::Solid<2> distributed(world, MPI_COMM_WORLD, log);
@@ -202,7 +218,8 @@ TEST(Ranks, SharedPointsOnTwoRanksEqualOneRankBitForBit)
     const auto steps = shared_modes(log.str());
     ASSERT_FALSE(steps.empty());
     EXPECT_GT(steps.front()[1], 0); // the comparison covers shared points ...
-    EXPECT_GT(steps.back()[0], 0);  // ... and members that left
+    EXPECT_GT(steps.back()[0], 0);  // ... members that left ...
+    EXPECT_GT(most_rves(steps), 2); // ... and a split cluster
   }
   EXPECT_EQ(distributed.boundary_results()[1].force, serial.boundary_results()[1].force);
   MPI_Barrier(MPI_COMM_WORLD);
