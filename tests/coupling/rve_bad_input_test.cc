@@ -93,3 +93,12 @@ TEST(RveBadInput, AnUnstableHealingAdhesionIsRefusedBeforeTheRun)
   EXPECT_NE(e.find("Material/RVE/Healing/Adhesion"), std::string::npos) << e;
   EXPECT_NE(e.find("unstable"), std::string::npos) << e;
 }
+
+TEST(RveBadInput, SharingWithoutAdaptivityIsRefused)
+{
+  const std::string e =
+      error_of(rve_material("  subsection Adaptivity\n   set Sharing = true\n  end\n"));
+  EXPECT_NE(e.find("Sharing = true needs Material/RVE/Adaptivity/Enabled = true"),
+            std::string::npos)
+      << e;
+}

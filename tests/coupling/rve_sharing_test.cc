@@ -226,3 +226,25 @@ TEST(Ranks, SharedPointsOnTwoRanksEqualOneRankBitForBit)
   EXPECT_EQ(read_file(world.output.directory + "/curve.csv"),
             read_file(alone.output.directory + "/curve.csv"));
 }
+
+TEST(Sharing, ACheckpointOfSharedPointsRefusesARestartWithoutSharing)
+{
+  const fem::Parameters first = job(pulled_bar(), rve_material(sharing()), ".first");
+  {
+    fem::Solid<2> solid(first, MPI_COMM_SELF, quiet());
+    ASSERT_TRUE(solid.run().completed);
+  }
+  fem::Parameters second = job(pulled_bar(), rve_material(), ".second");
+  second.output.restart_from = first.output.directory + "/checkpoint";
+  try
+  {
+    fem::Solid<2> solid(second, MPI_COMM_SELF, quiet());
+    FAIL() << "restarted without sharing";
+  }
+  catch (const std::exception &e)
+  {
+    EXPECT_NE(std::string(e.what()).find("Material/RVE/Adaptivity/Sharing = true"),
+              std::string::npos)
+        << e.what();
+  }
+}
