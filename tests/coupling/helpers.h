@@ -158,4 +158,20 @@ namespace fe2dem::coupling::testing
     s << in.rdbuf();
     return s.str();
   }
+
+  /// The job @p bar with @p material restarted from the checkpoint of the run @p first ends
+  /// as the uninterrupted run @p whole (of the job @p whole_job), bit for bit.
+  inline void expect_restart_ends_as(const std::string &bar, const std::string &material,
+                                     const fem::Parameters &first, const fem::Solid<2> &whole,
+                                     const fem::Parameters &whole_job)
+  {
+    fem::Parameters second = job(bar, material, ".second");
+    second.output.restart_from = first.output.directory + "/checkpoint";
+    fem::Solid<2> continued(second, MPI_COMM_SELF, quiet());
+    ASSERT_TRUE(continued.run().completed);
+    EXPECT_EQ(stresses(continued), stresses(whole));
+    EXPECT_EQ(bits(continued.point_internal_variables()), bits(whole.point_internal_variables()));
+    EXPECT_TRUE(read_file(second.output.directory + "/curve.csv") ==
+                read_file(whole_job.output.directory + "/curve.csv"));
+  }
 } // namespace fe2dem::coupling::testing

@@ -168,14 +168,7 @@ TEST(Adaptivity, ARestartInAFrozenStretchContinuesBitForBit)
       EXPECT_EQ(v.back(), 1);
     }
   }
-  fem::Parameters second = job(bar, rve_material(adaptivity("0.01")), ".second");
-  second.output.restart_from = first.output.directory + "/checkpoint";
-  fem::Solid<2> continued(second, MPI_COMM_SELF, quiet());
-  ASSERT_TRUE(continued.run().completed);
-  EXPECT_EQ(stresses(continued), stresses(whole));
-  EXPECT_EQ(bits(continued.point_internal_variables()), bits(whole.point_internal_variables()));
-  EXPECT_TRUE(read_file(second.output.directory + "/curve.csv") ==
-              read_file(whole_job.output.directory + "/curve.csv"));
+  expect_restart_ends_as(bar, rve_material(adaptivity("0.01")), first, whole, whole_job);
 }
 
 TEST(Ranks, AdaptiveRunOnTwoRanksEqualsOneRankBitForBit)

@@ -189,14 +189,7 @@ TEST(Sharing, ARestartContinuesBitForBitWithMembersLeavingOnTheWay)
     fem::Solid<2> solid(first, MPI_COMM_SELF, quiet());
     ASSERT_TRUE(solid.run().completed);
   }
-  fem::Parameters second = job(pulled_further(), material, ".second");
-  second.output.restart_from = first.output.directory + "/checkpoint";
-  fem::Solid<2> continued(second, MPI_COMM_SELF, quiet());
-  ASSERT_TRUE(continued.run().completed);
-  EXPECT_EQ(stresses(continued), stresses(whole));
-  EXPECT_EQ(bits(continued.point_internal_variables()), bits(whole.point_internal_variables()));
-  EXPECT_TRUE(read_file(second.output.directory + "/curve.csv") ==
-              read_file(whole_job.output.directory + "/curve.csv"));
+  expect_restart_ends_as(pulled_further(), material, first, whole, whole_job);
 }
 
 TEST(Ranks, SharedPointsOnTwoRanksEqualOneRankBitForBit)
