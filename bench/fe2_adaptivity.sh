@@ -9,7 +9,8 @@
 # Prints per run: the largest force error against full FE² (relative to its peak), the share of
 # point-steps answered by DEM, the particle-steps, Newton iterations and wall time; writes
 # OUT/adaptivity.csv for scripts/plot_adaptivity.py.
-# SHARING=1 adds shared points (Material/RVE/Adaptivity/Sharing) to the adaptive runs.
+# SHARING=1 adds shared points (Material/RVE/Adaptivity/Sharing) to the adaptive runs (PARALLEL
+# too).
 # PARALLEL=1 runs instead the cyclic load, full and at the default tolerance, on 1 rank and on 2
 # ranks of 1 RVE thread each, interleaved twice: wall times and each rank's idle share.
 # Usage: bench/fe2_adaptivity.sh [OUT=output/fe2_adaptivity] (FE2DEM=path/to/fe2dem if not
@@ -77,6 +78,7 @@ if [ -n "${PARALLEL:-}" ]; then
           --set "Load stepping/End time=${end_time[cyclic]}" \
           --set "Boundary conditions/Displacement=0: y: 0; 1: x: ${programme[cyclic]}" \
           --set "Material/RVE/Adaptivity/Enabled=$adaptive" \
+          --set "Material/RVE/Adaptivity/Sharing=$($adaptive && echo "$sharing" || echo false)" \
           --output "$out/parallel_${adaptive}_$ranks" > "$out/parallel_${adaptive}_$ranks.log" 2>&1
         t1=$(date +%s.%N)
         printf "round %s, adaptivity %-5s, %s rank(s) x 1 thread: %6.1f s  %s\n" "$round" "$adaptive" \
