@@ -307,6 +307,12 @@ namespace fe2dem::coupling
   }
 
   template <int dim>
+  bool RveMaterial<dim>::finish_commit(const fem::EvaluationContext &context)
+  {
+    return shared && shared->finish_commit(context);
+  }
+
+  template <int dim>
   void RveMaterial<dim>::count(const std::uint64_t steps, const std::uint64_t particles) const
   {
     ++updates;

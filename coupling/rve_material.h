@@ -94,6 +94,7 @@ namespace fe2dem::coupling
                               const std::vector<fem::EvaluationRequest<dim>> &batch) const override;
     std::string summary() const override;
     std::string step_report() const override;
+    bool finish_commit(const fem::EvaluationContext &context) override;
 
     /// The prepared samples, in the order of Sample/Files or counts x seeds.
     const std::vector<dem::rve::MaterialPoint> &samples() const { return prototypes; }

@@ -136,15 +136,12 @@ namespace fe2dem::coupling::detail
     {
       ++record.commits;
       strain = trial_strain;
-      if (cluster >= 0) // answered from the cluster's replica: its committed state becomes ours
-      {
+      if (cluster >= 0) // answered from the cluster's replica, whose committed state becomes
+      {                 // ours in SharedPoints::finish_commit
         const bool healed = material.shared_points().commit(std::size_t(cluster), context);
-        adopt(material.shared_points().replica(std::size_t(cluster)));
-        shared = material.shared_points().record(std::size_t(cluster));
         answered_stress = trial_stress;
         following = false;
         material.count_shared_commit();
-        write_snapshot(context.time);
         return healed;
       }
       if (frozen_trial)
@@ -383,6 +380,26 @@ namespace fe2dem::coupling::detail
     {
       strain = committed;
       behind_increments = strain == rve_strain ? 0 : increments_for(gap(), step);
+    }
+    /// A member's commit, finished: its cluster's replica's committed state becomes its RVE.
+    void take_cluster_state(const RvePoint &replica, const ClusterRecord &record, double time)
+    {
+      adopt(replica);
+      shared = record;
+      write_snapshot(time);
+    }
+    /// A replica's committed state, for the ranks that do not run it (take_cluster_state).
+    void save_replica(std::ostream &out) const
+    {
+      save(out);
+      out.write(reinterpret_cast<const char *>(&committed_tangent), sizeof committed_tangent);
+    }
+    void load_replica(std::istream &in)
+    {
+      load(in);
+      in.read(reinterpret_cast<char *>(&committed_tangent), sizeof committed_tangent);
+      if (!in)
+        throw std::runtime_error("a cluster's state arrived incomplete");
     }
     /// Moves to the cluster @p c (formed this step by members that left the same one).
     void move_to(std::size_t c) { cluster = int(c); }

@@ -5,7 +5,10 @@
 #include <deal.II/base/parallel.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
+#include <cstring>
+#include <sstream>
 
 namespace fe2dem::coupling
 {
@@ -52,6 +55,7 @@ namespace fe2dem::coupling
     /// anew at every iterate until its first commit); its own leavers run their own RVEs
     bool fresh = false;
     int offspring = -1; ///< the cluster its leavers of this try join; -1: none yet
+    int owner = -1;     ///< the rank that runs its replica; -1: no member anywhere
   };
 
   template <int dim>
@@ -59,6 +63,7 @@ namespace fe2dem::coupling
       : material(material)
       , comm(comm)
   {
+    MPI_Comm_rank(comm, &rank);
   }
 
   template <int dim>
@@ -72,15 +77,11 @@ namespace fe2dem::coupling
       size = std::max(size, point_of(r).member_of() + 1);
     MPI_Allreduce(MPI_IN_PLACE, &size, 1, MPI_INT, MPI_MAX, comm);
     clusters.resize(std::size_t(size));
+    // every member holds its cluster's committed state and record, after a restart too (the
+    // owners make their replicas from them in assign)
     for (const auto &r : batch)
       if (const RvePoint<dim> &p = point_of(r); p.member_of() >= 0)
-        if (Cluster &c = clusters[std::size_t(p.member_of())]; !c.replica)
-        {
-          // every member's RVE holds the cluster's committed state, a restart's too
-          c.replica = std::make_unique<RvePoint<dim>>(material, p.sample_index(), p.position());
-          c.replica->become_replica_of(p);
-          c.record = p.cluster_record();
-        }
+        clusters[std::size_t(p.member_of())].record = p.cluster_record();
   }
 
   template <int dim>
@@ -208,37 +209,46 @@ namespace fe2dem::coupling
       if (RvePoint<dim> &p = point_of(r);
           p.member_of() >= 0 && members[std::size_t(p.member_of())] < runs)
         p.leave_cluster(clusters[std::size_t(p.member_of())].record.step);
-    // the replicas of this try's new clusters, made at every iterate (their members change)
-    // from their members' shared state, each first running to the centre of their committed
-    // strains; from the ranks' common centres, so that every rank makes the same
+    // One rank runs each cluster's replica (the first that holds members) and sends its answer
+    // and committed state to the others: its work is not repeated on every rank.
     const std::size_t n = clusters.size();
+    std::vector<int> owner(n, std::numeric_limits<int>::max());
+    for (const auto &r : batch)
+      if (const int c = point_of(r).member_of(); c >= 0)
+        owner[std::size_t(c)] = rank;
+    MPI_Allreduce(MPI_IN_PLACE, owner.data(), int(n), MPI_INT, MPI_MIN, comm);
+    for (std::size_t c = 0; c < n; ++c)
+    {
+      clusters[c].owner = owner[c] == std::numeric_limits<int>::max() ? -1 : owner[c];
+      if (clusters[c].owner != rank || clusters[c].fresh)
+        clusters[c].replica.reset();
+    }
+    // The replicas this rank runs from its members' shared state: a new owner's, and those of
+    // this try's new clusters, made at every iterate (their members change), each first running
+    // to the centre of their committed strains (the ranks' common centre).
     const std::vector<dealii::SymmetricTensor<2, dim>> committed = midranges(
         batch, [](const RvePoint<dim> &p, const fem::EvaluationRequest<dim> &)
         { return p.committed_strain(); });
-    for (std::size_t c = 0; c < n; ++c)
-      if (clusters[c].fresh)
-        clusters[c].replica.reset();
     for (const auto &r : batch)
       if (const RvePoint<dim> &p = point_of(r); p.member_of() >= 0)
-        if (Cluster &c = clusters[std::size_t(p.member_of())]; c.fresh && !c.replica)
+        if (Cluster &c = clusters[std::size_t(p.member_of())]; c.owner == rank && !c.replica)
         {
           c.replica = std::make_unique<RvePoint<dim>>(material, p.sample_index(), p.position());
           c.replica->become_replica_of(p);
-          c.replica->start_behind(committed[std::size_t(p.member_of())], c.record.step);
+          if (c.fresh)
+            c.replica->start_behind(committed[std::size_t(p.member_of())], c.record.step);
         }
     own.clear();
-    std::vector<char> followed(n, 0);
+    here.clear();
     for (std::size_t i = 0; i < batch.size(); ++i)
-      if (const int c = point_of(batch[i]).member_of(); c >= 0)
-        followed[std::size_t(c)] = 1;
+      if (point_of(batch[i]).member_of() >= 0)
+        here.push_back(&point_of(batch[i]));
       else
         own.push_back(i);
     std::vector<std::size_t> running;
     for (std::size_t c = 0; c < n; ++c)
-      if (followed[c])
+      if (clusters[c].owner == rank)
         running.push_back(c);
-      else
-        clusters[c].replica.reset(); // no member left here
     return running;
   }
 
@@ -285,12 +295,13 @@ namespace fe2dem::coupling
         },
         1);
     MPI_Allreduce(MPI_IN_PLACE, error.data(), int(n), MPI_DOUBLE, MPI_MAX, comm);
-    // relative to the cluster's strain (under proportional loading the gaps grow with it), from
-    // the ranks that hold it
+    // relative to the cluster's strain (under proportional loading the gaps grow with it),
+    // which every member's RVE holds
     std::vector<double> scale(n, 0.0);
-    for (std::size_t c = 0; c < n; ++c)
-      if (clusters[c].replica)
-        scale[c] = largest_component<dim>(clusters[c].replica->committed_strain());
+    for (const auto &r : batch)
+      if (const RvePoint<dim> &p = point_of(r); p.member_of() >= 0)
+        scale[std::size_t(p.member_of())] =
+            largest_component<dim>(p.committed_strain() - p.gap());
     MPI_Allreduce(MPI_IN_PLACE, scale.data(), int(n), MPI_DOUBLE, MPI_MAX, comm);
     for (std::size_t c = 0; c < n; ++c)
       if (farthest[c] > 0)
@@ -312,9 +323,31 @@ namespace fe2dem::coupling
 
   template <int dim>
   void SharedPoints<dim>::answer(const std::vector<fem::EvaluationRequest<dim>> &batch,
-                                 std::vector<char> &accepted,
-                                 std::vector<std::string> &reasons) const
+                                 std::vector<char> &accepted, std::vector<std::string> &reasons)
   {
+    constexpr unsigned int m = dealii::SymmetricTensor<2, dim>::n_independent_components;
+    constexpr unsigned int t = dealii::SymmetricTensor<4, dim>::n_independent_components;
+    for (Cluster &c : clusters)
+      if (c.owner >= 0)
+      {
+        std::array<double, 1 + m + t> packed{};
+        if (c.owner == rank)
+        {
+          packed[0] = c.accepted ? 1 : 0;
+          for (unsigned int k = 0; k < m; ++k)
+            packed[1 + k] = c.response.stress.access_raw_entry(k);
+          for (unsigned int k = 0; k < t; ++k)
+            packed[1 + m + k] = c.response.tangent.access_raw_entry(k);
+        }
+        MPI_Bcast(packed.data(), int(packed.size()), MPI_DOUBLE, c.owner, comm);
+        c.accepted = packed[0] != 0;
+        for (unsigned int k = 0; k < m; ++k)
+          c.response.stress.access_raw_entry(k) = packed[1 + k];
+        for (unsigned int k = 0; k < t; ++k)
+          c.response.tangent.access_raw_entry(k) = packed[1 + m + k];
+        if (!c.accepted)
+          broadcast(c.reason, c.owner);
+      }
     for (std::size_t i = 0; i < batch.size(); ++i)
       if (RvePoint<dim> &p = point_of(batch[i]); p.member_of() >= 0)
       {
@@ -329,7 +362,7 @@ namespace fe2dem::coupling
   bool SharedPoints<dim>::commit(const std::size_t c, const fem::EvaluationContext &context)
   {
     Cluster &k = clusters[c];
-    if (k.pending)
+    if (k.owner == rank && k.pending)
     {
       const dealii::SymmetricTensor<2, dim> before = k.replica->committed_strain();
       k.healed = k.replica->commit(context);
@@ -340,24 +373,58 @@ namespace fe2dem::coupling
   }
 
   template <int dim>
+  bool SharedPoints<dim>::finish_commit(const fem::EvaluationContext &context)
+  {
+    bool healed = false;
+    for (std::size_t c = 0; c < clusters.size(); ++c)
+      if (Cluster &k = clusters[c]; k.owner >= 0)
+      {
+        // whether it healed, the cluster's record, the replica's committed state
+        std::string state;
+        if (k.owner == rank)
+        {
+          std::ostringstream out(std::ios::binary);
+          out.put(k.healed ? 1 : 0);
+          out.write(reinterpret_cast<const char *>(&k.record), sizeof k.record);
+          k.replica->save_replica(out);
+          state = out.str();
+        }
+        broadcast(state, k.owner);
+        healed = healed || state[0] != 0;
+        std::memcpy(&k.record, state.data() + 1, sizeof k.record);
+        std::vector<RvePoint<dim> *> members;
+        for (RvePoint<dim> *p : here)
+          if (p->member_of() == int(c))
+            members.push_back(p);
+        if (members.empty())
+          continue;
+        // every rank alike, the owner too: from the state sent
+        std::istringstream in(state.substr(1 + sizeof k.record), std::ios::binary);
+        RvePoint<dim> replica(material, members.front()->sample_index(),
+                              members.front()->position());
+        replica.load_replica(in);
+        for (RvePoint<dim> *p : members)
+          p->take_cluster_state(replica, k.record, context.time);
+      }
+    return healed;
+  }
+
+  template <int dim>
+  void SharedPoints<dim>::broadcast(std::string &text, const int root) const
+  {
+    unsigned long size = text.size();
+    MPI_Bcast(&size, 1, MPI_UNSIGNED_LONG, root, comm);
+    text.resize(size);
+    MPI_Bcast(text.data(), int(size), MPI_CHAR, root, comm);
+  }
+
+  template <int dim>
   void SharedPoints<dim>::rollback(const std::size_t c)
   {
     Cluster &k = clusters[c];
-    if (k.pending)
+    if (k.owner == rank && k.pending)
       k.replica->rollback();
     k.pending = false;
-  }
-
-  template <int dim>
-  const RvePoint<dim> &SharedPoints<dim>::replica(const std::size_t c) const
-  {
-    return *clusters[c].replica;
-  }
-
-  template <int dim>
-  const ClusterRecord &SharedPoints<dim>::record(const std::size_t c) const
-  {
-    return clusters[c].record;
   }
 
   template <int dim>
@@ -371,11 +438,8 @@ namespace fe2dem::coupling
   template <int dim>
   unsigned int SharedPoints<dim>::replicas() const
   {
-    std::vector<int> here(clusters.size(), 0);
-    for (std::size_t c = 0; c < clusters.size(); ++c)
-      here[c] = clusters[c].replica ? 1 : 0;
-    MPI_Allreduce(MPI_IN_PLACE, here.data(), int(here.size()), MPI_INT, MPI_MAX, comm);
-    return unsigned(std::count(here.begin(), here.end(), 1));
+    return unsigned(std::count_if(clusters.begin(), clusters.end(),
+                                  [](const Cluster &c) { return c.owner >= 0; }));
   }
 
   template class SharedPoints<2>;

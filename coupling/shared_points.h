@@ -2,9 +2,10 @@
 // Adaptive FE², shared points (Material/RVE/Adaptivity/Sharing): the points of one sample (and
 // of one side of the healing region) start in one cluster, since their states are equal. One RVE,
 // the cluster's replica, runs at the cluster's centre (the midrange of its members' trial
-// strains, componentwise: exact, so every rank computes the same), on every rank that holds
-// members; each member answers the replica's response corrected to first order by its tangent,
-// and takes the replica's committed state at every commit, so that it can leave with it.
+// strains, componentwise: exact, so every rank computes the same), on the first rank that holds
+// members, which sends its answer and, at every commit, its state to the others. Each member
+// answers the replica's response corrected to first order by its tangent, and takes the
+// replica's committed state at every commit, so that it can leave with it.
 //
 // A member leaves when its trial strain is farther from the centre than the cluster's reach, in
 // any component: the farthest one first, then the centre is taken again, until every member is
@@ -77,14 +78,15 @@ namespace fe2dem::coupling
     void run(std::size_t c, const fem::EvaluationContext &context);
     /// After the batch: the followers' answers, and the replicas' refusals as theirs.
     void answer(const std::vector<fem::EvaluationRequest<dim>> &batch,
-                std::vector<char> &accepted, std::vector<std::string> &reasons) const;
+                std::vector<char> &accepted, std::vector<std::string> &reasons);
 
-    /// The replica's commit, once per converged step (its first member's commit calls it);
-    /// returns whether it healed.
+    /// The replica's commit on the rank that runs it, once per converged step (its first
+    /// member's commit there calls it); returns whether it healed.
     bool commit(std::size_t c, const fem::EvaluationContext &context);
+    /// After every point's commit (collective): the replicas' committed states, sent by the
+    /// ranks that run them, become their members' RVEs. Returns whether a replica healed.
+    bool finish_commit(const fem::EvaluationContext &context);
     void rollback(std::size_t c);
-    const detail::RvePoint<dim> &replica(std::size_t c) const;
-    const ClusterRecord &record(std::size_t c) const;
 
     /// The largest relative error the checks observed since the last call (< 0: none).
     double take_largest_error();
@@ -104,8 +106,13 @@ namespace fe2dem::coupling
     double excess(const detail::RvePoint<dim> &p,
                   const dealii::SymmetricTensor<2, dim> &increment) const;
 
+    /// @p text of rank @p root, to every rank (collective).
+    void broadcast(std::string &text, int root) const;
+
     const RveMaterial<dim> &material;
     MPI_Comm comm;
+    int rank = 0;
+    std::vector<detail::RvePoint<dim> *> here; ///< this rank's members, at the last assign
     std::vector<Cluster> clusters; ///< empty until the first batch (or after a restart)
     /// the step (its target time and length) whose first iterate ran the check
     double checked_time = std::numeric_limits<double>::quiet_NaN(), checked_step = 0;

@@ -135,6 +135,11 @@ namespace fe2dem::fem
     /// the work the step cost and how the points were evaluated); empty: nothing to say.
     virtual std::string step_report() const { return {}; }
 
+    /// Called on every rank, collectively, once every point of a converged step has committed
+    /// (before output and checkpoints): a material whose points share state finishes their
+    /// commit here. Returns whether a point's state changed, as MaterialPoint::commit does.
+    virtual bool finish_commit(const EvaluationContext &) { return false; }
+
     /// Evaluate every point of this rank for one Newton iterate. The default evaluates them one by
     /// one; a material with expensive points overrides this to run them concurrently.
     virtual BatchStatus evaluate(const EvaluationContext &context,

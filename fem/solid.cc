@@ -590,6 +590,7 @@ namespace fe2dem::fem
           data->committed_strain = data->trial_strain;
           changed = data->point->commit(context) || changed;
         }
+    changed = material->finish_commit(context) || changed;
     responses_are_committed = Utilities::MPI::max(changed ? 1 : 0, comm) == 0;
   }
 

@@ -133,6 +133,7 @@ TEST(Sharing, ACheckedMemberBeyondTheToleranceRunsItsOwnRVEFromTheSharedState)
     ASSERT_TRUE(material->evaluate(context, batch).accepted);
     for (auto &point : points)
       point->commit(context);
+    material->finish_commit(context);
   };
   auto mode = [&](std::size_t k) { return points[k]->internal_variables().end()[-2]; };
   evaluate(step1, 1);
