@@ -290,10 +290,10 @@ namespace fe2dem::coupling
               shared->run(replicas[k - own.size()], context);
         },
         1);
+    dealii::MultithreadInfo::set_thread_limit(solver_threads);
+    const double seconds = timer.wall_time(); // (before the replicas' answers arrive: idle time)
     if (shared)
       shared->answer(batch, accepted, reasons);
-    dealii::MultithreadInfo::set_thread_limit(solver_threads);
-    const double seconds = timer.wall_time();
     evaluation_seconds += seconds;
     // the ranks wait for the slowest one's RVEs before the solver goes on: its idle time
     double slowest = 0;

@@ -209,18 +209,37 @@ namespace fe2dem::coupling
       if (RvePoint<dim> &p = point_of(r);
           p.member_of() >= 0 && members[std::size_t(p.member_of())] < runs)
         p.leave_cluster(clusters[std::size_t(p.member_of())].record.step);
-    // One rank runs each cluster's replica (the first that holds members) and sends its answer
-    // and committed state to the others: its work is not repeated on every rank.
+    // One rank runs each cluster's replica and sends its answer and committed state to the
+    // others: among the ranks that hold members, the one with the least work so far (its own
+    // points' RVE runs per iterate, then the replicas given to it, in cluster order), so that
+    // the replicas' work is neither repeated nor piled on one rank.
     const std::size_t n = clusters.size();
-    std::vector<int> owner(n, std::numeric_limits<int>::max());
+    int ranks = 1;
+    MPI_Comm_size(comm, &ranks);
+    std::vector<int> holds(n, 0), held(n * std::size_t(ranks));
+    int own_points = 0;
     for (const auto &r : batch)
       if (const int c = point_of(r).member_of(); c >= 0)
-        owner[std::size_t(c)] = rank;
-    MPI_Allreduce(MPI_IN_PLACE, owner.data(), int(n), MPI_INT, MPI_MIN, comm);
+        holds[std::size_t(c)] = 1;
+      else
+        ++own_points;
+    MPI_Allgather(holds.data(), int(n), MPI_INT, held.data(), int(n), MPI_INT, comm);
+    std::vector<int> work(static_cast<std::size_t>(ranks));
+    MPI_Allgather(&own_points, 1, MPI_INT, work.data(), 1, MPI_INT, comm);
+    const int own_runs = material.get_parameters().tangent == RveTangent::consistent ? runs : 1;
+    for (int &w : work)
+      w *= own_runs;
     for (std::size_t c = 0; c < n; ++c)
     {
-      clusters[c].owner = owner[c] == std::numeric_limits<int>::max() ? -1 : owner[c];
-      if (clusters[c].owner != rank || clusters[c].fresh)
+      int &owner = clusters[c].owner;
+      owner = -1;
+      for (int r = 0; r < ranks; ++r)
+        if (held[std::size_t(r) * n + c] &&
+            (owner < 0 || work[std::size_t(r)] < work[std::size_t(owner)]))
+          owner = r;
+      if (owner >= 0)
+        work[std::size_t(owner)] += runs;
+      if (owner != rank || clusters[c].fresh)
         clusters[c].replica.reset();
     }
     // The replicas this rank runs from its members' shared state: a new owner's, and those of
