@@ -242,3 +242,22 @@ TEST(Sharing, ACheckpointOfSharedPointsRefusesARestartWithoutSharing)
         << e.what();
   }
 }
+
+TEST(Sharing, HealingAtATimeHealsTheReplicaAndWithItEveryMember)
+{
+  const std::string healing =
+      "  subsection Healing\n   set Trigger = time\n   set Time = 0.5\n   set Adhesion = 5e6\n"
+      "  end\n";
+  std::ostringstream log;
+  fem::Solid<2> solid(job(pulled_bar(), rve_material(healing + sharing())), MPI_COMM_SELF, log);
+  ASSERT_TRUE(solid.run().completed);
+  const auto steps = shared_modes(log.str());
+  ASSERT_FALSE(steps.empty());
+  EXPECT_EQ(steps.back()[1], 8); // still shared after healing: one sample, one cluster
+  for (const auto &v : solid.point_internal_variables()) // ..., kc, ..., healed, sample, mode
+  {
+    EXPECT_EQ(v[7], 5e6) << "kc";
+    EXPECT_EQ(v[9], 1.0) << "healed";
+    EXPECT_EQ(v[11], 2.0) << "mode";
+  }
+}
