@@ -11,6 +11,8 @@
 # OUT/adaptivity.csv for scripts/plot_adaptivity.py.
 # SHARING=1 adds shared points (Material/RVE/Adaptivity/Sharing) to the adaptive runs (PARALLEL
 # too).
+# EXAMPLE3=1 runs instead example 3 (examples/fe2/notched_bar.prm: 42 cells, 168 RVEs of 200
+# spheres, 1000 DEM steps per increment) pulled monotonically to t = 0.2.
 # PARALLEL=1 runs instead the cyclic load, full and at the default tolerance, on 1 rank and on 2
 # ranks of 1 RVE thread each, interleaved twice: wall times and each rank's idle share.
 # Usage: bench/fe2_adaptivity.sh [OUT=output/fe2_adaptivity] (FE2DEM=path/to/fe2dem if not
@@ -29,8 +31,15 @@ base=(examples/fe2/notched_bar.prm --set "Mesh/Length=0.7"
       --set "Material/RVE/Snapshots/Interval=0" --set "Material/RVE/Threads=2")
 declare -A programme=(
   [cyclic]="0 0, 0.2 2.2e-3, 0.35 4e-4, 0.5 2.2e-3, 0.65 4e-4, 0.8 2.4e-3"
-  [monotonic]="0 0, 0.6 2.4e-3")
-declare -A end_time=([cyclic]=0.8 [monotonic]=0.6)
+  [monotonic]="0 0, 0.6 2.4e-3" [example3]="0 0, 1 1.2e-2")
+loads="cyclic monotonic"
+if [ -n "${EXAMPLE3:-}" ]; then # example 3 at full size, pulled to t = 0.2 (before its peak)
+  base=(examples/fe2/notched_bar.prm --set "Material/RVE/Sample/Cache folder=$out/samples"
+        --set "Output/VTU interval=0" --set "Material/RVE/Snapshots/Interval=0"
+        --set "Output/Checkpoint interval=0")
+  loads=example3
+fi
+declare -A end_time=([cyclic]=0.8 [monotonic]=0.6 [example3]=0.2)
 run() { # load, tolerance (full: adaptivity off)
   local load=$1 tolerance=$2 name="$1_$2" t0 t1
   local a=()
@@ -90,7 +99,7 @@ if [ -n "${PARALLEL:-}" ]; then
   exit 0
 fi
 echo "load,tolerance,force_error,dem_share,particle_steps,newton,wall_s" > "$out/adaptivity.csv"
-for load in cyclic monotonic; do
+for load in $loads; do
   run "$load" full
   for tolerance in $tolerances; do
     run "$load" "$tolerance"
