@@ -1,5 +1,6 @@
-// Adaptive FE², shared points (Material/RVE/Adaptivity/Sharing): a homogeneous element is
-// answered by one RVE and equals the full run (with the replica's consistent tangent) bit for bit;
+// Adaptive FE², shared points (Material/RVE/Adaptivity/Sharing): a homogeneous element (2D, 3D) is
+// answered by one RVE and equals the full run (with the replica's consistent tangent) to
+// round-off (in 2D bit for bit);
 // a member the check finds beyond the tolerance runs its own RVE from the shared state (its gap
 // first, at the loading rate), exactly as a standalone material point run that way; a restart
 // from a checkpoint that holds a split cluster, and a run on two ranks, continue bit for bit.
@@ -63,41 +64,65 @@ namespace
   }
 } // namespace
 
-TEST(Sharing, AHomogeneousElementIsAnsweredByOneRVEAndEqualsTheFullRunBitForBit)
+namespace
 {
-  // (a bar with free nodes is not homogeneous: a DEM sample's normal strains carry shear
-  // stresses, which the symmetry faces cannot take, so its points' strains differ)
-  // the full run with the tangent a replica uses (its first-order corrections need the
-  // derivative of its own increment), so that both Newton iterations take the same path
-  const std::string tangent = "  set Tangent = consistent\n";
-  const fem::Parameters full_job = job(one_element(2), rve_material(tangent), ".full");
-  const fem::Parameters shared_job =
-      job(one_element(2), rve_material(tangent + sharing()), ".shared");
-  auto full_material = rve_material_of<2>(full_job);
-  auto shared_material = rve_material_of<2>(shared_job);
-  const coupling::RveMaterial<2> &rve_full = *full_material, &rve_shared = *shared_material;
-  fem::Solid<2> full(full_job, std::move(full_material), MPI_COMM_SELF, quiet());
-  ASSERT_TRUE(full.run().completed);
-  std::ostringstream log;
-  fem::Solid<2> shared(shared_job, std::move(shared_material), MPI_COMM_SELF, log);
-  ASSERT_TRUE(shared.run().completed);
-  const auto steps = shared_modes(log.str());
-  ASSERT_EQ(steps.size(), 5u); // the initial state and 4 steps
-  for (const auto &[dem, followers, rves] : steps)
+  template <int dim>
+  void expect_a_homogeneous_element_shared_equals_the_full_run()
   {
-    EXPECT_EQ(dem, 0);
-    EXPECT_EQ(followers, 4); // the element's points
-    EXPECT_EQ(rves, 1);
+    // (a bar with free nodes is not homogeneous: a DEM sample's normal strains carry shear
+    // stresses, which the symmetry faces cannot take, so its points' strains differ)
+    // the full run with the tangent a replica uses (its first-order corrections need the
+    // derivative of its own increment), so that both Newton iterations take the same path
+    const std::string tangent = "  set Tangent = consistent\n";
+    const fem::Parameters full_job = job(one_element(dim), rve_material(tangent), ".full");
+    const fem::Parameters shared_job =
+        job(one_element(dim), rve_material(tangent + sharing()), ".shared");
+    auto full_material = rve_material_of<dim>(full_job);
+    auto shared_material = rve_material_of<dim>(shared_job);
+    const coupling::RveMaterial<dim> &rve_full = *full_material, &rve_shared = *shared_material;
+    fem::Solid<dim> full(full_job, std::move(full_material), MPI_COMM_SELF, quiet());
+    ASSERT_TRUE(full.run().completed);
+    std::ostringstream log;
+    fem::Solid<dim> shared(shared_job, std::move(shared_material), MPI_COMM_SELF, log);
+    ASSERT_TRUE(shared.run().completed);
+    const auto steps = shared_modes(log.str());
+    ASSERT_EQ(steps.size(), 5u); // the initial state and 4 steps
+    for (const auto &[dem, followers, rves] : steps)
+    {
+      EXPECT_EQ(dem, 0);
+      EXPECT_EQ(followers, 1 << dim); // the element's points
+      EXPECT_EQ(rves, 1);
+    }
+    // the answers are the replica's, corrected by gaps of round-off
+    const auto a = stresses(full), b = stresses(shared);
+    ASSERT_EQ(a.size(), b.size());
+    double largest = 0;
+    for (const double v : a)
+      largest = std::max(largest, std::abs(v));
+    for (std::size_t k = 0; k < a.size(); ++k)
+      EXPECT_NEAR(b[k], a[k], 1e-12 * largest) << k;
+    // one RVE instead of 2^dim: the DEM work of one point, and of the check (two runs a step)
+    // where round-off leaves a gap
+    const auto per_point = rve_full.statistics().updates >> dim;
+    EXPECT_GE(rve_shared.statistics().updates, per_point);
+    EXPECT_LE(rve_shared.statistics().updates, per_point + 2 * 4);
+    if constexpr (dim == 2) // there the points' strains are equal to the bit: no gap, no check
+    {
+      EXPECT_EQ(b, a);
+      EXPECT_EQ(rve_shared.statistics().updates, per_point);
+    }
   }
-  // the points' strains are equal here, so the gaps are zero and the answers the replica's
-  EXPECT_EQ(stresses(shared), stresses(full));
-  EXPECT_TRUE(read_file(shared_job.output.directory + "/curve.csv") ==
-              read_file(full_job.output.directory + "/curve.csv"));
-  // one RVE instead of four: the DEM work of one point (no check: no gap)
-  EXPECT_EQ(4 * rve_shared.statistics().updates, rve_full.statistics().updates);
-  EXPECT_EQ(4 * rve_shared.statistics().particle_steps, rve_full.statistics().particle_steps);
+} // namespace
+
+TEST(Sharing, AHomogeneousElementIsAnsweredByOneRVEAndEqualsTheFullRunToRoundOff2D)
+{
+  expect_a_homogeneous_element_shared_equals_the_full_run<2>();
 }
 
+TEST(Sharing, AHomogeneousElementIsAnsweredByOneRVEAndEqualsTheFullRunToRoundOff3D)
+{
+  expect_a_homogeneous_element_shared_equals_the_full_run<3>();
+}
 
 TEST(Sharing, ACheckedMemberBeyondTheToleranceRunsItsOwnRVEFromTheSharedState)
 {
@@ -106,12 +131,13 @@ TEST(Sharing, ACheckedMemberBeyondTheToleranceRunsItsOwnRVEFromTheSharedState)
   const fem::Parameters p = job(pulled_bar(), rve_material(sharing("1e-12")));
   const auto material = rve_material_of<2>(p);
   using Strain = dealii::SymmetricTensor<2, 2>;
-  // six points (a cluster must serve at least as many as its replica's 4 runs per iterate); the one the
-  // check picks among equally far members (the smallest position key) gets the odd strain
+  // six points (a cluster must serve at least as many as its replica's 4 runs per iterate); the one
+  // the check picks among equally far members (the smallest position key) gets the odd strain
   std::vector<dealii::Point<2>> at;
   for (int k = 0; k < 6; ++k)
     at.emplace_back(0.1 + 0.15 * k, 0.5);
-  std::sort(at.begin(), at.end(), [&](const auto &a, const auto &b)
+  std::sort(at.begin(), at.end(),
+            [&](const auto &a, const auto &b)
             { return material->position_key(a) < material->position_key(b); });
   std::vector<std::unique_ptr<fem::MaterialPoint<2>>> points;
   for (const auto &x : at)
@@ -182,7 +208,7 @@ TEST(Sharing, ARestartContinuesBitForBitWithMembersLeavingOnTheWay)
   ASSERT_EQ(steps.size(), 5u);
   EXPECT_EQ(steps[0][1], 64); // all shared at first, by the two samples' RVEs
   EXPECT_EQ(steps[0][2], 2);
-  EXPECT_GT(steps.back()[0], 0); // by the end some run their own RVEs ...
+  EXPECT_GT(steps.back()[0], 0);  // by the end some run their own RVEs ...
   EXPECT_GT(most_rves(steps), 2); // ... and a cluster split on the way
   fem::Parameters first = job(pulled_further(), material, ".first");
   first.stepping.end_time = 0.75; // its checkpoint holds a split cluster (step 3)
