@@ -3,7 +3,8 @@
 // round-off (in 2D bit for bit);
 // a member the check finds beyond the tolerance runs its own RVE from the shared state (its gap
 // first, at the loading rate), exactly as a standalone material point run that way; a restart
-// from a checkpoint that holds a split cluster, and a run on two ranks, continue bit for bit.
+// from a checkpoint that holds a split cluster, a run on two ranks, and its checkpoint continued
+// on one, all continue bit for bit.
 #include "coupling/rve_material.h"
 #include "coupling/shared_points.h"
 #include "helpers.h"
@@ -219,7 +220,7 @@ TEST(Sharing, ARestartContinuesBitForBitWithMembersLeavingOnTheWay)
   expect_restart_ends_as(pulled_further(), material, first, whole, whole_job);
 }
 
-TEST(Ranks, SharedPointsOnTwoRanksEqualOneRankBitForBit)
+TEST(Ranks, SharedPointsOnTwoRanksEqualOneRankBitForBitAlsoAfterARestartOnOne)
 {
   const int rank = int(dealii::Utilities::MPI::this_mpi_process(MPI_COMM_WORLD));
   if (dealii::Utilities::MPI::n_mpi_processes(MPI_COMM_WORLD) < 2)
@@ -244,6 +245,19 @@ TEST(Ranks, SharedPointsOnTwoRanksEqualOneRankBitForBit)
   EXPECT_EQ(distributed.boundary_results()[1].force, serial.boundary_results()[1].force);
   MPI_Barrier(MPI_COMM_WORLD);
   EXPECT_EQ(read_file(world.output.directory + "/curve.csv"),
+            read_file(alone.output.directory + "/curve.csv"));
+  // a checkpoint of the two ranks, holding a split cluster (step 3), continued on each alone
+  fem::Parameters first = job(bar, material, ".first");
+  first.stepping.end_time = 0.75;
+  {
+    fem::Solid<2> solid(first, MPI_COMM_WORLD, quiet());
+    ASSERT_TRUE(solid.run().completed);
+  }
+  fem::Parameters continued = job(bar, material, ".continued" + std::to_string(rank));
+  continued.output.restart_from = first.output.directory + "/checkpoint";
+  fem::Solid<2> on_one(continued, MPI_COMM_SELF, quiet());
+  ASSERT_TRUE(on_one.run().completed);
+  EXPECT_EQ(read_file(continued.output.directory + "/curve.csv"),
             read_file(alone.output.directory + "/curve.csv"));
 }
 
