@@ -44,9 +44,7 @@ namespace fe2dem::coupling
     const Strain increment = strain - last;
     // A reversal proves reversibility only if it is large enough for a stiffness change of 10 %
     // on reversing (a plastic point's) to show above the tolerance: |d eps| >= 10 x the widening.
-    double largest = 0;
-    for (unsigned int c = 0; c < components(dim); ++c)
-      largest = std::max(largest, std::abs(increment[Strain::unrolled_to_component_indices(c)]));
+    const double largest = largest_component<dim>(increment);
     const bool reversal = increment * step < 0 && largest >= 10 * slack;
     const double scale = std::max(s.norm(), stress.norm());
     const Stress miss = s - predict(strain);

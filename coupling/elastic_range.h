@@ -20,6 +20,8 @@
 // from the last DEM state. docs/fe2.md, "Adaptive FE²", states the rule and measures it.
 #include <deal.II/base/symmetric_tensor.h>
 
+#include <algorithm>
+#include <cmath>
 #include <iosfwd>
 
 namespace fe2dem::coupling
@@ -38,6 +40,16 @@ namespace fe2dem::coupling
     /// the tolerance (coupling/shared_points.h).
     bool sharing = false;
   };
+
+  /// The largest magnitude of a strain's components: the adaptive modes' distance of strains.
+  template <int dim>
+  double largest_component(const dealii::SymmetricTensor<2, dim> &e)
+  {
+    double largest = 0;
+    for (unsigned int k = 0; k < e.n_independent_components; ++k)
+      largest = std::max(largest, std::abs(e.access_raw_entry(k)));
+    return largest;
+  }
 
   template <int dim>
   class ElasticRange

@@ -3,7 +3,6 @@
 #include "collective.h"
 #include "rve_point.h"
 
-
 #include <deal.II/base/multithread_info.h>
 #include <deal.II/base/parallel.h>
 #include <deal.II/base/timer.h>
@@ -330,9 +329,8 @@ namespace fe2dem::coupling
   template <int dim>
   RveStatistics RveMaterial<dim>::statistics() const
   {
-    return {updates.load(),       dem_steps.load(),      particle_steps.load(),
-            evaluation_seconds,   dem_commits.load(),    frozen_commits.load(),
-            shared_commits.load(), largest_frozen_error};
+    return {updates.load(),     dem_steps.load(),      particle_steps.load(), evaluation_seconds,
+            dem_commits.load(), frozen_commits.load(), shared_commits.load(), largest_frozen_error};
   }
 
   template <int dim>
@@ -377,8 +375,8 @@ namespace fe2dem::coupling
   std::string RveMaterial<dim>::summary() const
   {
     const RveStatistics s = statistics();
-    double local[7] = {double(s.updates),    double(s.dem_steps),   double(s.particle_steps),
-                       s.evaluation_seconds, double(s.dem_commits), double(s.frozen_commits),
+    double local[7] = {double(s.updates),       double(s.dem_steps),   double(s.particle_steps),
+                       s.evaluation_seconds,    double(s.dem_commits), double(s.frozen_commits),
                        double(s.shared_commits)},
            sum[7], slowest = 0;
     MPI_Allreduce(local, sum, 7, MPI_DOUBLE, MPI_SUM, context.comm);

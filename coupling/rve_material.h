@@ -30,7 +30,7 @@ namespace fe2dem::coupling
     /// forward differences of the iterate's own increment: the derivative of the stress Newton
     /// solves for (one more run of the whole increment per in-plane strain component)
     consistent,
-    elastic          ///< contact-network stiffness of the prepared sample, never updated
+    elastic ///< contact-network stiffness of the prepared sample, never updated
   };
 
   /// Particle snapshots (VTU + PVD) of the RVEs nearest to chosen positions.
@@ -142,7 +142,7 @@ namespace fe2dem::coupling
     mutable double idle_seconds = 0; ///< waiting in evaluate() for the slowest rank's batch
     mutable std::atomic<std::uint64_t> dem_commits{0}, frozen_commits{0}, shared_commits{0};
     std::unique_ptr<SharedPoints<dim>> shared; ///< with Adaptivity/Sharing
-    mutable double largest_frozen_error = -1; ///< < 0: none; commits run one after another
+    mutable double largest_frozen_error = -1;  ///< < 0: none; commits run one after another
     /// the totals at the last step_report(), whose differences it reports
     mutable RveStatistics reported;
   };

@@ -11,9 +11,9 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstring>
 #include <filesystem>
 #include <istream>
-#include <cstring>
 #include <memory>
 #include <ostream>
 #include <sstream>
@@ -99,9 +99,8 @@ namespace fe2dem::coupling::detail
                                   std::to_string(p.max_strain_increment) + ")");
       try
       {
-        const bool consistent =
-            p.tangent == RveTangent::consistent || is_replica ||
-            (p.consistent_after > 0 && context.iteration > p.consistent_after);
+        const bool consistent = p.tangent == RveTangent::consistent || is_replica ||
+                                (p.consistent_after > 0 && context.iteration > p.consistent_after);
         Perturbed perturbed;
         if (consistent)
           perturbed = differentiate(increment); // first: the trial state is the last run's
@@ -125,8 +124,7 @@ namespace fe2dem::coupling::detail
         trial_stress_zz = sigma(2, 2);
         return true;
       }
-      catch (
-          const std::exception &e) // SimulationDiverged: the RVE is back at its committed state
+      catch (const std::exception &e) // SimulationDiverged: the RVE is back at its committed state
       {
         return refuse(reason, e.what());
       }
@@ -140,7 +138,6 @@ namespace fe2dem::coupling::detail
       {                 // ours in SharedPoints::finish_commit
         const bool healed = material.shared_points().commit(std::size_t(cluster), context);
         answered_stress = trial_stress;
-        following = false;
         material.count_shared_commit();
         return healed;
       }
@@ -192,9 +189,8 @@ namespace fe2dem::coupling::detail
 
     void rollback() override
     {
-      if (following)
+      if (cluster >= 0) // (the replica rolls back once, whichever member asks first)
         material.shared_points().rollback(std::size_t(cluster));
-      following = false;
       rollback_rve();
     }
 
@@ -299,7 +295,6 @@ namespace fe2dem::coupling::detail
                 const dealii::SymmetricTensor<2, dim> &strain_increment,
                 fem::MaterialResponse<dim> &response)
     {
-      following = true;
       frozen_trial = false;
       trial_strain = strain + strain_increment;
       response.stress = trial_stress = replica.stress + replica.tangent * (trial_strain - centre);
@@ -312,7 +307,6 @@ namespace fe2dem::coupling::detail
     void leave_cluster(double step)
     {
       cluster = -1;
-      following = false;
       behind_increments = increments_for(gap(), step);
     }
 
@@ -428,11 +422,7 @@ namespace fe2dem::coupling::detail
     /// increments of @p step: at least one, at most one per converged step so far.
     unsigned int increments_for(const dealii::SymmetricTensor<2, dim> &gap, double step) const
     {
-      double largest = 0;
-      for (unsigned int i = 0; i < dim; ++i)
-        for (unsigned int j = i; j < dim; ++j)
-          largest = std::max(largest, std::abs(gap[i][j]));
-      const double n = step > 0 ? std::ceil(largest / step) : 1;
+      const double n = step > 0 ? std::ceil(largest_component<dim>(gap) / step) : 1;
       return unsigned(std::clamp(n, 1.0, double(std::max<std::uint64_t>(record.commits, 1))));
     }
 
@@ -637,13 +627,13 @@ namespace fe2dem::coupling::detail
     // adaptivity: the macro strain of the committed state, of the RVE's committed state (they
     // differ by the strain of the frozen steps since it last ran), the trial's
     dealii::SymmetricTensor<2, dim> strain, rve_strain, trial_strain;
-    unsigned int frozen_steps = 0;                ///< converged steps since the RVE last ran
+    unsigned int frozen_steps = 0; ///< converged steps since the RVE last ran
     /// how many increments' DEM steps the RVE's catch-up to the macro strain stands for
     unsigned int behind_increments = 0;
-    // shared points (shared_points.h): the cluster it follows (-1: its own RVE), whether this
-    // iterate answered from its replica, and its answer at the last commit (the check's)
+    // shared points (shared_points.h): the cluster it follows (-1: its own RVE), whether it is
+    // a cluster's replica, and its answer at the last commit (the check's)
     int cluster = -1;
-    bool following = false, is_replica = false;
+    bool is_replica = false;
     dealii::SymmetricTensor<2, dim> answered_stress;
     ClusterRecord shared; ///< the cluster's, at the last commit
     static constexpr char kSharedTag[8] = {'s', 'h', 'a', 'r', 'e', 'd', '0', '1'};

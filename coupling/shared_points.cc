@@ -17,15 +17,6 @@ namespace fe2dem::coupling
   namespace
   {
     template <int dim>
-    double largest_component(const dealii::SymmetricTensor<2, dim> &e)
-    {
-      double largest = 0;
-      for (unsigned int k = 0; k < e.n_independent_components; ++k)
-        largest = std::max(largest, std::abs(e.access_raw_entry(k)));
-      return largest;
-    }
-
-    template <int dim>
     RvePoint<dim> &point_of(const fem::EvaluationRequest<dim> &r)
     {
       return static_cast<RvePoint<dim> &>(*r.point);
@@ -245,9 +236,9 @@ namespace fe2dem::coupling
     // The replicas this rank runs from its members' shared state: a new owner's, and those of
     // this try's new clusters, made at every iterate (their members change), each first running
     // to the centre of their committed strains (the ranks' common centre).
-    const std::vector<dealii::SymmetricTensor<2, dim>> committed = midranges(
-        batch, [](const RvePoint<dim> &p, const fem::EvaluationRequest<dim> &)
-        { return p.committed_strain(); });
+    const std::vector<dealii::SymmetricTensor<2, dim>> committed =
+        midranges(batch, [](const RvePoint<dim> &p, const fem::EvaluationRequest<dim> &)
+                  { return p.committed_strain(); });
     for (const auto &r : batch)
       if (const RvePoint<dim> &p = point_of(r); p.member_of() >= 0)
         if (Cluster &c = clusters[std::size_t(p.member_of())]; c.owner == rank && !c.replica)
@@ -319,8 +310,7 @@ namespace fe2dem::coupling
     std::vector<double> scale(n, 0.0);
     for (const auto &r : batch)
       if (const RvePoint<dim> &p = point_of(r); p.member_of() >= 0)
-        scale[std::size_t(p.member_of())] =
-            largest_component<dim>(p.committed_strain() - p.gap());
+        scale[std::size_t(p.member_of())] = largest_component<dim>(p.committed_strain() - p.gap());
     MPI_Allreduce(MPI_IN_PLACE, scale.data(), int(n), MPI_DOUBLE, MPI_MAX, comm);
     for (std::size_t c = 0; c < n; ++c)
       if (farthest[c] > 0)
@@ -335,8 +325,8 @@ namespace fe2dem::coupling
   void SharedPoints<dim>::run(const std::size_t c, const fem::EvaluationContext &context)
   {
     Cluster &k = clusters[c];
-    k.accepted =
-        k.replica->evaluate(context, k.centre - k.replica->committed_strain(), k.response, k.reason);
+    k.accepted = k.replica->evaluate(context, k.centre - k.replica->committed_strain(), k.response,
+                                     k.reason);
     k.pending = true;
   }
 

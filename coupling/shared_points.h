@@ -77,8 +77,8 @@ namespace fe2dem::coupling
     /// Runs cluster @p c's replica at its centre (a task of the batch).
     void run(std::size_t c, const fem::EvaluationContext &context);
     /// After the batch: the followers' answers, and the replicas' refusals as theirs.
-    void answer(const std::vector<fem::EvaluationRequest<dim>> &batch,
-                std::vector<char> &accepted, std::vector<std::string> &reasons);
+    void answer(const std::vector<fem::EvaluationRequest<dim>> &batch, std::vector<char> &accepted,
+                std::vector<std::string> &reasons);
 
     /// The replica's commit on the rank that runs it, once per converged step (its first
     /// member's commit there calls it); returns whether it healed.
@@ -113,7 +113,7 @@ namespace fe2dem::coupling
     MPI_Comm comm;
     int rank = 0;
     std::vector<detail::RvePoint<dim> *> here; ///< this rank's members, at the last assign
-    std::vector<Cluster> clusters; ///< empty until the first batch (or after a restart)
+    std::vector<Cluster> clusters;             ///< empty until the first batch (or after a restart)
     /// the step (its target time and length) whose first iterate ran the check
     double checked_time = std::numeric_limits<double>::quiet_NaN(), checked_step = 0;
     double largest_error = -1;
