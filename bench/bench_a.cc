@@ -4,7 +4,7 @@
 //
 //   bench_a [--steps N] [--repeats R] [--state FILE] [--skin S]
 //           [--variants full,normal,rt,rt0,linear,energy,periodic,species] [--kernels
-//           auto|baseline]
+//           auto|baseline] [--pair-loop lanes|one]
 // Variants: full = Luding + viscosity + sliding friction (the bench-A law); normal = without
 // friction; rt0 = rolling/torsion springs given but mu_r = mu_o = 0; rt = mu_r = mu_o = 0.1;
 // linear = the peers' linear spring-dashpot + sliding; energy = full with the energy ledger;
@@ -13,6 +13,7 @@
 // pair (an inactive rolling spring tells them apart): the cost of the species lookup alone.
 // S: neighbour skin in units of the smallest radius (default 0.1). --kernels baseline: the force
 // loops in their baseline (SSE2) encoding, not AVX2 where the CPU has it (dem/kernel_isa.h).
+// --pair-loop one: the pair loop one pair at a time, not four (dem/pair_lanes.h).
 #include "dem/generate.h"
 #include "dem/io/state_file.h"
 #include "dem/kernel_isa.h"
@@ -284,6 +285,9 @@ int main(int argc, char **argv)
     else if (arg == "--kernels" &&
              (std::strcmp(argv[a + 1], "auto") == 0 || std::strcmp(argv[a + 1], "baseline") == 0))
       use_baseline_kernels(std::strcmp(argv[a + 1], "baseline") == 0);
+    else if (arg == "--pair-loop" &&
+             (std::strcmp(argv[a + 1], "lanes") == 0 || std::strcmp(argv[a + 1], "one") == 0))
+      use_one_pair_loop(std::strcmp(argv[a + 1], "one") == 0);
     else
     {
       std::fprintf(stderr, "unknown option %s\n", argv[a]);
@@ -316,9 +320,10 @@ int main(int argc, char **argv)
   getrusage(RUSAGE_SELF, &usage);
   std::printf(
       "bench-A: %zu particles, %llu steps per window, %d repeats (median), skin %.2f a_min, "
-      "%s kernels, peak RSS %.0f MB\n",
+      "%s kernels, pair loop %s, peak RSS %.0f MB\n",
       dense.particles.size(), (unsigned long long)steps, repeats, skin,
-      avx2_kernels() ? "AVX2" : "baseline", usage.ru_maxrss / 1024.0);
+      avx2_kernels() ? "AVX2" : "baseline",
+      pair_lanes() ? "four pairs at a time" : "one pair at a time", usage.ru_maxrss / 1024.0);
   std::printf("%-8s %10s %14s %12s %10s %10s %12s %12s\n", "variant", "steps/s", "particle-st/s",
               "ns/contact", "contacts", "wall-c", "listed pairs", "cpu steps/s");
   for (const std::string &v : names)

@@ -30,6 +30,8 @@ namespace fe2dem::dem
     const KernelLaw *laws;
     std::size_t materials;
     bool avx2; ///< run the loops' AVX2 encoding (kernel_isa.h)
+    /// evaluate the laws pair_lanes.h covers four pairs at a time (pairs only)
+    bool lanes = false;
   };
 
   /// Adds the contact forces and torques of all touching listed pairs to particles.force/torque,

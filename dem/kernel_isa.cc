@@ -7,6 +7,7 @@ namespace fe2dem::dem
   namespace
   {
     std::atomic<bool> baseline_asked{false};
+    std::atomic<bool> one_pair_asked{false};
 
     bool cpu_has_avx2()
     {
@@ -27,5 +28,15 @@ namespace fe2dem::dem
   void use_baseline_kernels(bool baseline)
   {
     baseline_asked = baseline;
+  }
+
+  bool pair_lanes()
+  {
+    return !one_pair_asked;
+  }
+
+  void use_one_pair_loop(bool one_pair)
+  {
+    one_pair_asked = one_pair;
   }
 } // namespace fe2dem::dem

@@ -24,4 +24,10 @@ namespace fe2dem::dem
   /// Makes the Systems that select their kernels from now on run the baseline encoding (or AVX2
   /// again, where the CPU has it): for tests and benchmarks that compare the two.
   void use_baseline_kernels(bool baseline);
+
+  /// True where the pair loop evaluates the laws that pair_lanes.h covers four pairs at a time
+  /// (the default), false after use_one_pair_loop(true): for the tests and benchmarks that
+  /// compare the two (the same results bit for bit).
+  bool pair_lanes();
+  void use_one_pair_loop(bool one_pair);
 } // namespace fe2dem::dem

@@ -5,6 +5,7 @@
 // (+26 % instructions per step of bench-A, docs/performance.md).
 #include "force_kernels.h"
 #include "kernel_isa.h"
+#include "pair_lanes.h"
 #include "pair_threads.h"
 
 #include <algorithm>
@@ -16,20 +17,11 @@ namespace fe2dem::dem::detail
   template <unsigned Bits>
   struct PairForces
   {
-    /// v_i - v_j; in a periodic cell the velocities are fluctuations and the affine field adds
-    /// L d (also across the boundary, where the image moves with dH/dt = L H).
-    static Vec3 relative_velocity(const Vec3 &v_i, const Vec3 &v_j, const Vec3 &d,
-                                  [[maybe_unused]] const PeriodicCell &cell)
-    {
-      if constexpr (periodic)
-        return v_i - v_j + cell.L.lazyProduct(d); // lazy: inlined, not a product call
-      else
-        return v_i - v_j;
-    }
-
     using Law = ContactLaw<Bits &(kAllEffectBits - 1)>;
     static constexpr bool periodic = Bits & kPeriodic;
     static constexpr bool species = Bits & kSpecies;
+    /// The laws pair_lanes.h evaluates four pairs at a time.
+    static constexpr bool lanes = !Law::rolling && !Law::torsion && !Law::measure && !species;
 
     static void run(const KernelLaws &laws, PairList &list, Particles &P, const PeriodicCell &cell,
                     double dt, ContactTally &tally, std::uint64_t &broken, PairThreads *threads)
@@ -143,6 +135,10 @@ namespace fe2dem::dem::detail
       [[maybe_unused]] const double *inv_a = P.inv_radius.data();
       [[maybe_unused]] Vec3 *f = P.force.data();
       [[maybe_unused]] Vec3 *t = P.torque.data();
+      if constexpr (lanes)
+        if (laws.lanes)
+          begin = PairLanes<Law, periodic>::template run<Buffered>(law_of(0, 0), list, P, cell, dt,
+                                                                   broken, begin, end, par);
       for (std::size_t c = begin; c < end; ++c)
       {
         const std::uint32_t i = list_i[c], j = list_j[c];
@@ -162,7 +158,7 @@ namespace fe2dem::dem::detail
           {
             if constexpr (Law::measure)
             {
-              const Vec3 step = dt * relative_velocity(v[i], v[j], d, cell);
+              const Vec3 step = dt * relative_velocity<periodic>(v[i], v[j], d, cell);
               const Vec3 d_prev = d - step;
               const double r_prev = d_prev.norm();
               const double vn = -step.dot(d) / (dt * std::sqrt(r_sq));
@@ -191,7 +187,7 @@ namespace fe2dem::dem::detail
           if constexpr (Law::rolling)
             g.R_roll = g.arm_i * g.arm_j / (g.arm_i + g.arm_j);
         }
-        g.dv = relative_velocity(v[i], v[j], d, cell);
+        g.dv = relative_velocity<periodic>(v[i], v[j], d, cell);
         if constexpr (Law::measure)
         {
           g.step = dt * g.dv;

@@ -149,6 +149,7 @@ namespace fe2dem::dem
   {
     update_new_pair_kc();
     avx2_kernels_ = avx2_kernels();
+    pair_lanes_ = pair_lanes();
     const Effects pair_effects = neighbours_.pairs.history.effects;
     pair_kernel_laws_ = kernel_laws(pair_laws_.laws(), pair_effects);
     const bool species = pair_kernel_laws_.size() > 1;
@@ -339,7 +340,8 @@ namespace fe2dem::dem
       std::fill(contacts_of_.begin(), contacts_of_.end(), 0);
       tally_.reset();
     }
-    const KernelLaws laws{pair_kernel_laws_.data(), pair_laws_.materials(), avx2_kernels_};
+    const KernelLaws laws{pair_kernel_laws_.data(), pair_laws_.materials(), avx2_kernels_,
+                          pair_lanes_};
     (measure ? pair_kernel_measure_
              : pair_kernel_)(laws, neighbours_.pairs, P, cell_, dt, tally_, broken_,
                              settings_.threads > 1 ? &pair_threads_ : nullptr);

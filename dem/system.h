@@ -174,6 +174,7 @@ namespace fe2dem::dem
     ContactTable pair_laws_;
     std::vector<KernelLaw> pair_kernel_laws_;              ///< as the pair kernels read them
     bool avx2_kernels_ = false;                            ///< the kernels' encoding (kernel_isa.h)
+    bool pair_lanes_ = false; ///< four pairs at a time where the law allows (pair_lanes.h)
     std::vector<std::vector<KernelLaw>> wall_kernel_laws_; ///< per wall
     SimulationSettings settings_;
     bool periodic_ = false;

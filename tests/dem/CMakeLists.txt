@@ -5,6 +5,7 @@ add_executable(dem_tests
   integrator_test.cc
   io_test.cc
   kernel_isa_test.cc
+  pair_lanes_test.cc
   local_healing_test.cc
   packing_test.cc
   periodic_test.cc
