@@ -3,9 +3,11 @@
 // (apply + commit, as a quadrature point's increments), timed in windows interleaved across
 // the samples (machine noise hits them alike), reported as particle-steps per second and as
 // nanoseconds per touching contact and step. A benchmark, not a test.
-//   rve_speed SAMPLE.h5... [--steps S] [--particle-steps P] [--repeats R]
-// P: particle-steps per window and sample (default 2e6: bursts = P / (N S)).
+//   rve_speed SAMPLE.h5... [--steps S] [--particle-steps P] [--repeats R] [--pair-loop one|lanes]
+// P: particle-steps per window and sample (default 2e6: bursts = P / (N S)). --pair-loop one:
+// the pair loop one pair at a time, not four (dem/pair_lanes.h).
 #include "clock.h"
+#include "dem/kernel_isa.h"
 #include "dem/rve/material_point.h"
 
 #include <algorithm>
@@ -29,10 +31,13 @@ int main(int argc, char **argv)
       repeats = std::stoul(argv[++a]);
     else if (arg == "--particle-steps" && a + 1 < argc)
       particle_steps = std::stod(argv[++a]);
+    else if (arg == "--pair-loop" && a + 1 < argc &&
+             (std::string(argv[a + 1]) == "one" || std::string(argv[a + 1]) == "lanes"))
+      use_one_pair_loop(std::string(argv[++a]) == "one");
     else if (arg.rfind("--", 0) == 0)
     {
       std::fprintf(stderr, "usage: rve_speed SAMPLE.h5... [--steps S] [--particle-steps P] "
-                           "[--repeats R]\n");
+                           "[--repeats R] [--pair-loop one|lanes]\n");
       return 2;
     }
     else

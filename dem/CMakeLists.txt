@@ -48,7 +48,10 @@ target_compile_definitions(fe2dem_dem PUBLIC ${HDF5_C_DEFINITIONS})
 # docs/performance.md); OpenMP only there, so that the deal.II units stay without -fopenmp.
 set(FE2DEM_KERNEL_OPTIONS -fno-math-errno)
 if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
-  list(APPEND FE2DEM_KERNEL_OPTIONS --param=inline-unit-growth=1000)
+  # -Wno-psabi: the four-pair loop's helpers (pair_lanes.h) take and return vector types; they
+  # are always inlined, so the ABI GCC warns about (AVX vectors in baseline functions) never
+  # applies, and the warning cannot be silenced by a pragma at the point of instantiation.
+  list(APPEND FE2DEM_KERNEL_OPTIONS --param=inline-unit-growth=1000 -Wno-psabi)
 endif()
 set_source_files_properties(pair_kernels.cc pair_kernels_species.cc PROPERTIES
                             COMPILE_OPTIONS "${OpenMP_CXX_FLAGS};${FE2DEM_KERNEL_OPTIONS}")

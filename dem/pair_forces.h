@@ -21,7 +21,7 @@ namespace fe2dem::dem::detail
     static constexpr bool periodic = Bits & kPeriodic;
     static constexpr bool species = Bits & kSpecies;
     /// The laws pair_lanes.h evaluates four pairs at a time.
-    static constexpr bool lanes = !Law::rolling && !Law::torsion && !Law::measure && !species;
+    static constexpr bool lanes = !Law::rolling && !Law::torsion && !species;
 
     static void run(const KernelLaws &laws, PairList &list, Particles &P, const PeriodicCell &cell,
                     double dt, ContactTally &tally, std::uint64_t &broken, PairThreads *threads)
@@ -138,7 +138,7 @@ namespace fe2dem::dem::detail
       if constexpr (lanes)
         if (laws.lanes)
           begin = PairLanes<Law, periodic>::template run<Buffered>(law_of(0, 0), list, P, cell, dt,
-                                                                   broken, begin, end, par);
+                                                                   tally, broken, begin, end, par);
       for (std::size_t c = begin; c < end; ++c)
       {
         const std::uint32_t i = list_i[c], j = list_j[c];
@@ -157,14 +157,7 @@ namespace fe2dem::dem::detail
           if (h.touching[c])
           {
             if constexpr (Law::measure)
-            {
-              const Vec3 step = dt * relative_velocity<periodic>(v[i], v[j], d, cell);
-              const Vec3 d_prev = d - step;
-              const double r_prev = d_prev.norm();
-              const double vn = -step.dot(d) / (dt * std::sqrt(r_sq));
-              law.tally_opening(touch - r_prev, d_prev.dot(step) / r_prev, vn, inv_a[i] + inv_a[j],
-                                h.at(c), dt, tally);
-            }
+              tally_opening<periodic>(law, d, r_sq, touch, i, j, P, cell, h.at(c), dt, tally);
             history.clear(c);
             ++broken;
           }

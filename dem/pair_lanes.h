@@ -10,9 +10,10 @@
 // loop's bit for bit (tests/dem/pair_lanes_test.cc). Branches become selections: a lane
 // computes both sides (a square root and a division more, in four lanes at once) and keeps its
 // own. The time falls by more than the instructions do: one pair's law is a chain of dependent
-// operations, four independent chains fill the core (docs/performance.md). What the lanes do
-// not cover (rolling, torsion, the measured kernels, species) runs one pair at a time, as does
-// the tail of the list (or of a thread's block).
+// operations, four independent chains fill the core (docs/performance.md). Measuring, each
+// lane's stress and energies are added to the tally in the list's order too. What the lanes do
+// not cover (rolling, torsion, species) runs one pair at a time, as does the tail of the list
+// (or of a thread's block).
 #include "contact_law.h"
 #include "neighbour_list.h"
 #include "pair_threads.h"
@@ -25,10 +26,6 @@
 
 namespace fe2dem::dem::detail
 {
-// The lanes' helpers are always inlined into the kernels, so the vector ABI they would have as
-// functions of the baseline target never applies.
-#pragma GCC diagnostic push
-#pragma GCC diagnostic ignored "-Wpsabi"
   inline constexpr int kLanes = 4;
   /// GCC's vector extension: element-wise arithmetic on four doubles, comparisons give masks.
   using Lanes = double __attribute__((vector_size(8 * kLanes)));
@@ -118,6 +115,10 @@ namespace fe2dem::dem::detail
     return Lanes{v[k[0]], v[k[1]], v[k[2]], v[k[3]]};
   }
 
+  FE2DEM_ALWAYS_INLINE Vec3 lane(const LaneVec &v, int l)
+  {
+    return {v.x[l], v.y[l], v.z[l]};
+  }
   /// The x and y of lane l (z is v.z[l]).
   FE2DEM_ALWAYS_INLINE Pair lane_xy(const LaneVec &v, int l)
   {
@@ -172,19 +173,34 @@ namespace fe2dem::dem::detail
             dv.z + (L(2, 0) * d.x + (L(2, 1) * d.y + L(2, 2) * d.z))};
   }
 
+  /// The work of a contact that opened during the step (ContactLaw::tally_opening), from the
+  /// pair's vector d, |d|^2 and touching distance.
+  template <bool periodic, class Law>
+  void tally_opening(const Law &law, const Vec3 &d, double r_sq, double touch, std::uint32_t i,
+                     std::uint32_t j, const Particles &P, const PeriodicCell &cell,
+                     const HistoryRef &h, double dt, ContactTally &tally)
+  {
+    const Vec3 step = dt * relative_velocity<periodic>(P.velocity[i], P.velocity[j], d, cell);
+    const Vec3 d_prev = d - step;
+    const double r_prev = d_prev.norm();
+    const double vn = -step.dot(d) / (dt * std::sqrt(r_sq));
+    law.tally_opening(touch - r_prev, d_prev.dot(step) / r_prev, vn,
+                      P.inv_radius[i] + P.inv_radius[j], h, dt, tally);
+  }
+
   template <class Law, bool periodic>
   struct PairLanes
   {
-    static_assert(!Law::rolling && !Law::torsion && !Law::measure);
+    static_assert(!Law::rolling && !Law::torsion);
 
     /// Pairs begin .. begin + 4k, where k is the most that fit before end; returns where the
     /// one-pair loop takes over. Buffered: each contact into its slot of `par` (pair_threads.h),
     /// else added to the particles at once.
     template <bool Buffered>
-    FE2DEM_ALWAYS_INLINE static std::size_t run(const Law &law, PairList &list, Particles &P,
-                                                [[maybe_unused]] const PeriodicCell &cell,
-                                                double dt, std::uint64_t &broken, std::size_t begin,
-                                                std::size_t end, [[maybe_unused]] PairThreads *par)
+    FE2DEM_ALWAYS_INLINE static std::size_t
+    run(const Law &law, PairList &list, Particles &P, [[maybe_unused]] const PeriodicCell &cell,
+        double dt, [[maybe_unused]] ContactTally &tally, std::uint64_t &broken, std::size_t begin,
+        std::size_t end, [[maybe_unused]] PairThreads *par)
     {
       const ContactParameters &p = law.p;
       ContactHistory &history = list.history;
@@ -222,24 +238,68 @@ namespace fe2dem::dem::detail
           kc = Lanes{} + p.kc;
 
         const Lanes vn = -dot(dv, n);
-        Lanes f_n;
+        const Lanes zero{};
+        // measuring: the step's start, and what each lane adds to the tally (ContactLaw)
+        [[maybe_unused]] LaneMask fresh;
+        [[maybe_unused]] LaneVec step, n_prev;
+        [[maybe_unused]] Lanes delta_prev, f_prev, stored_n, work_n, viscous_n, weight;
+        if constexpr (Law::measure)
+        {
+          fresh = LaneMask{h.touching[c0] ? 0 : -1, h.touching[c0 + 1] ? 0 : -1,
+                           h.touching[c0 + 2] ? 0 : -1, h.touching[c0 + 3] ? 0 : -1};
+          step = dt * dv;
+          const LaneVec d_prev = d - step;
+          const Lanes r_prev = lanes_sqrt(dot(d_prev, d_prev));
+          n_prev = {d_prev.x / r_prev, d_prev.y / r_prev, d_prev.z / r_prev};
+          delta_prev = touch - r_prev;
+          weight = select(fresh, zero + 0.5, zero + 1.0);
+        }
+        Lanes f_hys;
         [[maybe_unused]] Lanes delta_max;
         if constexpr (Law::plastic)
         {
           std::memcpy(&delta_max, h.delta_max + c0, sizeof delta_max);
           const Lanes inv_R = gather(inv_a, i) + gather(inv_a, j);
-          f_n = luding(p, law.inv_delta_max_star_per_curvature * inv_R, kc, delta, delta_max);
+          const Lanes inv_d_star = law.inv_delta_max_star_per_curvature * inv_R;
+          if constexpr (Law::measure)
+          {
+            Lanes delta_max_before = delta_max; // the start's force, from the start's history
+            f_prev = select(fresh, zero, luding(p, inv_d_star, kc, delta_prev, delta_max_before));
+          }
+          f_hys = luding(p, inv_d_star, kc, delta, delta_max);
+          if constexpr (Law::measure)
+          {
+            // luding_stored_energy: on the k2 line through (delta0, 0)
+            const Lanes k2 = p.k1 + (p.k2_max - p.k1) * (delta_max * inv_d_star);
+            const Lanes e = delta - (1.0 - p.k1 / k2) * delta_max;
+            stored_n = 0.5 * k2 * e * e;
+          }
         }
         else
-          f_n = p.k2_max * delta;
+        {
+          f_hys = p.k2_max * delta;
+          if constexpr (Law::measure)
+          {
+            f_prev = select(fresh, zero, p.k2_max * delta_prev);
+            stored_n = 0.5 * p.k2_max * delta * delta;
+          }
+        }
+        Lanes f_n = f_hys;
         if constexpr (Law::viscous)
           f_n = f_n + p.gamma * vn;
+        if constexpr (Law::measure)
+        {
+          work_n = 0.5 * (f_prev * dot(n_prev, step) + f_hys * dot(n, step));
+          if constexpr (Law::viscous)
+            viscous_n = weight * p.gamma * vn * vn * dt;
+        }
 
         LaneVec force = f_n * n;
         [[maybe_unused]] LaneVec torque_i, torque_j, xi;
+        [[maybe_unused]] LaneMask slipped;
+        [[maybe_unused]] Lanes work_t, work_t_stuck, viscous_t, stored_t;
         if constexpr (Law::sliding)
         {
-          const Lanes zero{};
           const Lanes f_sum = f_n + kc * delta;
           const Lanes f_ref = select(zero < f_sum, f_sum, zero); // std::max(0, f_sum)
           const Lanes arm_i = a_i - 0.5 * delta, arm_j = a_j - 0.5 * delta;
@@ -249,15 +309,25 @@ namespace fe2dem::dem::detail
           const Vec3 *xi_c = h.xi_t + c0;
           xi = gather(xi_c[0].data(), xi_c[1].data(), xi_c[2].data(), xi_c[3].data());
           project(xi, n);
-          const LaneVec ft = slide(p.sliding, p.sliding.mu * f_ref, vt, dt, xi);
+          const LaneVec ft = slide(p.sliding, p.sliding.mu * f_ref, vt, dt, xi, slipped);
           const LaneVec nxf = cross(n, ft);
           force = force + ft;
           const LaneVec none{zero, zero, zero};
           torque_i = none - arm_i * nxf;
           torque_j = none - arm_j * nxf;
+          if constexpr (Law::measure)
+          {
+            // ContactLaw::tally_slider
+            const SliderParameters &sl = p.sliding;
+            const Lanes vt_sq = dot(vt, vt);
+            work_t = dot(ft + sl.gamma * vt, vt) * dt;
+            work_t_stuck = 0.5 * sl.k * vt_sq * dt * dt;
+            viscous_t = weight * sl.gamma * vt_sq * dt;
+            stored_t = 0.5 * sl.k * dot(xi, xi);
+          }
         }
 
-        // into the particles and the history, in the list's order
+        // into the particles, the history and the tally, in the list's order
 #pragma GCC unroll 4
         for (int l = 0; l < kLanes; ++l)
         {
@@ -266,6 +336,9 @@ namespace fe2dem::dem::detail
           {
             if (h.touching[c])
             {
+              if constexpr (Law::measure)
+                tally_opening<periodic>(law, lane(d, l), r_sq[l], touch[l], i[l], j[l], P, cell,
+                                        h.at(c), dt, tally);
               history.clear(c);
               ++broken;
             }
@@ -276,6 +349,21 @@ namespace fe2dem::dem::detail
             h.delta_max[c] = delta_max[l];
           if constexpr (Law::sliding)
             store_lane(h.xi_t[c], xi, l);
+          if constexpr (Law::measure)
+          {
+            tally.stored_normal += stored_n[l];
+            tally.work_normal -= work_n[l];
+            if constexpr (Law::viscous)
+              tally.viscous += viscous_n[l];
+            if constexpr (Law::sliding)
+            {
+              tally.work_sliding -= work_t[l];
+              if (!slipped[l])
+                tally.work_sliding -= work_t_stuck[l];
+              tally.viscous += viscous_t[l];
+              tally.stored_sliding += stored_t[l];
+            }
+          }
           if constexpr (Buffered)
           {
             store_lane(par->force[c], force, l);
@@ -283,6 +371,11 @@ namespace fe2dem::dem::detail
             {
               store_lane(par->torque_i[c], torque_i, l);
               store_lane(par->torque_j[c], torque_j, l);
+            }
+            if constexpr (Law::measure)
+            {
+              par->branch[c] = lane(d, l);
+              ++tally.touching;
             }
             continue;
           }
@@ -292,6 +385,16 @@ namespace fe2dem::dem::detail
           {
             add_lane(t[i[l]], torque_i, l);
             add_lane(t[j[l]], torque_j, l);
+          }
+          if constexpr (Law::measure)
+          {
+            tally.moment += lane(force, l) * lane(d, l).transpose();
+            ++tally.touching;
+            if (tally.contacts_of)
+            {
+              ++(*tally.contacts_of)[i[l]];
+              ++(*tally.contacts_of)[j[l]];
+            }
           }
         }
       }
@@ -345,17 +448,17 @@ namespace fe2dem::dem::detail
 
     /// slider_force (slider.h) in lanes.
     FE2DEM_ALWAYS_INLINE static LaneVec slide(const SliderParameters &s, Lanes f_coulomb,
-                                              const LaneVec &vt, double dt, LaneVec &xi)
+                                              const LaneVec &vt, double dt, LaneVec &xi,
+                                              LaneMask &slipped)
     {
       xi = xi + dt * vt;
       const LaneVec f0 = -s.k * xi - s.gamma * vt;
       const Lanes f0_sq = dot(f0, f0);
-      const LaneMask slipped = f0_sq > f_coulomb * f_coulomb;
+      slipped = f0_sq > f_coulomb * f_coulomb;
       const LaneVec f = (f_coulomb / lanes_sqrt(f0_sq)) * f0;
       const LaneVec sum = f + s.gamma * vt;
       xi = select(slipped, LaneVec{-sum.x / s.k, -sum.y / s.k, -sum.z / s.k}, xi);
       return select(slipped, f, f0);
     }
   };
-#pragma GCC diagnostic pop
 } // namespace fe2dem::dem::detail

@@ -2,7 +2,8 @@
 // lane by lane and adds the forces in the list's order: every scene it covers runs the same
 // trajectory bit for bit with either loop, and in both instruction encodings. The scenes go
 // through every branch the lanes select: plastic loading (also beyond delta_max*), unloading,
-// the adhesive re-set, breaking, sticking and slipping springs, fresh contacts, image shifts.
+// the adhesive re-set, breaking, sticking and slipping springs, fresh contacts, image shifts;
+// and the measured kernels' stress and energy ledger are the same too.
 #include "scenes.h"
 
 #include "dem/kernel_isa.h"
@@ -38,11 +39,12 @@ namespace
     return std::count(touching.begin(), touching.end(), 1);
   }
 
+  /// Every third step measured (stress, energy ledger): both kernels of each law.
   void step_all(std::vector<System> &systems, int steps)
   {
     for (int n = 0; n < steps; ++n)
       for (System &s : systems)
-        s.step(false);
+        s.step(n % 3 == 0);
   }
 
   void expect_same_runs(const std::vector<System> &systems)
@@ -51,6 +53,12 @@ namespace
     {
       SCOPED_TRACE(k == 1 ? "lanes" : "lanes, baseline encoding");
       expect_same_trajectory(systems[0], systems[k]);
+      const EnergyLedger &a = systems[0].ledger(), &b = systems[k].ledger();
+      EXPECT_EQ(a.viscous, b.viscous);
+      EXPECT_EQ(a.normal_work, b.normal_work);
+      EXPECT_EQ(a.sliding_work, b.sliding_work);
+      EXPECT_EQ(systems[0].last_tally().stored_normal, systems[k].last_tally().stored_normal);
+      EXPECT_EQ(systems[0].last_tally().stored_sliding, systems[k].last_tally().stored_sliding);
     }
   }
 
@@ -64,10 +72,9 @@ namespace
     return law;
   }
 
-  /// 512 overlapping, stirred spheres in a cell sheared in x-y and stretched along z (no
-  /// servo: a servo measures every step, which the lanes do not cover).
+  /// 512 overlapping, stirred spheres in a cell sheared in x-y and stretched along z.
   System sheared_stretched_lattice(const ContactParameters &law, bool local_adhesion,
-                                   int threads = 1)
+                                   int threads = 1, bool track_energy = false)
   {
     const int n = 8;
     const double s0 = 1.96 * kRadius;
@@ -78,7 +85,7 @@ namespace
     PeriodicCell cell = PeriodicCell::box(Vec3::Constant(n * s0));
     cell.control.velocity_gradient(0, 1) = 300;
     cell.control.velocity_gradient(2, 2) = 100;
-    SimulationSettings s = settings(2e-6);
+    SimulationSettings s = settings(2e-6, track_energy);
     s.local_adhesion = local_adhesion;
     s.threads = threads;
     return System(std::move(P), cell, ContactTable(1, law), s);
@@ -92,7 +99,7 @@ TEST(PairLanes, EqualTheOnePairLoopBitForBitBetweenWallsInCompressionAndTension)
   std::vector<System> systems = built_three_ways(
       [&]
       {
-        SimulationSettings s = settings(2e-6);
+        SimulationSettings s = settings(2e-6, true); // the ledger: every step measured
         s.background_damping = 1e-3;
         return System(scene.particles, scene.box, scene.walls, law, s);
       });
@@ -150,8 +157,8 @@ TEST(PairLanes, EqualTheOnePairLoopBitForBitInAShearedStretchedPeriodicCellForEa
 TEST(PairLanes, EqualTheOnePairLoopBitForBitOnTwoThreads)
 {
   // the threads' loop puts each contact into its slot instead of adding it (pair_threads.h)
-  std::vector<System> systems =
-      built_three_ways([] { return sheared_stretched_lattice(shallow_plastic_law(), false, 2); });
+  std::vector<System> systems = built_three_ways(
+      [] { return sheared_stretched_lattice(shallow_plastic_law(), false, 2, true); });
   step_all(systems, 400);
   ASSERT_GT(touching_pairs(systems[0]), 200u);
   ASSERT_GT(systems[0].broken_contacts(), 50u);
