@@ -63,6 +63,36 @@ namespace
     bar.replace(bar.find("set Coarse cell size = 1"), 24, "set Coarse cell size = 0.5");
     return bar;
   }
+
+  /// The bar pulled further, at a tolerance at which a cluster splits and its offspring lives
+  /// on: the material, and the time of the first converged step that has one (a checkpoint
+  /// there holds it). Which members leave together is a cascade of the checks' errors,
+  /// sensitive to round-off (a machine's libraries move it), so the scenario is chosen among a
+  /// few tolerances, the same on every rank (the runs are serial and bit-for-bit reproducible).
+  struct SplitScenario
+  {
+    std::string material;
+    double split_time = 0;
+  };
+  SplitScenario split_scenario()
+  {
+    const std::string rank =
+        std::to_string(dealii::Utilities::MPI::this_mpi_process(MPI_COMM_WORLD));
+    for (const char *tolerance : {"3e-4", "2.5e-4", "4e-4", "7e-4", "2e-4", "5e-4"})
+    {
+      const std::string material = two_sample_bar_material(sharing(tolerance));
+      std::ostringstream log;
+      fem::Solid<2> solid(job(pulled_further(), material, ".scenario" + rank), MPI_COMM_SELF, log);
+      if (!solid.run().completed)
+        continue;
+      const auto steps = shared_modes(log.str()); // the initial state, then steps of 0.25
+      for (std::size_t k = 1; k + 1 < steps.size(); ++k)
+        if (steps[k][2] > 2 && steps.back()[0] > 0)
+          return {material, 0.25 * double(k)};
+    }
+    ADD_FAILURE() << "no tolerance splits a cluster of the pulled bar before its last step";
+    return {};
+  }
 } // namespace
 
 namespace
@@ -200,7 +230,8 @@ TEST(Sharing, ACheckedMemberBeyondTheToleranceRunsItsOwnRVEFromTheSharedState)
 
 TEST(Sharing, ARestartContinuesBitForBitWithMembersLeavingOnTheWay)
 {
-  const std::string material = two_sample_bar_material(sharing("3e-4"));
+  const auto [material, split_time] = split_scenario();
+  ASSERT_GT(split_time, 0);
   const fem::Parameters whole_job = job(pulled_further(), material, ".whole");
   std::ostringstream log;
   fem::Solid<2> whole(whole_job, MPI_COMM_SELF, log);
@@ -212,7 +243,7 @@ TEST(Sharing, ARestartContinuesBitForBitWithMembersLeavingOnTheWay)
   EXPECT_GT(steps.back()[0], 0);  // by the end some run their own RVEs ...
   EXPECT_GT(most_rves(steps), 2); // ... and a cluster split on the way
   fem::Parameters first = job(pulled_further(), material, ".first");
-  first.stepping.end_time = 0.75; // its checkpoint holds a split cluster (step 3)
+  first.stepping.end_time = split_time; // its checkpoint holds a split cluster
   {
     fem::Solid<2> solid(first, MPI_COMM_SELF, quiet());
     ASSERT_TRUE(solid.run().completed);
@@ -226,7 +257,8 @@ TEST(Ranks, SharedPointsOnTwoRanksEqualOneRankBitForBitAlsoAfterARestartOnOne)
   if (dealii::Utilities::MPI::n_mpi_processes(MPI_COMM_WORLD) < 2)
     GTEST_SKIP() << "run with mpirun -np 2 (ctest coupling.Ranks)";
   const std::string bar = pulled_further();
-  const std::string material = two_sample_bar_material(sharing("3e-4"));
+  const auto [material, split_time] = split_scenario();
+  ASSERT_GT(split_time, 0);
   const fem::Parameters world = job(bar, material, ".world");
   std::ostringstream log;
   fem::Solid<2> distributed(world, MPI_COMM_WORLD, log);
@@ -246,9 +278,9 @@ TEST(Ranks, SharedPointsOnTwoRanksEqualOneRankBitForBitAlsoAfterARestartOnOne)
   MPI_Barrier(MPI_COMM_WORLD);
   EXPECT_EQ(read_file(world.output.directory + "/curve.csv"),
             read_file(alone.output.directory + "/curve.csv"));
-  // a checkpoint of the two ranks, holding a split cluster (step 3), continued on each alone
+  // a checkpoint of the two ranks, holding a split cluster, continued on each alone
   fem::Parameters first = job(bar, material, ".first");
-  first.stepping.end_time = 0.75;
+  first.stepping.end_time = split_time;
   {
     fem::Solid<2> solid(first, MPI_COMM_WORLD, quiet());
     ASSERT_TRUE(solid.run().completed);
