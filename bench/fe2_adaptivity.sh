@@ -13,10 +13,15 @@
 # too).
 # EXAMPLE3=1 runs instead example 3 (examples/fe2/notched_bar.prm: 42 cells, 168 RVEs of 200
 # spheres, 1000 DEM steps per increment) pulled monotonically to t = 0.2.
+# PAST_PEAK=1 runs instead the same bar (the component study's, examples/component/fe2.prm) under
+# path following on the upper notch's opening, through its peak and softening to t = 0.6: the
+# errors are then read at equal pseudo-time (the opening), and the peak force's error is
+# reported too.
 # PARALLEL=1 runs instead the cyclic load, full and at the default tolerance, on 1 rank and on 2
 # ranks of 1 RVE thread each, interleaved twice: wall times and each rank's idle share.
 # Usage: bench/fe2_adaptivity.sh [OUT=output/fe2_adaptivity] (FE2DEM=path/to/fe2dem if not
-# build/fe2dem; TOLERANCES="0.002 0.005 0.01 0.02 0.05" by default).
+# build/fe2dem; TOLERANCES="0.002 0.005 0.01 0.02 0.05" by default; KEEP=1 keeps the runs that
+# OUT already holds, with their wall times, and makes only the others; the table is rewritten).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 fe2dem=${FE2DEM:-build/fe2dem}
@@ -39,38 +44,60 @@ if [ -n "${EXAMPLE3:-}" ]; then # example 3 at full size, pulled to t = 0.2 (bef
         --set "Output/Checkpoint interval=0")
   loads=example3
 fi
-declare -A end_time=([cyclic]=0.8 [monotonic]=0.6 [example3]=0.2)
+if [ -n "${PAST_PEAK:-}" ]; then # the component study's bar under opening control, past its peak
+  base=(examples/component/fe2.prm --set "Material/RVE/Sample/Cache folder=$out/samples"
+        --set "Output/VTU interval=0" --set "Output/Checkpoint interval=0")
+  programme[past_peak]="0 0, 1 1.2e-2"
+  loads=past_peak
+fi
+declare -A end_time=([cyclic]=0.8 [monotonic]=0.6 [example3]=0.2 [past_peak]=0.6)
 run() { # load, tolerance (full: adaptivity off)
   local load=$1 tolerance=$2 name="$1_$2" t0 t1
   local a=()
   [ "$tolerance" != full ] && a=(--set "Material/RVE/Adaptivity/Enabled=true"
                                  --set "Material/RVE/Adaptivity/Tolerance=$tolerance"
                                  --set "Material/RVE/Adaptivity/Sharing=$sharing")
-  t0=$(date +%s.%N)
-  "$fe2dem" macro "${base[@]}" --set "Load stepping/End time=${end_time[$load]}" \
-    --set "Boundary conditions/Displacement=0: y: 0; 1: x: ${programme[$load]}" \
-    ${a[@]+"${a[@]}"} --output "$out/$name" > "$out/$name.log" 2>&1 || true
-  t1=$(date +%s.%N)
+  if [ -n "${KEEP:-}" ] && [ -f "$out/$name.wall" ]; then # a run made before, kept
+    read -r t0 t1 < "$out/$name.wall"
+  else
+    t0=$(date +%s.%N)
+    "$fe2dem" macro "${base[@]}" --set "Load stepping/End time=${end_time[$load]}" \
+      --set "Boundary conditions/Displacement=0: y: 0; 1: x: ${programme[$load]}" \
+      ${a[@]+"${a[@]}"} --output "$out/$name" > "$out/$name.log" 2>&1 || true
+    t1=$(date +%s.%N)
+    echo "$t0 $t1" > "$out/$name.wall"
+  fi
   /usr/bin/python3 - "$out" "$load" "$tolerance" "$t0" "$t1" <<'PY'
 import csv, re, sys
 out, load, tolerance, t0, t1 = sys.argv[1], sys.argv[2], sys.argv[3], float(sys.argv[4]), float(sys.argv[5])
 def curve(name):
     rows = list(csv.DictReader(open(f"{out}/{name}/curve.csv")))
-    return [float(r["F1_x"]) for r in rows], sum(int(r["iterations"]) for r in rows[1:])
-force, newton = curve(f"{load}_{tolerance}")
-full, _ = curve(f"{load}_full")
+    return ([float(r["time"]) for r in rows], [float(r["F1_x"]) for r in rows],
+            sum(int(r["iterations"]) for r in rows[1:]))
+time, force, newton = curve(f"{load}_{tolerance}")
+full_time, full, _ = curve(f"{load}_full")
 peak = max(abs(f) for f in full)
-error = max(abs(a - b) for a, b in zip(force, full)) / peak if len(force) == len(full) else float("nan")
+# at equal times (steps cut differently under path following: linear between a run's steps;
+# only up to where both runs got)
+reach = min(time[-1], full_time[-1])
+def at(t):
+    k = next(k for k in range(1, len(time)) if time[k] >= t)
+    return force[k - 1] + (force[k] - force[k - 1]) * (t - time[k - 1]) / (time[k] - time[k - 1])
+errors = [abs(at(t) - f) for t, f in zip(full_time[1:], full[1:]) if t <= reach]
+error = max(errors) / peak if errors else float("nan")
+peak_error = (max(abs(f) for t, f in zip(time, force) if t <= reach) - max(
+    abs(f) for t, f in zip(full_time, full) if t <= reach)) / peak
 log = open(f"{out}/{load}_{tolerance}.log").read()
 work = re.search(r"RVEs: \S+ updates, \S+ DEM steps each, (\S+) particle-steps", log)
 modes = re.search(r"point-steps by DEM ([^,\s]+), frozen ([^,\s]+)(?:, shared (\S+))?", log)
 share = (float(modes.group(1)) / sum(float(g) for g in modes.groups() if g) if modes else 1.0)
 steps = float(work.group(1)) if work else float("nan")
-print(f"{load:9s} tolerance {tolerance:>6s}: force error {100 * error:6.3f} % of the peak, "
+print(f"{load:9s} tolerance {tolerance:>6s}: force error {100 * error:6.3f} % of the peak "
+      f"(peak {100 * peak_error:+6.3f} %, to t = {reach:g}), "
       f"DEM point-steps {100 * share:5.1f} %, particle-steps {steps:9.3g}, newton {newton:4d}, "
       f"wall {t1 - t0:6.1f} s")
 with open(f"{out}/adaptivity.csv", "a") as f:
-    f.write(f"{load},{tolerance},{error},{share},{steps},{newton},{t1 - t0}\n")
+    f.write(f"{load},{tolerance},{error},{share},{steps},{newton},{t1 - t0},{peak_error},{reach}\n")
 PY
 }
 echo "load before: $(cut -d' ' -f1-3 /proc/loadavg)"
@@ -98,7 +125,7 @@ if [ -n "${PARALLEL:-}" ]; then
   done
   exit 0
 fi
-echo "load,tolerance,force_error,dem_share,particle_steps,newton,wall_s" > "$out/adaptivity.csv"
+echo "load,tolerance,force_error,dem_share,particle_steps,newton,wall_s,peak_error,reached" > "$out/adaptivity.csv"
 for load in $loads; do
   run "$load" full
   for tolerance in $tolerances; do

@@ -5,8 +5,9 @@
 
 Left: the force error against full FE2 (relative to its peak) against wall time, one point per
 tolerance; right: the share of point-steps answered by DEM against wall time; full FE2 is the
-point at 100 % DEM. With --curves OUT, a third panel shows the cyclic force-displacement curves
-of full FE2 and of the largest tolerance."""
+point at 100 % DEM. With --curves OUT, a third panel shows the force-displacement curves (of the
+cyclic load if the table has it; against the notch opening for the runs past the peak) of full
+FE2 and of the largest tolerance (or of --curve-tolerance)."""
 import argparse
 import csv
 import os
@@ -21,6 +22,7 @@ def main():
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("table")
     parser.add_argument("--curves", help="the benchmark's output folder (OUT)")
+    parser.add_argument("--curve-tolerance", help="the tolerance whose curve the third panel shows")
     parser.add_argument("--output", required=True)
     args = parser.parse_args()
     rows = list(csv.DictReader(open(args.table)))
@@ -37,7 +39,10 @@ def main():
         for r, w in zip(adaptive, wall):
             if float(r["force_error"]) == 0:
                 continue  # every point in DEM: the full run's answer
-            ax[0].annotate(r["tolerance"], (w, 100 * float(r["force_error"])), fontsize=7,
+            label = r["tolerance"]
+            if full and float(r.get("reached") or "inf") < float(full[0].get("reached") or "inf"):
+                label += f" (stopped at t = {float(r['reached']):g})"
+            ax[0].annotate(label, (w, 100 * float(r["force_error"])), fontsize=7,
                            xytext=(3, 3), textcoords="offset points")
         ax[1].plot([float(r["wall_s"]) for r in mine], [100 * float(r["dem_share"]) for r in mine],
                    marker=marker, color=line.get_color(), label=load)
@@ -54,17 +59,19 @@ def main():
         a.grid(alpha=0.3)
         a.legend(fontsize=8)
     if args.curves:
-        tolerances = [r["tolerance"] for r in rows if r["load"] == "cyclic" and r["tolerance"] != "full"]
-        for name, style in (("cyclic_full", "-"), (f"cyclic_{max(tolerances, key=float)}", "--")):
-            u, f = [], []
-            for r in csv.DictReader(open(os.path.join(args.curves, name, "curve.csv"))):
-                u.append(float(r["u1_x"]))
-                f.append(float(r["F1_x"]))
-            ax[2].plot(u, f, style, label=name.replace("cyclic_", "tolerance ").replace(
-                "tolerance full", "full FE2"))
-        ax[2].set_xlabel("displacement of the pulled face [m]")
+        load = "cyclic" if "cyclic" in loads else loads[0]
+        tolerances = [r["tolerance"] for r in rows if r["load"] == load and r["tolerance"] != "full"]
+        shown = args.curve_tolerance or max(tolerances, key=float)
+        for name, style in ((f"{load}_full", "-"), (f"{load}_{shown}", "--")):
+            curve = list(csv.DictReader(open(os.path.join(args.curves, name, "curve.csv"))))
+            column = "opening" if "opening" in curve[0] else "u1_x"
+            ax[2].plot([float(r[column]) for r in curve], [float(r["F1_x"]) for r in curve], style,
+                       label=name.replace(f"{load}_", "tolerance ").replace(
+                           "tolerance full", "full FE2"))
+        ax[2].set_xlabel("notch opening [m]" if column == "opening"
+                         else "displacement of the pulled face [m]")
         ax[2].set_ylabel("force [N/m]")
-        ax[2].set_title("cyclic load", fontsize=9)
+        ax[2].set_title(f"{load} load", fontsize=9)
         ax[2].grid(alpha=0.3)
         ax[2].legend(fontsize=8)
     fig.tight_layout()
