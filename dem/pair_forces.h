@@ -5,6 +5,7 @@
 // (+26 % instructions per step of bench-A, docs/performance.md).
 #include "force_kernels.h"
 #include "kernel_isa.h"
+#include "pair_arrays.h"
 #include "pair_lanes.h"
 #include "pair_threads.h"
 
@@ -125,16 +126,8 @@ namespace fe2dem::dem::detail
           return Law{table[0]};
       };
       ContactHistory &history = list.history;
-      const typename Law::HistoryArrays h = Law::history_arrays(history);
-      const std::uint32_t *const list_i = list.i.data(), *const list_j = list.j.data();
-      [[maybe_unused]] const Image *const image = list.image.data();
-      const Vec3 *x = P.position.data();
-      const Vec3 *v = P.velocity.data();
-      const Vec3 *w = P.spin.data();
-      const double *a = P.radius.data();
-      [[maybe_unused]] const double *inv_a = P.inv_radius.data();
-      [[maybe_unused]] Vec3 *f = P.force.data();
-      [[maybe_unused]] Vec3 *t = P.torque.data();
+      [[maybe_unused]] const auto [h, list_i, list_j, image, x, v, w, a, inv_a, f, t] =
+          pair_arrays<Law>(list, P);
       if constexpr (lanes)
         if (laws.lanes)
           begin = PairLanes<Law, periodic>::template run<Buffered>(law_of(0, 0), list, P, cell, dt,

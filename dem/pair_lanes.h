@@ -16,6 +16,7 @@
 // (or of a thread's block).
 #include "contact_law.h"
 #include "neighbour_list.h"
+#include "pair_arrays.h"
 #include "pair_threads.h"
 #include "particles.h"
 #include "periodic_cell.h"
@@ -204,16 +205,8 @@ namespace fe2dem::dem::detail
     {
       const ContactParameters &p = law.p;
       ContactHistory &history = list.history;
-      const typename Law::HistoryArrays h = Law::history_arrays(history);
-      const std::uint32_t *const list_i = list.i.data(), *const list_j = list.j.data();
-      [[maybe_unused]] const Image *const image = list.image.data();
-      const Vec3 *x = P.position.data();
-      const Vec3 *v = P.velocity.data();
-      [[maybe_unused]] const Vec3 *w = P.spin.data();
-      const double *a = P.radius.data();
-      [[maybe_unused]] const double *inv_a = P.inv_radius.data();
-      Vec3 *f = P.force.data();
-      [[maybe_unused]] Vec3 *t = P.torque.data();
+      [[maybe_unused]] const auto [h, list_i, list_j, image, x, v, w, a, inv_a, f, t] =
+          pair_arrays<Law>(list, P);
       std::size_t c0 = begin;
       for (; c0 + kLanes <= end; c0 += kLanes)
       {
