@@ -23,6 +23,7 @@ namespace fe2dem::coupling
   {
     is_open = true;
     is_trusted = at_reversal;
+    unloading_increments = 0;
     lower = upper = strain;
     stiffness = tangent;
     const double stiffness_norm = tangent.norm();
@@ -46,6 +47,7 @@ namespace fe2dem::coupling
     // on reversing (a plastic point's) to show above the tolerance: |d eps| >= 10 x the widening.
     const double largest = largest_component<dim>(increment);
     const bool reversal = increment * step < 0 && largest >= 10 * slack;
+    const bool unloading = stress * increment < 0;
     const double scale = std::max(s.norm(), stress.norm());
     const Stress miss = s - predict(strain);
     const double error = scale > 0 ? miss.norm() / scale
@@ -67,6 +69,7 @@ namespace fe2dem::coupling
         upper[index] = std::max(upper[index], strain[index]);
       }
       is_trusted = is_trusted || reversal;
+      unloading_increments = unloading ? std::min(unloading_increments + 1, 2u) : 0;
       last = strain;
       stress = s;
     }
@@ -78,14 +81,25 @@ namespace fe2dem::coupling
   }
 
   template <int dim>
-  bool ElasticRange<dim>::covers(const Strain &strain) const
+  bool ElasticRange<dim>::covers(const Strain &strain, const bool extrapolate) const
   {
-    if (!is_open || !is_trusted)
+    const bool branch = extrapolate && unloads();
+    if (!is_open || !(is_trusted || branch))
       return false;
+    const bool onward = branch && predict(strain).norm() < stress.norm();
     for (unsigned int c = 0; c < components(dim); ++c)
     {
       const auto index = Strain::unrolled_to_component_indices(c);
-      if (strain[index] < lower[index] - slack || strain[index] > upper[index] + slack)
+      double below = lower[index] - slack, above = upper[index] + slack;
+      if (onward) // as far again as the branch reaches, in its direction
+      {
+        const double reach = upper[index] - lower[index];
+        if (step[index] < 0)
+          below -= reach;
+        else if (step[index] > 0)
+          above += reach;
+      }
+      if (strain[index] < below || strain[index] > above)
         return false;
     }
     return true;
@@ -110,7 +124,9 @@ namespace fe2dem::coupling
   template <int dim>
   void ElasticRange<dim>::save(std::ostream &out) const
   {
-    const unsigned char flags[2] = {is_open, is_trusted};
+    // (the unloading count in the trust byte's upper bits: records written before it read as 0)
+    const unsigned char flags[2] = {is_open,
+                                    static_cast<unsigned char>(is_trusted | unloading_increments << 1)};
     write(out, flags);
     for (const Strain *t : {&lower, &upper, &last, &step, &stress})
       write(out, *t);
@@ -127,10 +143,11 @@ namespace fe2dem::coupling
       read(in, *t);
     read(in, slack);
     read(in, stiffness);
-    if (!in || flags[0] > 1 || flags[1] > 1)
+    if (!in || flags[0] > 1 || flags[1] > (1 | 2 << 1))
       throw std::runtime_error("checkpoint: a damaged record of a point's elastic range");
     is_open = flags[0];
-    is_trusted = flags[1];
+    is_trusted = flags[1] & 1;
+    unloading_increments = flags[1] >> 1;
   }
 
   template class ElasticRange<2>;

@@ -18,6 +18,14 @@
 // tolerance x |stress| / |stiffness|: a strain change whose stress error stays within the
 // tolerance whatever the true stiffness between zero and the model's) is answered by the model
 // from the last DEM state. docs/fe2.md, "Adaptive FE²", states the rule and measures it.
+//
+// Unloading branches followed on (Extrapolate unloading): a point that unloads monotonically
+// (the far field of a component whose crack opens) never returns into strains it traversed. A
+// range whose model predicted its last two or more increments, all of them unloading (stress :
+// increment < 0, the strain moving against the stress, as the elastic release of a damaged or
+// plastic point does), is trusted too, and answers beyond its states in the direction of its last
+// increment, as far again as the range reaches, while the model's stress keeps falling. The
+// frozen point's DEM check (at least every Maximum frozen steps) then tests the extrapolation.
 #include <deal.II/base/symmetric_tensor.h>
 
 #include <algorithm>
@@ -36,6 +44,8 @@ namespace fe2dem::coupling
     /// A frozen point runs its DEM sample (the accumulated strain applied for real) at least
     /// every this many converged steps.
     unsigned int max_frozen_steps = 10;
+    /// Frozen points answer also beyond a trusted unloading branch (see above).
+    bool extrapolate_unloading = false;
     /// Shared points: the points of one sample share one RVE while it answers them within
     /// the tolerance (coupling/shared_points.h).
     bool sharing = false;
@@ -68,8 +78,9 @@ namespace fe2dem::coupling
     /// Forget every state (the point's response changed, e.g. it healed).
     void close() { *this = ElasticRange(); }
 
-    /// Whether @p strain lies in the trusted range.
-    bool covers(const Strain &strain) const;
+    /// Whether @p strain lies in the trusted range (@p extrapolate: or on beyond an unloading
+    /// branch).
+    bool covers(const Strain &strain, bool extrapolate = false) const;
 
     /// The model's stress at @p strain, from the last DEM state.
     Stress predict(const Strain &strain) const { return stress + stiffness * (strain - last); }
@@ -83,7 +94,12 @@ namespace fe2dem::coupling
     void start(const Strain &strain, const Stress &stress, const Stiffness &tangent,
                bool at_reversal, double tolerance);
 
+    /// Whether the range is an unloading branch the model followed: its last increments
+    /// (at least two) were all predicted and unloading.
+    bool unloads() const { return unloading_increments >= 2; }
+
     bool is_open = false, is_trusted = false;
+    unsigned int unloading_increments = 0; ///< predicted and unloading, in a row (at most 2 kept)
     Strain lower, upper; ///< box of the range's strains, componentwise
     double slack = 0;    ///< its widening, per component
     Strain last, step;   ///< strain of the last DEM state and the increment that reached it

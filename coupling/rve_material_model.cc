@@ -6,6 +6,8 @@
 #include <deal.II/base/utilities.h>
 
 #include <sstream>
+#include <string>
+#include <utility>
 #include <stdexcept>
 
 namespace fe2dem::coupling
@@ -89,6 +91,13 @@ namespace fe2dem::coupling
       prm.declare_entry("Maximum frozen steps", "10", Integer(1),
                         "A frozen point runs DEM (the strain it accumulated applied for real, "
                         "and its prediction checked) at least every this many converged steps.");
+      prm.declare_entry("Extrapolate unloading", "false", Bool(),
+                        "Frozen points (with Enabled) also answer beyond the strains their RVE "
+                        "traversed where it unloads: a range whose last two or more increments "
+                        "the model predicted, all unloading (stress : increment < 0), answers on "
+                        "in their direction, as far again as it reaches, while the model's "
+                        "stress keeps falling; the DEM check of Maximum frozen steps tests it "
+                        "(docs/fe2.md, \"Unloading branches followed on\").");
       prm.declare_entry("Sharing", "false", Bool(),
                         "Shared points (with Enabled): the points of one sample share one RVE, "
                         "run at the midrange of their strains, and answer its response "
@@ -169,10 +178,14 @@ namespace fe2dem::coupling
       p.adaptivity.enabled = prm.get_bool("Enabled");
       p.adaptivity.tolerance = prm.get_double("Tolerance");
       p.adaptivity.max_frozen_steps = prm.get_integer("Maximum frozen steps");
+      p.adaptivity.extrapolate_unloading = prm.get_bool("Extrapolate unloading");
       p.adaptivity.sharing = prm.get_bool("Sharing");
-      if (p.adaptivity.sharing && !p.adaptivity.enabled)
-        throw std::runtime_error("Material/RVE/Adaptivity/Sharing = true needs "
-                                 "Material/RVE/Adaptivity/Enabled = true");
+      for (const auto &[name, on] : {std::pair("Sharing", p.adaptivity.sharing),
+                                     std::pair("Extrapolate unloading",
+                                               p.adaptivity.extrapolate_unloading)})
+        if (on && !p.adaptivity.enabled)
+          throw std::runtime_error("Material/RVE/Adaptivity/" + std::string(name) +
+                                   " = true needs Material/RVE/Adaptivity/Enabled = true");
       prm.leave_subsection();
       prm.enter_subsection("Snapshots");
       p.snapshots.positions = parse_positions(prm.get("Points"));

@@ -483,7 +483,7 @@ namespace fe2dem::coupling::detail
       // once a step's iterate ran DEM, its later iterates do too: a point switching back and
       // forth at its range's edge would make the response Newton iterates on jump each time
       if (!p.adaptivity.enabled || rve_trial || frozen_steps >= p.adaptivity.max_frozen_steps ||
-          !range.covers(trial_strain))
+          !range.covers(trial_strain, p.adaptivity.extrapolate_unloading))
         return false;
       // healing at a time changes the sample in commit: it must be up to date then
       if (p.healing.trigger == RveHealingTrigger::time && record.healed == 0 &&

@@ -32,10 +32,10 @@ namespace
   // from t = 0.85 on
   const std::string into_plasticity = "0 0, 0.4 -3e-2, 0.7 -2e-2, 1 -4.5e-2";
 
-  std::string adaptivity(const std::string &tolerance)
+  std::string adaptivity(const std::string &tolerance, const std::string &more = "")
   {
     return "  subsection Adaptivity\n   set Enabled = true\n   set Tolerance = " + tolerance +
-           "\n  end\n";
+           "\n" + more + "  end\n";
   }
 
   /// Per converged step (from step 1): how many points ran DEM and how many were frozen.
@@ -83,11 +83,13 @@ namespace
     std::string log;
   };
 
-  FullAndAdaptive full_and_adaptive(const std::string &tolerance, const std::string &extra = "")
+  FullAndAdaptive full_and_adaptive(const std::string &tolerance, const std::string &extra = "",
+                                    const std::string &adaptivity_lines = "")
   {
     const std::string bar = cycled_bar(into_plasticity);
     FullAndAdaptive r{job(bar, rve_material(extra), ".full"),
-                      job(bar, rve_material(extra + adaptivity(tolerance)), ".adaptive"),
+                      job(bar, rve_material(extra + adaptivity(tolerance, adaptivity_lines)),
+                          ".adaptive"),
                       {},
                       {},
                       {}};
@@ -100,6 +102,19 @@ namespace
     r.adaptive = stresses(adaptive);
     r.log = log.str();
     return r;
+  }
+
+  /// Per step: the adaptive run's force less the full run's, relative to the full run's peak.
+  std::vector<double> force_errors(const FullAndAdaptive &r)
+  {
+    const auto f = column(r.adaptive_job.output.directory + "/curve.csv", "F1_x");
+    const auto f_full = column(r.full_job.output.directory + "/curve.csv", "F1_x");
+    EXPECT_EQ(f.size(), f_full.size());
+    const double peak = std::abs(*std::min_element(f_full.begin(), f_full.end()));
+    std::vector<double> errors;
+    for (std::size_t k = 0; k < std::min(f.size(), f_full.size()); ++k)
+      errors.push_back(std::abs(f[k] - f_full[k]) / peak);
+    return errors;
   }
 } // namespace
 
@@ -134,18 +149,54 @@ TEST(Adaptivity, LoadingRunsDEMReloadingInsideTheRangeFreezesAndLeavingItRunsDEM
   for (std::size_t k = 17; k < steps.size(); ++k)
     EXPECT_EQ(steps[k], dem) << "step " << k;
   // The force within the tolerance of the full run (measured: 0.35 % of the peak)
-  const auto f = column(r.adaptive_job.output.directory + "/curve.csv", "F1_x");
-  const auto f_full = column(r.full_job.output.directory + "/curve.csv", "F1_x");
-  ASSERT_EQ(f.size(), f_full.size());
-  const double peak = std::abs(*std::min_element(f_full.begin(), f_full.end()));
-  for (std::size_t k = 0; k < f.size(); ++k)
+  const std::vector<double> errors = force_errors(r);
+  for (std::size_t k = 0; k < errors.size(); ++k)
   {
-    EXPECT_LE(std::abs(f[k] - f_full[k]), 0.01 * peak) << "step " << k;
+    EXPECT_LE(errors[k], 0.01) << "step " << k;
     if (k <= 8)
     {
-      EXPECT_EQ(f[k], f_full[k]) << "step " << k; // before any point could freeze: the same run
+      EXPECT_EQ(errors[k], 0) << "step " << k; // before any point could freeze: the same run
     }
   }
+}
+
+TEST(Adaptivity, ExtrapolatedTheMonotonicUnloadingFreezesAfterTwoPredictedIncrements)
+{
+  const FullAndAdaptive r =
+      full_and_adaptive("0.01", "", "   set Extrapolate unloading = true\n");
+  const FullAndAdaptive plain = full_and_adaptive("0.01");
+  const auto steps = modes(r.log), plain_steps = modes(plain.log);
+  ASSERT_EQ(steps.size(), 21u);
+  ASSERT_EQ(plain_steps.size(), 21u);
+  // Steps 1-11: as without extrapolation. The unloading begins at step 9 (t = 0.45); the 6 points
+  // whose reversal the model missed open their unloading branches there, and their next two
+  // increments (steps 10, 11) run DEM and are predicted.
+  for (std::size_t k = 0; k <= 11; ++k)
+    EXPECT_EQ(steps[k], plain_steps[k]) << "step " << k;
+  // Step 12 (t = 0.6) unloads on beyond those states: all 8 points answer from their models,
+  // where without extrapolation the 6 run DEM.
+  EXPECT_EQ(plain_steps[12], (std::pair<int, int>{6, 2}));
+  EXPECT_EQ(steps[12], (std::pair<int, int>{0, 8}));
+  // The DEM checks of the extrapolated stretch (steps 13, 14, where points pass the reach or
+  // run after) find its predictions within the tolerance
+  const std::regex check(R"(largest stress error (\S+))");
+  std::vector<double> checked;
+  for (std::sregex_iterator m(r.log.begin(), r.log.end(), check), end; m != end; ++m)
+    checked.push_back(std::stod((*m)[1]));
+  ASSERT_GE(checked.size(), 2u);
+  EXPECT_LE(checked[0], 0.01);
+  EXPECT_LE(checked[1], 0.01);
+  // fewer DEM point-steps in all, and the force within the tolerance of the full run
+  int dem = 0, plain_dem = 0;
+  for (std::size_t k = 0; k < steps.size(); ++k)
+  {
+    dem += steps[k].first;
+    plain_dem += plain_steps[k].first;
+  }
+  EXPECT_LT(dem, plain_dem);
+  const std::vector<double> errors = force_errors(r);
+  for (std::size_t k = 0; k < errors.size(); ++k)
+    EXPECT_LE(errors[k], 0.01) << "step " << k;
 }
 
 TEST(Adaptivity, ARestartInAFrozenStretchContinuesBitForBit)

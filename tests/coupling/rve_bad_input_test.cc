@@ -94,11 +94,14 @@ TEST(RveBadInput, AnUnstableHealingAdhesionIsRefusedBeforeTheRun)
   EXPECT_NE(e.find("unstable"), std::string::npos) << e;
 }
 
-TEST(RveBadInput, SharingWithoutAdaptivityIsRefused)
+TEST(RveBadInput, SharingOrExtrapolationWithoutAdaptivityIsRefused)
 {
-  const std::string e =
-      error_of(rve_material("  subsection Adaptivity\n   set Sharing = true\n  end\n"));
-  EXPECT_NE(e.find("Sharing = true needs Material/RVE/Adaptivity/Enabled = true"),
-            std::string::npos)
-      << e;
+  for (const std::string name : {"Sharing", "Extrapolate unloading"})
+  {
+    const std::string e = error_of(
+        rve_material("  subsection Adaptivity\n   set " + name + " = true\n  end\n"));
+    EXPECT_NE(e.find(name + " = true needs Material/RVE/Adaptivity/Enabled = true"),
+              std::string::npos)
+        << e;
+  }
 }
