@@ -568,8 +568,10 @@ namespace fe2dem::fem
         report.wall_seconds = timer.wall_time();
         return report;
       }
+      // (a residual within its tolerance does not stagnate: the step waits on its increment)
       const unsigned int m = newton.stagnation_iterations;
-      if (m > 0 && k >= m && residual_norm > 0.5 * report.residuals[k - m])
+      if (m > 0 && k >= m && residual_norm > newton.residual_tolerance * force_scale &&
+          residual_norm > 0.5 * report.residuals[k - m])
         return fail("Newton stagnated: the residual did not halve in the " + std::to_string(m) +
                     " iterations up to iteration " + std::to_string(k + 1));
     }

@@ -134,6 +134,21 @@ TEST(Newton, AStepWhoseResidualStopsHalvingIsGivenUpEarly)
   EXPECT_GE(iteration, 6);
   EXPECT_LT(iteration, 60); // round-off noise does not keep halving over every 5 iterations
 
+  // A residual within its tolerance does not stagnate, whatever it does: only the increment
+  // (here unreachable) is still awaited, and the step runs to Maximum iterations
+  Solid<2> waiting(fe2dem::fem::testing::job(plate_job("elastic") +
+                                                 "subsection Newton\n set Residual tolerance = 1\n"
+                                                 " set Increment tolerance = 1e-30\n"
+                                                 " set Stagnation iterations = 5\nend\n"
+                                                 "subsection Load stepping\n"
+                                                 " set Minimum step = 0.5\nend\n",
+                                             ".i"),
+                   MPI_COMM_WORLD, fe2dem::fem::testing::quiet());
+  const auto waited = waiting.run();
+  ASSERT_FALSE(waited.completed);
+  EXPECT_NE(waited.message.find("did not converge in 60 iterations"), std::string::npos)
+      << waited.message;
+
   const std::string damage = with_tangent("consistent");
   Solid<2> a(fe2dem::fem::testing::job(damage, ".a"), MPI_COMM_WORLD,
              fe2dem::fem::testing::quiet());
