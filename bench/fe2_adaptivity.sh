@@ -10,7 +10,9 @@
 # point-steps answered by DEM, the particle-steps, Newton iterations and wall time; writes
 # OUT/adaptivity.csv for scripts/plot_adaptivity.py.
 # SHARING=1 adds shared points (Material/RVE/Adaptivity/Sharing) to the adaptive runs (PARALLEL
-# too).
+# too); EXTRAPOLATE=1 lets their frozen points follow unloading branches on
+# (Material/RVE/Adaptivity/Extrapolate unloading; with KEEP=1 and a copy of the full run in OUT,
+# only the adaptive runs are made). SET="KEY=VALUE" adds one --set to every run.
 # EXAMPLE3=1 runs instead example 3 (examples/fe2/notched_bar.prm: 42 cells, 168 RVEs of 200
 # spheres, 1000 DEM steps per increment) pulled monotonically to t = 0.2.
 # PAST_PEAK=1 runs instead the same bar (the component study's, examples/component/fe2.prm) under
@@ -28,6 +30,7 @@ fe2dem=${FE2DEM:-build/fe2dem}
 out=${1:-output/fe2_adaptivity}
 tolerances=${TOLERANCES:-0.002 0.005 0.01 0.02 0.05}
 sharing=false; [ -n "${SHARING:-}" ] && sharing=true
+extrapolate=false; [ -n "${EXTRAPOLATE:-}" ] && extrapolate=true
 mkdir -p "$out"
 base=(examples/fe2/notched_bar.prm --set "Mesh/Length=0.7"
       --set "Material/RVE/Sample/Particle counts=64" --set "Material/RVE/Steps per increment=300"
@@ -50,13 +53,15 @@ if [ -n "${PAST_PEAK:-}" ]; then # the component study's bar under opening contr
   programme[past_peak]="0 0, 1 1.2e-2"
   loads=past_peak
 fi
+[ -n "${SET:-}" ] && base+=(--set "$SET")
 declare -A end_time=([cyclic]=0.8 [monotonic]=0.6 [example3]=0.2 [past_peak]=0.6)
 run() { # load, tolerance (full: adaptivity off)
   local load=$1 tolerance=$2 name="$1_$2" t0 t1
   local a=()
   [ "$tolerance" != full ] && a=(--set "Material/RVE/Adaptivity/Enabled=true"
                                  --set "Material/RVE/Adaptivity/Tolerance=$tolerance"
-                                 --set "Material/RVE/Adaptivity/Sharing=$sharing")
+                                 --set "Material/RVE/Adaptivity/Sharing=$sharing"
+                                 --set "Material/RVE/Adaptivity/Extrapolate unloading=$extrapolate")
   if [ -n "${KEEP:-}" ] && [ -f "$out/$name.wall" ]; then # a run made before, kept
     read -r t0 t1 < "$out/$name.wall"
   else
