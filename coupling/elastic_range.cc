@@ -125,8 +125,8 @@ namespace fe2dem::coupling
   void ElasticRange<dim>::save(std::ostream &out) const
   {
     // (the unloading count in the trust byte's upper bits: records written before it read as 0)
-    const unsigned char flags[2] = {is_open,
-                                    static_cast<unsigned char>(is_trusted | unloading_increments << 1)};
+    const unsigned char flags[2] = {
+        is_open, static_cast<unsigned char>(is_trusted | unloading_increments << 1)};
     write(out, flags);
     for (const Strain *t : {&lower, &upper, &last, &step, &stress})
       write(out, *t);

@@ -100,8 +100,8 @@ namespace fe2dem::coupling
 
     bool is_open = false, is_trusted = false;
     unsigned int unloading_increments = 0; ///< predicted and unloading, in a row (at most 2 kept)
-    Strain lower, upper; ///< box of the range's strains, componentwise
-    double slack = 0;    ///< its widening, per component
+    Strain lower, upper;                   ///< box of the range's strains, componentwise
+    double slack = 0;                      ///< its widening, per component
     Strain last, step;   ///< strain of the last DEM state and the increment that reached it
     Stress stress;       ///< stress of the last DEM state
     Stiffness stiffness; ///< the model's

@@ -6,9 +6,9 @@
 #include <deal.II/base/utilities.h>
 
 #include <sstream>
+#include <stdexcept>
 #include <string>
 #include <utility>
-#include <stdexcept>
 
 namespace fe2dem::coupling
 {
@@ -180,9 +180,9 @@ namespace fe2dem::coupling
       p.adaptivity.max_frozen_steps = prm.get_integer("Maximum frozen steps");
       p.adaptivity.extrapolate_unloading = prm.get_bool("Extrapolate unloading");
       p.adaptivity.sharing = prm.get_bool("Sharing");
-      for (const auto &[name, on] : {std::pair("Sharing", p.adaptivity.sharing),
-                                     std::pair("Extrapolate unloading",
-                                               p.adaptivity.extrapolate_unloading)})
+      for (const auto &[name, on] :
+           {std::pair("Sharing", p.adaptivity.sharing),
+            std::pair("Extrapolate unloading", p.adaptivity.extrapolate_unloading)})
         if (on && !p.adaptivity.enabled)
           throw std::runtime_error("Material/RVE/Adaptivity/" + std::string(name) +
                                    " = true needs Material/RVE/Adaptivity/Enabled = true");

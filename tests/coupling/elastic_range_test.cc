@@ -93,8 +93,8 @@ TEST(ElasticRange, ExtrapolatedADamagedPointsUnloadingBranchAnswersOnWhileItsStr
   // 0-5: loading (damage from 1e-4 on); 6-8: unloading in steps of 1.5e-4 (the reversal at 6
   // missed: the branch starts, trusted; 7 and 8 predicted and unloading); 9, 10: on through
   // zero; 11: reloading.
-  const std::vector<double> path = {0,      1e-4, 2e-4,    3e-4,    4e-4,   5e-4,
-                                    4e-4,   2.5e-4, 1e-4, -0.5e-4, -1.5e-4, 0.5e-4};
+  const std::vector<double> path = {0,    1e-4,   2e-4, 3e-4,    4e-4,    5e-4,
+                                    4e-4, 2.5e-4, 1e-4, -0.5e-4, -1.5e-4, 0.5e-4};
   for (const bool extrapolate : {false, true})
   {
     coupling::ElasticRange<2> range;

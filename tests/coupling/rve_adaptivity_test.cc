@@ -87,12 +87,12 @@ namespace
                                     const std::string &adaptivity_lines = "")
   {
     const std::string bar = cycled_bar(into_plasticity);
-    FullAndAdaptive r{job(bar, rve_material(extra), ".full"),
-                      job(bar, rve_material(extra + adaptivity(tolerance, adaptivity_lines)),
-                          ".adaptive"),
-                      {},
-                      {},
-                      {}};
+    FullAndAdaptive r{
+        job(bar, rve_material(extra), ".full"),
+        job(bar, rve_material(extra + adaptivity(tolerance, adaptivity_lines)), ".adaptive"),
+        {},
+        {},
+        {}};
     fem::Solid<2> full(r.full_job, MPI_COMM_SELF, quiet());
     EXPECT_TRUE(full.run().completed);
     std::ostringstream log;
@@ -162,8 +162,7 @@ TEST(Adaptivity, LoadingRunsDEMReloadingInsideTheRangeFreezesAndLeavingItRunsDEM
 
 TEST(Adaptivity, ExtrapolatedTheMonotonicUnloadingFreezesAfterTwoPredictedIncrements)
 {
-  const FullAndAdaptive r =
-      full_and_adaptive("0.01", "", "   set Extrapolate unloading = true\n");
+  const FullAndAdaptive r = full_and_adaptive("0.01", "", "   set Extrapolate unloading = true\n");
   const FullAndAdaptive plain = full_and_adaptive("0.01");
   const auto steps = modes(r.log), plain_steps = modes(plain.log);
   ASSERT_EQ(steps.size(), 21u);

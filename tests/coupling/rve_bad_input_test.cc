@@ -98,8 +98,8 @@ TEST(RveBadInput, SharingOrExtrapolationWithoutAdaptivityIsRefused)
 {
   for (const std::string name : {"Sharing", "Extrapolate unloading"})
   {
-    const std::string e = error_of(
-        rve_material("  subsection Adaptivity\n   set " + name + " = true\n  end\n"));
+    const std::string e =
+        error_of(rve_material("  subsection Adaptivity\n   set " + name + " = true\n  end\n"));
     EXPECT_NE(e.find(name + " = true needs Material/RVE/Adaptivity/Enabled = true"),
               std::string::npos)
         << e;

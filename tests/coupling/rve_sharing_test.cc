@@ -34,7 +34,7 @@ namespace
     std::vector<std::array<int, 3>> steps;
     const std::regex line(R"(RVEs: (\d+) DEM, \d+ frozen, (\d+) shared by (\d+) RVEs)");
     for (std::sregex_iterator m(log.begin(), log.end(), line), end; m != end; ++m)
-      steps.push_back({std::stoi((*m)[1]), std::stoi((*m)[2]), std::stoi((*m)[3])});
+      steps.push_back({{std::stoi((*m)[1]), std::stoi((*m)[2]), std::stoi((*m)[3])}});
     return steps;
   }
 

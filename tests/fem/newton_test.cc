@@ -109,22 +109,24 @@ TEST(Newton, SecantAndElasticTangentsConvergeToTheSameState)
 // converges never triggers it and is the same bit for bit.
 TEST(Newton, AStepWhoseResidualStopsHalvingIsGivenUpEarly)
 {
+  // the elastic plate with these Newton settings (and a single step: no cut can rescue it)
+  const auto plate_run = [](const std::string &newton, const std::string &suffix)
+  {
+    Solid<2> plate(fe2dem::fem::testing::job(plate_job("elastic") + "subsection Newton\n" + newton +
+                                                 "end\nsubsection Load stepping\n"
+                                                 " set Minimum step = 0.5\nend\n",
+                                             suffix),
+                   MPI_COMM_WORLD, fe2dem::fem::testing::quiet());
+    return plate.run();
+  };
   const std::string unreachable =
-      "subsection Newton\n set Residual tolerance = 1e-30\n set Increment tolerance = 1e-30\nend\n"
-      "subsection Load stepping\n set Minimum step = 0.5\nend\n";
-  Solid<2> plain(fe2dem::fem::testing::job(plate_job("elastic") + unreachable, ".p"),
-                 MPI_COMM_WORLD, fe2dem::fem::testing::quiet());
-  const auto without = plain.run();
+      " set Residual tolerance = 1e-30\n set Increment tolerance = 1e-30\n";
+  const auto without = plate_run(unreachable, ".p");
   ASSERT_FALSE(without.completed);
   EXPECT_NE(without.message.find("did not converge in 60 iterations"), std::string::npos)
       << without.message;
 
-  Solid<2> watched(fe2dem::fem::testing::job(plate_job("elastic") + unreachable +
-                                                 "subsection Newton\n set Stagnation iterations = "
-                                                 "5\nend\n",
-                                             ".w"),
-                   MPI_COMM_WORLD, fe2dem::fem::testing::quiet());
-  const auto with = watched.run();
+  const auto with = plate_run(unreachable + " set Stagnation iterations = 5\n", ".w");
   ASSERT_FALSE(with.completed);
   const std::string tag = "up to iteration ";
   const std::size_t at = with.message.find(tag);
@@ -136,15 +138,9 @@ TEST(Newton, AStepWhoseResidualStopsHalvingIsGivenUpEarly)
 
   // A residual within its tolerance does not stagnate, whatever it does: only the increment
   // (here unreachable) is still awaited, and the step runs to Maximum iterations
-  Solid<2> waiting(fe2dem::fem::testing::job(plate_job("elastic") +
-                                                 "subsection Newton\n set Residual tolerance = 1\n"
-                                                 " set Increment tolerance = 1e-30\n"
-                                                 " set Stagnation iterations = 5\nend\n"
-                                                 "subsection Load stepping\n"
-                                                 " set Minimum step = 0.5\nend\n",
-                                             ".i"),
-                   MPI_COMM_WORLD, fe2dem::fem::testing::quiet());
-  const auto waited = waiting.run();
+  const auto waited = plate_run(" set Residual tolerance = 1\n set Increment tolerance = 1e-30\n"
+                                " set Stagnation iterations = 5\n",
+                                ".i");
   ASSERT_FALSE(waited.completed);
   EXPECT_NE(waited.message.find("did not converge in 60 iterations"), std::string::npos)
       << waited.message;
