@@ -99,7 +99,9 @@ def main():
                         f"{bound}{healed / peak:.2f} | {r['time'][-1]:.2f}{' (stopped)' if r['stopped'] else ''} | "
                         f"{r['wall']:.0f} | {r['particle_steps']:.2g} |")
             ax = axes.flat[STRATEGIES.index(s)]
-            ax.plot(r["u"], r["force"], marker=".", markersize=3, label=LEVEL_LABELS[level])
+            # one colour per level in every panel, also where a level's run is missing
+            ax.plot(r["u"], r["force"], marker=".", markersize=3, label=LEVEL_LABELS[level],
+                    color=f"C{args.levels.index(level)}")
     for ax, s in zip(axes.flat, STRATEGIES):
         ax.set_title(LABELS[s], fontsize=10)
         ax.grid(alpha=0.3)
